@@ -1,0 +1,61 @@
+# Top-level build of the quad-dominant remeshing toolkit (Marinov & Kobbelt, "A Robust Two-Step Procedure for Quad-Dominant Remeshing").
+cmake_minimum_required(VERSION 3.20)
+project(remesh VERSION 0.1.0 LANGUAGES CXX)
+
+set(REMESH_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(REMESH_TOP_LEVEL ON)
+endif()
+
+option(REMESH_BUILD_TOOLS "Build the quadmesh command-line tool" ${REMESH_TOP_LEVEL})
+option(REMESH_BUILD_TESTS "Build the GoogleTest suite" ${REMESH_TOP_LEVEL})
+option(REMESH_BUILD_BENCH "Build the Google Benchmark programs" ${REMESH_TOP_LEVEL})
+option(REMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REMESH_CHECK_INVARIANTS "Every stage checks its output invariants (on by default in Debug builds)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+if(REMESH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(RemeshDependencies)
+
+add_subdirectory(libremesh)
+add_subdirectory(evaluation)
+if(REMESH_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(REMESH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(REMESH_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS remesh remesh_evaluation EXPORT remeshTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY libremesh/include/remesh evaluation/include/remesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT remeshTargets NAMESPACE remesh:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/remesh)
+configure_package_config_file(cmake/remeshConfig.cmake.in ${PROJECT_BINARY_DIR}/remeshConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/remesh)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/remeshConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/remeshConfig.cmake ${PROJECT_BINARY_DIR}/remeshConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/remesh)

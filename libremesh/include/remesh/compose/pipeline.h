@@ -1,0 +1,53 @@
+// The whole method, end to end: segmentation, constraints, parametrization, candidates, selection, relaxation, lifting, stitching (paper Sections 3-7).
+#pragma once
+
+#include "remesh/boundary/constraints.h"
+#include "remesh/candidates/candidates.h"
+#include "remesh/core/mesh.h"
+#include "remesh/core/progress.h"
+#include "remesh/meshing/meshing.h"
+#include "remesh/param/domain.h"
+#include "remesh/segment/vsa.h"
+#include "remesh/selection/selection.h"
+
+#include <optional>
+#include <vector>
+
+namespace remesh {
+
+struct RemeshOptions {
+    int regions = 0;                  ///< S: region count; 0 = chosen from the surface's structure
+    double delta = 0.05;              ///< delta: boundary sample spacing as a fraction of the bounding-box diagonal
+    double w_tri = 40.0;              ///< w_Delta of Section 6
+    double w_pent = 40.0;             ///< w_PT of Section 6
+    double w_t = 100.0;               ///< w_T of Section 6
+    double psi_deg = 100.0;           ///< psi of Section 5, degrees
+    std::uint64_t seed = 1;           ///< seeds every randomized step
+    int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)
+    double selection_time_budget_s = 60.0; ///< wall-time budget of the selection of one region
+    double feature_angle_deg = 40.0;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
+    std::optional<std::vector<int>> segmentation; ///< use this face labeling instead of running VSA
+    VsaOptions vsa;                   ///< further segmentation options (regions and seed are taken from above)
+    ProgressCallback progress;        ///< stage name and fraction
+};
+
+struct StageTimes {
+    double segmentation_s = 0, constraints_s = 0, parametrization_s = 0, candidates_s = 0, selection_s = 0, compose_s = 0;
+    double total_s = 0;
+};
+
+struct RemeshResult {
+    PolygonMesh mesh;                 ///< the conforming quad-dominant mesh (face_region and feature_edges filled)
+    Segmentation segmentation;
+    SegmentationGraph graph;
+    Constraints constraints;
+    ParamResult param;
+    std::vector<CandidateSet> candidates;    ///< per region
+    std::vector<SelectionResult> selections; ///< per region
+    StageTimes times;
+};
+
+/// Remeshes a manifold triangle mesh. Throws InvalidInput for bad options or an empty mesh.
+RemeshResult remesh(const TriMesh& input, const RemeshOptions& options = {});
+
+} // namespace remesh

@@ -1,0 +1,36 @@
+// Mesh readers and writers: OBJ, OFF, PLY, STL in; OBJ, OFF, PLY, glTF 2.0, Gmsh MSH 4.1 and legacy VTK out.
+#pragma once
+
+#include "remesh/core/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace remesh::io {
+
+/// Reads a mesh, the format chosen by the file extension (.obj .off .ply .stl, any case); polygons are kept.
+/// Throws IoError for a file that cannot be opened, is empty, truncated or malformed (naming the line or byte).
+/// Does not validate topology: run validate() on the result.
+PolygonMesh read_mesh(const std::string& path);
+
+/// Per-element scalar fields written as cell data by the MSH and VTK writers (e.g. quality metrics).
+struct CellField {
+    std::string name;
+    std::vector<double> values; ///< one per face
+};
+
+struct WriteOptions {
+    bool face_colors = true;       ///< write per-face colors from PolygonMesh::face_region where the format allows
+    bool vertex_normals = false;   ///< write PolygonMesh::normals where present and the format allows
+    bool feature_edges = true;     ///< write PolygonMesh::feature_edges (OBJ 'l' lines, PLY edge elements, glTF extras)
+    std::vector<CellField> cell_fields; ///< cell data for .msh and .vtk
+};
+
+/// Writes a mesh, the format chosen by the extension (.obj .off .ply .glb .gltf .msh .vtk). The file is
+/// written to a temporary name beside the target and renamed, so a failure never leaves a partial file.
+void write_mesh(const PolygonMesh& mesh, const std::string& path, const WriteOptions& options = {});
+
+/// The color of a region label (deterministic, well separated hues), RGB in [0, 1].
+Vec3 region_color(int region);
+
+} // namespace remesh::io

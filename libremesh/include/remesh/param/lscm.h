@@ -1,0 +1,30 @@
+// Per-region least-squares conformal map (LSCM, Levy et al. 2002) with distortion measures (paper Section 4).
+#pragma once
+
+#include "remesh/core/mesh.h"
+
+#include <array>
+#include <vector>
+
+namespace remesh {
+
+struct LscmOptions {
+    double flip_tolerance = 0.0; ///< a parameter triangle with signed area <= this (relative to the mean) counts as flipped
+};
+
+/// A region mapped to the plane.
+struct RegionParam {
+    int region = -1;
+    std::vector<int> faces;                    ///< mesh face indices of the region
+    std::vector<int> vertices;                 ///< local vertex index -> mesh vertex index
+    std::vector<std::array<int, 3>> triangles; ///< local vertex indices, one per face, counter-clockwise in the plane
+    std::vector<Vec2> uv;                      ///< parameter position of every local vertex
+    double angle_distortion = 0.0;             ///< area-weighted mean of (sigma1/sigma2 + sigma2/sigma1)/2 - 1 (0 for conformal)
+    double area_distortion = 0.0;              ///< area-weighted mean |log(A_2D / A_3D * total_3D / total_2D)|
+    int flipped = 0;                           ///< parameter triangles with non-positive signed area (must be 0)
+};
+
+/// LSCM of one region (`region` in `face_region`). Throws SolverFailure if the system cannot be solved.
+RegionParam lscm_region(const TriMesh& mesh, const std::vector<int>& face_region, int region, const LscmOptions& options = {});
+
+} // namespace remesh

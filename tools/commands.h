@@ -1,0 +1,21 @@
+// The quadmesh subcommands: each file registers one on the CLI11 application and returns how to run it.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace quadmesh {
+
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<int()> run; ///< returns the process exit code
+};
+
+Command register_check(CLI::App& parent);   // cmd_check.cpp
+Command register_report(CLI::App& parent);  // cmd_report.cpp
+Command register_segment(CLI::App& parent); // cmd_segment.cpp
+Command register_remesh(CLI::App& parent);  // cmd_remesh.cpp
+Command register_subdiv(CLI::App& parent);  // cmd_subdiv.cpp
+
+} // namespace quadmesh
