@@ -48,7 +48,7 @@ endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS remesh remesh_evaluation EXPORT remeshTargets
+install(TARGETS remesh ${REMESH_STAGE_TARGETS} remesh_evaluation EXPORT remeshTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

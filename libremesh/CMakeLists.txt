@@ -1,18 +1,44 @@
-# libremesh: the remeshing library, one folder per stage of the paper (core, io, segment, boundary, param, candidates, selection, meshing, compose, subdiv).
-file(GLOB_RECURSE REMESH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-file(GLOB_RECURSE REMESH_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/remesh/*.h)
-add_library(remesh ${REMESH_SOURCES} ${REMESH_HEADERS})
-add_library(remesh::remesh ALIAS remesh)
-target_include_directories(remesh PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(remesh PUBLIC Eigen3::Eigen OpenMeshCore TBB::tbb
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json OpenSubdiv::osdCPU)
-target_compile_definitions(remesh PUBLIC _USE_MATH_DEFINES)
+# libremesh: one static library per stage of the paper (data flows one way down this list), and remesh::remesh over all of them.
+set(REMESH_STAGE_TARGETS "" CACHE INTERNAL "")
+
+# remesh_stage(NAME [DEPS public...] [PRIVATE_DEPS private...]): the library of libremesh/src/NAME/*.cpp.
+function(remesh_stage name)
+  cmake_parse_arguments(S "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(NOT srcs)
+    set(stub ${CMAKE_CURRENT_BINARY_DIR}/empty_${name}.cpp)
+    file(WRITE ${stub} "// Empty translation unit of the stage ${name} (no sources yet).\n")
+    set(srcs ${stub})
+  endif()
+  add_library(remesh_${name} STATIC ${srcs})
+  add_library(remesh::${name} ALIAS remesh_${name})
+  target_include_directories(remesh_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(remesh_${name} PUBLIC ${S_DEPS} PRIVATE ${S_PRIVATE_DEPS})
+  target_compile_options(remesh_${name} PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
+  set(REMESH_STAGE_TARGETS ${REMESH_STAGE_TARGETS} remesh_${name} CACHE INTERNAL "")
+endfunction()
+
+remesh_stage(core DEPS Eigen3::Eigen OpenMeshCore)
 if(REMESH_CHECK_INVARIANTS)
-  target_compile_definitions(remesh PUBLIC REMESH_CHECK_INVARIANTS=1)
+  target_compile_definitions(remesh_core PUBLIC REMESH_CHECK_INVARIANTS=1)
 else()
-  target_compile_definitions(remesh PUBLIC $<$<CONFIG:Debug>:REMESH_CHECK_INVARIANTS=1>)
+  target_compile_definitions(remesh_core PUBLIC $<$<CONFIG:Debug>:REMESH_CHECK_INVARIANTS=1>)
 endif()
-target_compile_options(remesh PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
+target_compile_definitions(remesh_core PUBLIC _USE_MATH_DEFINES)
+
+remesh_stage(io DEPS remesh_core PRIVATE_DEPS TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+remesh_stage(segment DEPS remesh_core)
+remesh_stage(boundary DEPS remesh_segment)
+remesh_stage(param DEPS remesh_boundary PRIVATE_DEPS TBB::tbb)
+remesh_stage(candidates DEPS remesh_param)
+remesh_stage(selection DEPS remesh_candidates)
+remesh_stage(meshing DEPS remesh_selection)
+remesh_stage(compose DEPS remesh_meshing PRIVATE_DEPS TBB::tbb)
+remesh_stage(subdiv DEPS remesh_core PRIVATE_DEPS OpenSubdiv::osdCPU)
+
+add_library(remesh INTERFACE)
+add_library(remesh::remesh ALIAS remesh)
+target_link_libraries(remesh INTERFACE remesh_compose remesh_io remesh_subdiv)

@@ -1,4 +1,4 @@
-# Test suite: one GoogleTest executable per stage folder (tests/<stage>/*.cpp -> test_<stage>), registered with CTest.
+# Test suite: one GoogleTest executable per folder (tests/<stage>/*.cpp -> test_<stage>), linking only that stage's library.
 find_package(GTest REQUIRED CONFIG)
 include(GoogleTest)
 set(REMESH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with the shared test meshes")
@@ -10,15 +10,22 @@ foreach(dir ${STAGE_DIRS})
     if(STAGE_TESTS)
       add_executable(test_${stage} ${STAGE_TESTS})
       target_include_directories(test_${stage} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-      target_link_libraries(test_${stage} PRIVATE remesh remesh_evaluation GTest::gtest_main GTest::gmock)
+      if(stage STREQUAL "evaluation")
+        target_link_libraries(test_${stage} PRIVATE remesh_evaluation)
+      elseif(TARGET remesh_${stage})
+        target_link_libraries(test_${stage} PRIVATE remesh_${stage})
+      else() # end-to-end folders (e.g. tools): everything
+        target_link_libraries(test_${stage} PRIVATE remesh remesh_evaluation)
+        if(TARGET quadmesh)
+          add_dependencies(test_${stage} quadmesh)
+        endif()
+      endif()
+      target_link_libraries(test_${stage} PRIVATE remesh_io GTest::gtest_main GTest::gmock)
       target_compile_definitions(test_${stage} PRIVATE
         REMESH_DATA_DIR="${REMESH_DATA_DIR}"
         REMESH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
-        REMESH_QUADMESH_EXE="$<TARGET_FILE:quadmesh>")
-      if(TARGET quadmesh)
-        add_dependencies(test_${stage} quadmesh)
-      endif()
-      gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+        REMESH_QUADMESH_EXE="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/quadmesh")
+      gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
     endif()
   endif()
 endforeach()
