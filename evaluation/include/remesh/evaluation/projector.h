@@ -1,0 +1,28 @@
+// Closest-point queries on a polygon mesh through a CGAL AABB tree (used by the error measures and by cage fitting).
+#pragma once
+
+#include "remesh/core/mesh.h"
+
+#include <memory>
+
+namespace remesh::eval {
+
+/// Closest points on a fixed polygon mesh (polygons are fan-triangulated). Thread-safe for queries.
+class SurfaceProjector {
+public:
+    explicit SurfaceProjector(const PolygonMesh& surface);
+    ~SurfaceProjector();
+    SurfaceProjector(SurfaceProjector&&) noexcept;
+    SurfaceProjector& operator=(SurfaceProjector&&) noexcept;
+
+    /// The closest point of the surface to p.
+    Vec3 closest_point(const Vec3& p) const;
+    /// The distance from p to the surface.
+    double distance(const Vec3& p) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace remesh::eval
