@@ -1,18 +1,203 @@
-// quadmesh remesh: placeholder registration until the subcommand is implemented.
+// quadmesh remesh: the main job, a triangle mesh in and a conforming quad-dominant mesh out (paper Sections 3-7).
 #include "commands.h"
+#include "input.h"
+#include "progress_bar.h"
 
+#include "remesh/compose/pipeline.h"
+#include "remesh/core/errors.h"
+#include "remesh/io/io.h"
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 namespace quadmesh {
 
+namespace {
+
+struct RemeshArgs {
+    std::string input, output, segmentation_file, stats_file, delta = "5%";
+    int regions = 0, faces = 0, threads = 0;
+    double w_tri = 40, w_pent = 40, w_t = 100, psi = 100, budget = 60;
+    std::uint64_t seed = 1;
+    bool quiet = false;
+};
+
+/// "0.05" or "5%" -> 0.05.
+double parse_fraction(const std::string& text)
+{
+    std::string t = text;
+    bool percent = false;
+    if (!t.empty() && t.back() == '%') {
+        percent = true;
+        t.pop_back();
+    }
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(t, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != t.size())
+        throw remesh::InvalidInput("--delta takes a fraction (0.05) or a percentage (5%), got '" + text + "'");
+    return percent ? v / 100.0 : v;
+}
+
+std::vector<int> read_labels(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in)
+        throw remesh::IoError("cannot open the segmentation file " + path);
+    std::vector<int> labels;
+    std::string line;
+    int line_no = 0;
+    while (std::getline(in, line)) {
+        ++line_no;
+        std::istringstream ls(line);
+        int v;
+        if (line.empty() || line[0] == '#')
+            continue;
+        if (!(ls >> v))
+            throw remesh::IoError(path + ":" + std::to_string(line_no) + ": expected one integer region label per face");
+        labels.push_back(v);
+    }
+    return labels;
+}
+
+double peak_memory_mb()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024.0;
+}
+
+/// The Table 1 columns of a polygon mesh, computed directly from its faces.
+nlohmann::json table1_row(const remesh::PolygonMesh& m, int regions)
+{
+    std::vector<int> valence(m.points.size(), 0);
+    std::map<std::pair<int, int>, int> edges;
+    int quads = 0, max_face = 0;
+    for (const auto& f : m.faces) {
+        quads += f.size() == 4;
+        max_face = std::max<int>(max_face, static_cast<int>(f.size()));
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const int a = f[i], b = f[(i + 1) % f.size()];
+            edges[{std::min(a, b), std::max(a, b)}]++;
+        }
+    }
+    for (const auto& [e, n] : edges) {
+        ++valence[e.first];
+        ++valence[e.second];
+    }
+    int regular_v = 0, max_v = 0;
+    for (int v : valence) {
+        regular_v += v == 4;
+        max_v = std::max(max_v, v);
+    }
+    const double nf = static_cast<double>(m.faces.size()), nv = static_cast<double>(m.points.size());
+    return {{"regions", regions},
+            {"output_faces", m.faces.size()},
+            {"output_vertices", m.points.size()},
+            {"regular_faces_pct", nf > 0 ? 100.0 * quads / nf : 0.0},
+            {"regular_vertices_pct", nv > 0 ? 100.0 * regular_v / nv : 0.0},
+            {"max_face_valence", max_face},
+            {"max_vertex_valence", max_v}};
+}
+
+int run_remesh(const RemeshArgs& args)
+{
+    LoadedInput in = load_input(args.input);
+    if (!args.quiet)
+        for (const auto& r : in.repairs)
+            std::cerr << "repaired: " << r << "\n";
+
+    ProgressBar bar(!args.quiet);
+    remesh::RemeshOptions opt;
+    opt.regions = args.regions;
+    opt.delta = parse_fraction(args.delta);
+    opt.w_tri = args.w_tri;
+    opt.w_pent = args.w_pent;
+    opt.w_t = args.w_t;
+    opt.psi_deg = args.psi;
+    opt.seed = args.seed;
+    opt.threads = args.threads;
+    opt.selection_time_budget_s = args.budget;
+    opt.progress = bar.callback();
+    if (!args.segmentation_file.empty())
+        opt.segmentation = read_labels(args.segmentation_file);
+
+    const auto t0 = std::chrono::steady_clock::now();
+    remesh::RemeshResult res = remesh::remesh(in.mesh, opt);
+    if (args.faces > 0) {
+        // Output size scales with 1 / delta^2: correct delta until the face count is within 10%.
+        opt.segmentation = res.segmentation.face_region;
+        for (int iter = 0; iter < 6; ++iter) {
+            const double f = static_cast<double>(res.mesh.faces.size());
+            if (std::abs(f - args.faces) <= 0.1 * args.faces)
+                break;
+            opt.delta = std::clamp(opt.delta * std::sqrt(f / args.faces), 1e-4, 0.5);
+            res = remesh::remesh(in.mesh, opt);
+        }
+    }
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    bar.finish();
+
+    remesh::io::write_mesh(res.mesh, args.output);
+
+    nlohmann::json row = table1_row(res.mesh, res.segmentation.num_regions);
+    row["time_s"] = total;
+    row["delta"] = opt.delta;
+    if (!args.quiet)
+        std::cout << "regions " << row["regions"] << ", output F/V " << row["output_faces"] << " / " << row["output_vertices"]
+                  << ", regular F/V " << std::round(row["regular_faces_pct"].get<double>()) << "% / "
+                  << std::round(row["regular_vertices_pct"].get<double>()) << "%, max valence F/V "
+                  << row["max_face_valence"] << " / " << row["max_vertex_valence"] << ", " << total << " s\n";
+    if (!args.stats_file.empty()) {
+        const auto& t = res.times;
+        row["stages"] = {{"segmentation_s", t.segmentation_s}, {"constraints_s", t.constraints_s},
+                         {"parametrization_s", t.parametrization_s}, {"candidates_s", t.candidates_s},
+                         {"selection_s", t.selection_s}, {"compose_s", t.compose_s}};
+        row["total_s"] = total;
+        row["peak_memory_mb"] = peak_memory_mb();
+        row["input"] = args.input;
+        row["repairs"] = in.repairs;
+        std::ofstream(args.stats_file) << row.dump(2) << "\n";
+    }
+    return 0;
+}
+
+} // namespace
+
 Command register_remesh(CLI::App& parent)
 {
+    auto args = std::make_shared<RemeshArgs>();
     Command cmd;
-    cmd.app = parent.add_subcommand("remesh", "(not implemented yet)");
-    cmd.run = [] {
-        std::cerr << "quadmesh remesh: not implemented yet\n";
-        return 3;
-    };
+    CLI::App* app = parent.add_subcommand("remesh", "Remesh a triangle mesh into a quad-dominant mesh");
+    app->add_option("input", args->input, "input mesh (.obj .off .ply .stl)")->required();
+    app->add_option("-o,--output", args->output, "output mesh (.obj .off .ply .glb .gltf .msh .vtk)")->required();
+    app->add_option("--regions", args->regions, "S: number of regions (0 = chosen from the surface)");
+    app->add_option("--delta", args->delta, "delta: boundary sample spacing, fraction (0.05) or percent (5%) of the bbox diagonal");
+    app->add_option("--faces", args->faces, "ask for about this many output faces (chooses delta)");
+    app->add_option("--w-tri", args->w_tri, "w_Delta: weight of triangles");
+    app->add_option("--w-pent", args->w_pent, "w_PT: weight of pentagons");
+    app->add_option("--w-t", args->w_t, "w_T: weight of a T-joint");
+    app->add_option("--psi", args->psi, "psi: smallest boundary angle (degrees) that takes a curve");
+    app->add_option("--seed", args->seed, "random seed");
+    app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
+    app->add_option("--selection-budget", args->budget, "time budget of the curve selection per region, seconds");
+    app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
+    app->add_option("--stats", args->stats_file, "write the Table 1 row and stage times as JSON");
+    app->add_flag("--quiet", args->quiet, "print nothing but errors");
+    cmd.app = app;
+    cmd.run = [args] { return run_remesh(*args); };
     return cmd;
 }
 

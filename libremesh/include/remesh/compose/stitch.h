@@ -1,0 +1,43 @@
+// Stitching of the per-region planar meshes into one conforming 3D polygon mesh (paper Section 7).
+#pragma once
+
+#include "remesh/boundary/constraints.h"
+#include "remesh/core/mesh.h"
+#include "remesh/param/domain.h"
+#include "remesh/selection/selection.h"
+
+#include <vector>
+
+namespace remesh {
+
+/// One region's planar mesh with the 3D position of every one of its points (boundary points keep the
+/// position of their constraint sample; interior points were lifted).
+struct LiftedRegion {
+    const RegionDomain* domain = nullptr;
+    const RegionMesh2D* mesh = nullptr;
+    std::vector<Vec3> positions; ///< one per RegionMesh2D point
+};
+
+struct StitchOptions {
+    std::vector<bool> feature_arc; ///< per arc of the graph: its samples' boundary edges are feature edges
+};
+
+/// Assembles all regions into one polygon mesh in which every constraint point (anchors and shared arc
+/// samples) is one vertex. T-joints are conforming by construction: a boundary point that no curve leaves
+/// is a vertex of the face beside it, in both adjacent regions. Faces that collapse (fewer than three
+/// distinct vertices) are dropped. Throws TopologyError if the result is not an oriented 2-manifold.
+PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGraph& graph,
+                           const std::vector<LiftedRegion>& regions, const StitchOptions& options = {});
+
+/// Per arc: whether it runs along a sharp feature of the input (mean dihedral angle of its mesh edges
+/// above `feature_angle_deg`). Arcs along the mesh boundary are not features.
+std::vector<bool> feature_arcs(const TriMesh& mesh, const SegmentationGraph& graph, double feature_angle_deg);
+
+/// Directed-edge check of an indexed polygon mesh: every directed edge at most once, every undirected
+/// edge in at most two faces. Returns the number of offending edges.
+int count_non_manifold_edges(const PolygonMesh& mesh);
+
+/// Number of edges used by exactly one face.
+int count_boundary_edges(const PolygonMesh& mesh);
+
+} // namespace remesh

@@ -1,0 +1,228 @@
+// The pipeline of the whole method: segmentation (Sec. 3), constraints and parametrization (Sec. 4), candidates (Sec. 5), selection (Sec. 6), relaxation, lifting and stitching (Sec. 7).
+#include "remesh/compose/pipeline.h"
+
+#include "remesh/compose/stitch.h"
+#include "remesh/core/errors.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <numbers>
+#include <string>
+
+namespace remesh {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void check_options(const TriMesh& input, const RemeshOptions& o)
+{
+    if (input.n_faces() == 0)
+        throw InvalidInput("the input mesh has no faces");
+    if (!(o.delta > 0.0) || !(o.delta < 1.0))
+        throw InvalidInput("delta must be in (0, 1) as a fraction of the bounding-box diagonal, got " + std::to_string(o.delta));
+    if (o.regions < 0)
+        throw InvalidInput("the region count must be positive (or 0 to choose it automatically)");
+    if (!(o.psi_deg > 0.0) || !(o.psi_deg < 180.0))
+        throw InvalidInput("psi must be in (0, 180) degrees, got " + std::to_string(o.psi_deg));
+    if (o.w_tri < 0 || o.w_pent < 0 || o.w_t < 0)
+        throw InvalidInput("the weights w_tri, w_pent and w_t must not be negative");
+    if (o.segmentation && o.segmentation->size() != input.n_faces())
+        throw InvalidInput("the given segmentation has " + std::to_string(o.segmentation->size()) + " labels for " +
+                           std::to_string(input.n_faces()) + " faces");
+}
+
+/// Uses a given labeling: checks it and renumbers its labels to 0..n-1 in order of first appearance.
+Segmentation given_segmentation(const TriMesh& mesh, const std::vector<int>& labels)
+{
+    Segmentation seg;
+    std::vector<int> remap;
+    seg.face_region.resize(labels.size());
+    for (std::size_t f = 0; f < labels.size(); ++f) {
+        const int l = labels[f];
+        if (l < 0)
+            throw InvalidInput("segmentation label of face " + std::to_string(f) + " is negative");
+        if (l >= static_cast<int>(remap.size()))
+            remap.resize(l + 1, -1);
+        if (remap[l] < 0)
+            remap[l] = seg.num_regions++;
+        seg.face_region[f] = remap[l];
+    }
+    seg.energy = l21_energy(mesh, seg.face_region, seg.num_regions);
+    return seg;
+}
+
+/// Runs body(r) for every region in parallel; exceptions are collected per region and the one of the
+/// lowest region index is rethrown, so the outcome does not depend on the thread schedule.
+template <typename Body>
+void for_each_region(int n, const Body& body)
+{
+    std::vector<std::exception_ptr> errors(n);
+    tbb::parallel_for(0, n, [&](int r) {
+        try {
+            body(r);
+        } catch (...) {
+            errors[r] = std::current_exception();
+        }
+    });
+    for (auto& e : errors)
+        if (e)
+            std::rethrow_exception(e);
+}
+
+/// Serializes progress reports from worker threads.
+class StageProgress {
+public:
+    StageProgress(const ProgressCallback& cb, std::string_view stage, int total) : cb_(cb), stage_(stage), total_(total)
+    {
+        report_progress(cb_, stage_, 0.0);
+    }
+    void step()
+    {
+        const int done = ++done_;
+        if (!cb_)
+            return;
+        std::lock_guard lock(mutex_);
+        cb_(stage_, total_ > 0 ? static_cast<double>(done) / total_ : 1.0);
+    }
+
+private:
+    const ProgressCallback& cb_;
+    std::string_view stage_;
+    int total_;
+    std::atomic<int> done_{0};
+    std::mutex mutex_;
+};
+
+std::string region_context(int r, const std::exception& e) { return "region " + std::to_string(r) + ": " + e.what(); }
+
+} // namespace
+
+RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
+{
+    check_options(input, options);
+    const auto t_total = Clock::now();
+    RemeshResult res;
+
+    // The arena bounds the worker threads; every parallel loop writes per-region results only.
+    const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    tbb::task_arena arena(threads);
+
+    arena.execute([&] {
+        // Section 3: segmentation.
+        auto t0 = Clock::now();
+        if (options.segmentation) {
+            res.segmentation = given_segmentation(input, *options.segmentation);
+        } else {
+            VsaOptions vsa = options.vsa;
+            vsa.regions = options.regions;
+            vsa.seed = options.seed;
+            if (vsa.regions == 0 && !(vsa.tolerance > 0.0))
+                vsa.tolerance = 0.05;
+            vsa.progress = options.progress;
+            res.segmentation = segment_vsa(input, vsa);
+        }
+        res.times.segmentation_s = seconds_since(t0);
+
+        // Section 4: segmentation graph, arc cubics and their samples.
+        t0 = Clock::now();
+        res.graph = build_segmentation_graph(input, res.segmentation.face_region, res.segmentation.num_regions);
+        ConstraintOptions copt;
+        copt.delta = options.delta;
+        copt.progress = options.progress;
+        res.constraints = compute_constraints(input, res.graph, copt);
+        res.times.constraints_s = seconds_since(t0);
+
+        // Section 4: LSCM per region, 2D pre-image cubics, angles and tangents.
+        t0 = Clock::now();
+        ParamOptions popt;
+        popt.domain.psi = options.psi_deg * std::numbers::pi / 180.0;
+        popt.threads = threads;
+        popt.progress = options.progress;
+        res.param = parametrize_regions(input, res.segmentation.face_region, res.graph, res.constraints, popt);
+        res.times.parametrization_s = seconds_since(t0);
+
+        const int n = static_cast<int>(res.param.domains.size());
+
+        // Section 5: candidate curves.
+        t0 = Clock::now();
+        res.candidates.resize(n);
+        {
+            StageProgress progress(options.progress, "candidates", n);
+            for_each_region(n, [&](int r) {
+                try {
+                    res.candidates[r] = compute_candidates(res.param.domains[r]);
+                } catch (const Error& e) {
+                    throw Error(region_context(r, e));
+                }
+                progress.step();
+            });
+        }
+        res.times.candidates_s = seconds_since(t0);
+
+        // Section 6: curve selection.
+        t0 = Clock::now();
+        res.selections.resize(n);
+        {
+            StageProgress progress(options.progress, "selection", n);
+            SelectionOptions sopt;
+            sopt.energy.w_tri = options.w_tri;
+            sopt.energy.w_pent = options.w_pent;
+            sopt.energy.w_t = options.w_t;
+            sopt.seed = options.seed;
+            sopt.time_budget_s = options.selection_time_budget_s;
+            for_each_region(n, [&](int r) {
+                try {
+                    res.selections[r] = select_curves(res.param.domains[r], res.candidates[r], sopt);
+                } catch (const Error& e) {
+                    throw Error(region_context(r, e));
+                }
+                progress.step();
+            });
+        }
+        res.times.selection_s = seconds_since(t0);
+
+        // Section 7: relaxation in the parameter domain, lifting, stitching.
+        t0 = Clock::now();
+        std::vector<LiftedRegion> lifted(n);
+        {
+            StageProgress progress(options.progress, "compose", n);
+            for_each_region(n, [&](int r) {
+                RegionMesh2D& m = res.selections[r].mesh;
+                relax(m);
+                const RegionLifter lifter(input, res.param.params[r]);
+                LiftedRegion& out = lifted[r];
+                out.domain = &res.param.domains[r];
+                out.mesh = &m;
+                out.positions.resize(m.points.size());
+                for (std::size_t i = 0; i < m.points.size(); ++i) {
+                    const MeshPoint2D& p = m.points[i];
+                    out.positions[i] = p.loop >= 0 ? res.constraints.points.at(out.domain->loops[p.loop].points[p.index].sample)
+                                                   : lifter.lift(p.uv);
+                }
+                progress.step();
+            });
+        }
+        StitchOptions stitch;
+        stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
+        res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
+        res.times.compose_s = seconds_since(t0);
+    });
+
+    res.times.total_s = seconds_since(t_total);
+    return res;
+}
+
+} // namespace remesh

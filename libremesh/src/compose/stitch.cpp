@@ -1,0 +1,163 @@
+// Stitching of the per-region planar meshes into one conforming 3D polygon mesh, and feature-arc detection (paper Section 7).
+#include "remesh/compose/stitch.h"
+
+#include "remesh/core/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <unordered_map>
+
+namespace remesh {
+
+namespace {
+
+std::uint64_t edge_key(int a, int b)
+{
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+/// Removes consecutive repeated vertices (cyclically) of a face.
+std::vector<int> without_repeats(const std::vector<int>& face)
+{
+    std::vector<int> out;
+    out.reserve(face.size());
+    for (int v : face)
+        if (out.empty() || out.back() != v)
+            out.push_back(v);
+    while (out.size() > 1 && out.front() == out.back())
+        out.pop_back();
+    return out;
+}
+
+/// Drops vertices no face refers to, renumbering faces and feature edges.
+void compact(PolygonMesh& m)
+{
+    std::vector<int> remap(m.points.size(), -1);
+    std::vector<Vec3> points;
+    for (auto& f : m.faces)
+        for (int& v : f) {
+            if (remap[v] < 0) {
+                remap[v] = static_cast<int>(points.size());
+                points.push_back(m.points[v]);
+            }
+            v = remap[v];
+        }
+    std::vector<std::array<int, 2>> features;
+    for (const auto& e : m.feature_edges)
+        if (remap[e[0]] >= 0 && remap[e[1]] >= 0)
+            features.push_back({remap[e[0]], remap[e[1]]});
+    m.points = std::move(points);
+    m.feature_edges = std::move(features);
+}
+
+} // namespace
+
+int count_non_manifold_edges(const PolygonMesh& mesh)
+{
+    std::unordered_map<std::uint64_t, int> directed;
+    std::unordered_map<std::uint64_t, int> undirected;
+    for (const auto& f : mesh.faces)
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const int a = f[i], b = f[(i + 1) % f.size()];
+            ++directed[edge_key(a, b)];
+            ++undirected[edge_key(std::min(a, b), std::max(a, b))];
+        }
+    int bad = 0;
+    for (const auto& [k, n] : undirected)
+        if (n > 2)
+            ++bad;
+    for (const auto& [k, n] : directed)
+        if (n > 1)
+            ++bad;
+    return bad;
+}
+
+int count_boundary_edges(const PolygonMesh& mesh)
+{
+    std::unordered_map<std::uint64_t, int> undirected;
+    for (const auto& f : mesh.faces)
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const int a = f[i], b = f[(i + 1) % f.size()];
+            ++undirected[edge_key(std::min(a, b), std::max(a, b))];
+        }
+    return static_cast<int>(std::count_if(undirected.begin(), undirected.end(), [](const auto& kv) { return kv.second == 1; }));
+}
+
+std::vector<bool> feature_arcs(const TriMesh& mesh, const SegmentationGraph& graph, double feature_angle_deg)
+{
+    const double threshold = feature_angle_deg * std::numbers::pi / 180.0;
+    std::vector<bool> feature(graph.arcs.size(), false);
+    for (std::size_t a = 0; a < graph.arcs.size(); ++a) {
+        const Arc& arc = graph.arcs[a];
+        if (arc.right_region < 0 || arc.vertices.size() < 2)
+            continue;
+        double sum = 0.0, length = 0.0;
+        for (std::size_t i = 0; i + 1 < arc.vertices.size(); ++i) {
+            const auto v0 = mesh.vertex_handle(arc.vertices[i]);
+            const auto v1 = mesh.vertex_handle(arc.vertices[i + 1]);
+            const auto h = mesh.find_halfedge(v0, v1);
+            if (!h.is_valid() || mesh.is_boundary(mesh.edge_handle(h)))
+                continue;
+            const Vec3 n0 = to_eigen(mesh.normal(mesh.face_handle(h)));
+            const Vec3 n1 = to_eigen(mesh.normal(mesh.opposite_face_handle(h)));
+            const double w = (to_eigen(mesh.point(v1)) - to_eigen(mesh.point(v0))).norm();
+            sum += w * std::acos(std::clamp(n0.dot(n1), -1.0, 1.0));
+            length += w;
+        }
+        feature[a] = length > 0.0 && sum / length > threshold;
+    }
+    return feature;
+}
+
+PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGraph& graph,
+                           const std::vector<LiftedRegion>& regions, const StitchOptions& options)
+{
+    PolygonMesh out;
+    out.points = constraints.points; // constraint point id == output vertex id
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+        const LiftedRegion& reg = regions[r];
+        if (!reg.mesh || !reg.domain)
+            continue;
+        std::vector<int> global(reg.mesh->points.size(), -1);
+        for (std::size_t i = 0; i < reg.mesh->points.size(); ++i) {
+            const MeshPoint2D& p = reg.mesh->points[i];
+            if (p.loop >= 0) {
+                const int sample = reg.domain->loops.at(p.loop).points.at(p.index).sample;
+                if (sample < 0 || sample >= static_cast<int>(constraints.points.size()))
+                    throw Error("region " + std::to_string(r) + ": boundary point without a constraint sample");
+                global[i] = sample;
+            } else {
+                global[i] = static_cast<int>(out.points.size());
+                out.points.push_back(reg.positions.at(i));
+            }
+        }
+        for (const auto& face : reg.mesh->faces) {
+            std::vector<int> f;
+            f.reserve(face.size());
+            for (int v : face)
+                f.push_back(global.at(v));
+            f = without_repeats(f);
+            if (f.size() < 3)
+                continue;
+            out.faces.push_back(std::move(f));
+            out.face_region.push_back(reg.domain->region);
+        }
+    }
+    for (std::size_t a = 0; a < options.feature_arc.size() && a < constraints.arcs.size(); ++a) {
+        if (!options.feature_arc[a])
+            continue;
+        const auto& ids = constraints.arcs[a].samples;
+        for (std::size_t i = 0; i + 1 < ids.size(); ++i)
+            if (ids[i] != ids[i + 1])
+                out.feature_edges.push_back({ids[i], ids[i + 1]});
+    }
+    (void)graph;
+    compact(out);
+    if (const int bad = count_non_manifold_edges(out); bad > 0)
+        throw TopologyError("stitched mesh has " + std::to_string(bad) + " non-manifold or inconsistently oriented edges");
+    return out;
+}
+
+} // namespace remesh

@@ -1,0 +1,28 @@
+// Loading a remeshing input from a file: read, diagnose, repair what can be repaired, refuse the rest.
+#include "input.h"
+
+#include "remesh/core/errors.h"
+#include "remesh/io/io.h"
+#include "remesh/io/validate.h"
+
+namespace quadmesh {
+
+LoadedInput load_input(const std::string& path)
+{
+    LoadedInput in;
+    in.polygons = remesh::io::read_mesh(path);
+    const remesh::io::MeshDiagnosis diag = remesh::io::validate(in.polygons);
+    if (diag.faces == 0)
+        throw remesh::InvalidInput(path + ": the mesh has no faces");
+    if (diag.non_finite_coordinates > 0)
+        throw remesh::InvalidInput(path + ": " + std::to_string(diag.non_finite_coordinates) +
+                                   " vertices have NaN or infinite coordinates");
+    if (diag.out_of_range_indices > 0)
+        throw remesh::InvalidInput(path + ": " + std::to_string(diag.out_of_range_indices) + " face indices are out of range");
+    const remesh::io::RepairReport rep = remesh::io::repair(in.polygons);
+    in.repairs = rep.messages;
+    in.mesh = remesh::build_trimesh(in.polygons);
+    return in;
+}
+
+} // namespace quadmesh
