@@ -4,6 +4,7 @@
 #include "remesh/core/mesh.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace remesh::io {
@@ -12,6 +13,11 @@ namespace remesh::io {
 /// Throws IoError for a file that cannot be opened, is empty, truncated or malformed (naming the line or byte).
 /// Does not validate topology: run validate() on the result.
 PolygonMesh read_mesh(const std::string& path);
+
+/// Parses a mesh from bytes in memory, the format named by an extension ("obj", ".ply", ...); name is used
+/// in error messages. Same behavior as read_mesh (for tests and fuzzing without files).
+PolygonMesh read_mesh_from_bytes(std::string_view bytes, std::string_view extension,
+                                 const std::string& name = "<memory>");
 
 /// Per-element scalar fields written as cell data by the MSH and VTK writers (e.g. quality metrics).
 struct CellField {
@@ -22,7 +28,8 @@ struct CellField {
 struct WriteOptions {
     bool face_colors = true;       ///< write per-face colors from PolygonMesh::face_region where the format allows
     bool vertex_normals = false;   ///< write PolygonMesh::normals where present and the format allows
-    bool feature_edges = true;     ///< write PolygonMesh::feature_edges (OBJ 'l' lines, PLY edge elements, glTF extras)
+    bool feature_edges = true;     ///< write PolygonMesh::feature_edges (OBJ 'l' lines, PLY edge elements, glTF LINES)
+    bool binary = true;            ///< PLY: binary little endian (false: ascii)
     std::vector<CellField> cell_fields; ///< cell data for .msh and .vtk
 };
 

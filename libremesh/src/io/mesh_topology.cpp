@@ -1,0 +1,74 @@
+// Edge and vertex-fan structure of a raw indexed face list (no half-edge mesh needed), for validation and repair.
+#include "io/mesh_topology.h"
+
+#include <algorithm>
+
+namespace remesh::io::detail {
+
+bool is_usable_face(const std::vector<int>& face, int num_vertices)
+{
+    if (face.size() < 3)
+        return false;
+    for (int v : face)
+        if (v < 0 || v >= num_vertices)
+            return false;
+    std::vector<int> sorted = face;
+    std::sort(sorted.begin(), sorted.end());
+    return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+MeshTopology build_topology(const PolygonMesh& mesh)
+{
+    MeshTopology t;
+    const int nv = static_cast<int>(mesh.points.size());
+    const std::size_t nf = mesh.faces.size();
+    t.usable_face.resize(nf);
+    t.corner_offset.resize(nf + 1, 0);
+    t.vertex_use_count.assign(nv, 0);
+    for (std::size_t f = 0; f < nf; ++f) {
+        const auto& face = mesh.faces[f];
+        t.usable_face[f] = is_usable_face(face, nv);
+        t.corner_offset[f + 1] = t.corner_offset[f] + static_cast<int>(face.size());
+        if (!t.usable_face[f])
+            continue;
+        const int n = static_cast<int>(face.size());
+        for (int k = 0; k < n; ++k) {
+            t.uses.push_back({face[k], face[(k + 1) % n], static_cast<int>(f), t.corner_offset[f] + k});
+            ++t.vertex_use_count[face[k]];
+        }
+    }
+    std::sort(t.uses.begin(), t.uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+        if (x.lo() != y.lo())
+            return x.lo() < y.lo();
+        if (x.hi() != y.hi())
+            return x.hi() < y.hi();
+        return x.corner < y.corner;
+    });
+    for (std::size_t i = 0; i < t.uses.size(); ++i)
+        if (i == 0 || t.uses[i].lo() != t.uses[i - 1].lo() || t.uses[i].hi() != t.uses[i - 1].hi())
+            t.edge_begin.push_back(static_cast<int>(i));
+    t.edge_begin.push_back(static_cast<int>(t.uses.size()));
+    return t;
+}
+
+UnionFind build_fans(const PolygonMesh& mesh, const MeshTopology& t)
+{
+    UnionFind fans(static_cast<std::size_t>(t.corner_offset.back()));
+    // The corner of face f at vertex v (faces are usable, so v occurs once).
+    auto corner_at = [&](int f, int v) {
+        const auto& face = mesh.faces[f];
+        const auto k = std::find(face.begin(), face.end(), v) - face.begin();
+        return t.corner_offset[f] + static_cast<int>(k);
+    };
+    for (int e = 0; e < t.num_edges(); ++e) {
+        const EdgeUse& a = t.use(e, 0);
+        for (int k = 1; k < t.edge_size(e); ++k) {
+            const EdgeUse& b = t.use(e, k);
+            fans.unite(corner_at(a.face, a.from), corner_at(b.face, a.from));
+            fans.unite(corner_at(a.face, a.to), corner_at(b.face, a.to));
+        }
+    }
+    return fans;
+}
+
+} // namespace remesh::io::detail

@@ -1,0 +1,71 @@
+// Edge and vertex-fan structure of a raw indexed face list (no half-edge mesh needed), for validation and repair.
+#pragma once
+
+#include "remesh/core/mesh.h"
+
+#include <numeric>
+#include <vector>
+
+namespace remesh::io::detail {
+
+/// Disjoint sets over 0..n-1 with path halving and union by size.
+class UnionFind {
+public:
+    explicit UnionFind(std::size_t n) : parent_(n), size_(n, 1) { std::iota(parent_.begin(), parent_.end(), 0); }
+    int find(int x)
+    {
+        while (parent_[x] != x)
+            x = parent_[x] = parent_[parent_[x]];
+        return x;
+    }
+    bool unite(int a, int b)
+    {
+        a = find(a);
+        b = find(b);
+        if (a == b)
+            return false;
+        if (size_[a] < size_[b])
+            std::swap(a, b);
+        parent_[b] = a;
+        size_[a] += size_[b];
+        return true;
+    }
+
+private:
+    std::vector<int> parent_;
+    std::vector<int> size_;
+};
+
+/// One side of an edge: face `face` traverses it from `from` to `to` (its corner `corner` is at `from`).
+struct EdgeUse {
+    int from = 0, to = 0;
+    int face = 0;
+    int corner = 0; ///< global corner index (MeshTopology::corner_offset[face] + position in the face)
+    int lo() const { return from < to ? from : to; }
+    int hi() const { return from < to ? to : from; }
+};
+
+/// The undirected edges of the usable faces, each with the uses that share it.
+struct MeshTopology {
+    std::vector<char> usable_face;     ///< in range, at least three vertices, no repeated vertex
+    std::vector<int> corner_offset;    ///< per face, first global corner index (size faces + 1)
+    std::vector<EdgeUse> uses;         ///< all edge uses, sorted so that uses of one edge are adjacent
+    std::vector<int> edge_begin;       ///< edge e has uses [edge_begin[e], edge_begin[e + 1])
+    std::vector<int> vertex_use_count; ///< per vertex, number of usable faces using it
+
+    int num_edges() const { return static_cast<int>(edge_begin.size()) - 1; }
+    int edge_size(int e) const { return edge_begin[e + 1] - edge_begin[e]; }
+    const EdgeUse& use(int e, int k) const { return uses[edge_begin[e] + k]; }
+};
+
+/// Whether a face can take part in the topology: indices in range, three or more distinct vertices.
+bool is_usable_face(const std::vector<int>& face, int num_vertices);
+
+MeshTopology build_topology(const PolygonMesh& mesh);
+
+/// Groups the corners of every vertex into fans: corners of two faces are joined when the faces share an
+/// edge at that vertex (whatever the number of faces on the edge). find(corner) gives the fan of a corner;
+/// a vertex whose corners fall into more than one fan is pinched (non-manifold).
+UnionFind build_fans(const PolygonMesh& mesh, const MeshTopology& topology);
+
+} // namespace remesh::io::detail

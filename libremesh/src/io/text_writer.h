@@ -1,0 +1,39 @@
+// Appending numbers to text with exact round-trip formatting, shared by the text-format writers.
+#pragma once
+
+#include "remesh/core/mesh.h"
+
+#include <charconv>
+#include <string>
+
+namespace remesh::io::detail {
+
+/// Appends the shortest decimal text that reads back as exactly the same double.
+inline void append_number(std::string& out, double value)
+{
+    char buffer[32];
+    const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, ec == std::errc() ? ptr : buffer);
+}
+
+inline void append_number(std::string& out, long long value)
+{
+    char buffer[24];
+    const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, ec == std::errc() ? ptr : buffer);
+}
+
+inline void append_number(std::string& out, int value) { append_number(out, static_cast<long long>(value)); }
+inline void append_number(std::string& out, std::size_t value) { append_number(out, static_cast<long long>(value)); }
+
+/// Appends the three coordinates of p separated by spaces.
+inline void append_point(std::string& out, const Vec3& p)
+{
+    append_number(out, p.x());
+    out += ' ';
+    append_number(out, p.y());
+    out += ' ';
+    append_number(out, p.z());
+}
+
+} // namespace remesh::io::detail
