@@ -1,0 +1,286 @@
+// Mesh repair: merges duplicate vertices, drops degenerate faces and unused vertices, orients faces consistently.
+#include "remesh/io/validate.h"
+
+#include "io/mesh_topology.h"
+#include "remesh/core/errors.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+namespace remesh::io {
+namespace {
+
+using detail::EdgeUse;
+
+struct PositionKey {
+    double x, y, z;
+    bool operator==(const PositionKey&) const = default;
+};
+struct PositionHash {
+    std::size_t operator()(const PositionKey& k) const
+    {
+        const std::hash<double> h;
+        return h(k.x) ^ (h(k.y) * 0x9e3779b97f4a7c15ULL) ^ (h(k.z) * 0xc2b2ae3d27d4eb4fULL);
+    }
+};
+
+class Repairer {
+public:
+    explicit Repairer(PolygonMesh mesh) : mesh_(std::move(mesh)) {}
+
+    RepairReport run()
+    {
+        merge_duplicates();
+        drop_degenerate_faces();
+        drop_unreferenced_vertices();
+        require_finite();
+        orient();
+        require_manifold();
+        return std::move(report_);
+    }
+    PolygonMesh take_mesh() { return std::move(mesh_); }
+
+private:
+    void remap_vertices(const std::vector<int>& to)
+    {
+        for (auto& face : mesh_.faces)
+            for (int& v : face)
+                if (v >= 0 && v < static_cast<int>(to.size()))
+                    v = to[v];
+        std::vector<std::array<int, 2>> edges;
+        for (auto e : mesh_.feature_edges) {
+            const int n = static_cast<int>(to.size());
+            if (e[0] < 0 || e[0] >= n || e[1] < 0 || e[1] >= n || to[e[0]] < 0 || to[e[1]] < 0 ||
+                to[e[0]] == to[e[1]])
+                continue;
+            edges.push_back({to[e[0]], to[e[1]]});
+        }
+        mesh_.feature_edges = std::move(edges);
+    }
+
+    void merge_duplicates()
+    {
+        std::unordered_map<PositionKey, int, PositionHash> first;
+        std::vector<int> to(mesh_.points.size());
+        for (std::size_t v = 0; v < mesh_.points.size(); ++v) {
+            const Vec3& p = mesh_.points[v];
+            to[v] = static_cast<int>(v);
+            if (!p.allFinite())
+                continue;
+            const auto [it, inserted] = first.emplace(PositionKey{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0}, to[v]);
+            if (!inserted) {
+                to[v] = it->second;
+                ++report_.duplicate_vertices_merged;
+            }
+        }
+        if (report_.duplicate_vertices_merged == 0)
+            return;
+        remap_vertices(to);
+        report_.messages.push_back("merged " + std::to_string(report_.duplicate_vertices_merged) +
+                                   " duplicate vertices");
+    }
+
+    /// Drops a repeated vertex that follows itself (a zero-length side): that keeps the surface unchanged.
+    static void drop_repeated_neighbors(std::vector<int>& face)
+    {
+        face.erase(std::unique(face.begin(), face.end()), face.end());
+        while (face.size() > 1 && face.front() == face.back())
+            face.pop_back();
+    }
+
+    bool has_zero_area(const std::vector<int>& face) const
+    {
+        Vec3 normal = Vec3::Zero();
+        for (std::size_t k = 0; k < face.size(); ++k)
+            normal += mesh_.points[face[k]].cross(mesh_.points[face[(k + 1) % face.size()]]);
+        return normal.squaredNorm() == 0.0;
+    }
+
+    void drop_degenerate_faces()
+    {
+        const int nv = static_cast<int>(mesh_.points.size());
+        std::vector<std::vector<int>> faces;
+        std::vector<int> regions;
+        const bool has_regions = mesh_.face_region.size() == mesh_.faces.size();
+        for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
+            std::vector<int> face = mesh_.faces[f];
+            drop_repeated_neighbors(face);
+            if (!detail::is_usable_face(face, nv) || has_zero_area(face)) {
+                ++report_.degenerate_faces_removed;
+                continue;
+            }
+            faces.push_back(std::move(face));
+            if (has_regions)
+                regions.push_back(mesh_.face_region[f]);
+        }
+        mesh_.faces = std::move(faces);
+        if (has_regions)
+            mesh_.face_region = std::move(regions);
+        if (report_.degenerate_faces_removed > 0)
+            report_.messages.push_back("removed " + std::to_string(report_.degenerate_faces_removed) +
+                                       " degenerate faces (zero area, repeated or missing vertices)");
+    }
+
+    void drop_unreferenced_vertices()
+    {
+        std::vector<int> to(mesh_.points.size(), -1);
+        for (const auto& face : mesh_.faces)
+            for (int v : face)
+                to[v] = 0;
+        std::vector<Vec3> points, normals;
+        const bool has_normals = mesh_.normals.size() == mesh_.points.size();
+        for (std::size_t v = 0; v < to.size(); ++v) {
+            if (to[v] < 0) {
+                ++report_.unreferenced_vertices_removed;
+                continue;
+            }
+            to[v] = static_cast<int>(points.size());
+            points.push_back(mesh_.points[v]);
+            if (has_normals)
+                normals.push_back(mesh_.normals[v]);
+        }
+        if (report_.unreferenced_vertices_removed == 0)
+            return;
+        mesh_.points = std::move(points);
+        mesh_.normals = std::move(normals);
+        remap_vertices(to);
+        report_.messages.push_back("removed " + std::to_string(report_.unreferenced_vertices_removed) +
+                                   " unreferenced vertices");
+    }
+
+    void require_finite() const
+    {
+        for (std::size_t v = 0; v < mesh_.points.size(); ++v)
+            if (!mesh_.points[v].allFinite())
+                throw InvalidInput("cannot repair: vertex " + std::to_string(v) +
+                                   " has a non-finite coordinate and is used by a face");
+    }
+
+    /// Faces reachable from each other across two-face edges, with whether each must flip relative to the seed.
+    struct OrientationPatch {
+        std::vector<int> faces;
+        std::vector<char> flip;
+        bool closed = true; ///< no boundary or non-manifold edge on the patch
+    };
+
+    std::vector<OrientationPatch> orientation_patches(const detail::MeshTopology& t) const;
+    double signed_volume(const OrientationPatch& patch) const;
+    void orient();
+    void require_manifold() const;
+
+    PolygonMesh mesh_;
+    RepairReport report_;
+};
+
+std::vector<Repairer::OrientationPatch> Repairer::orientation_patches(const detail::MeshTopology& t) const
+{
+    const int nf = static_cast<int>(mesh_.faces.size());
+    std::vector<std::vector<std::pair<int, bool>>> neighbors(nf);
+    std::vector<char> open(nf, 0);
+    for (int e = 0; e < t.num_edges(); ++e) {
+        if (t.edge_size(e) != 2) {
+            for (int k = 0; k < t.edge_size(e); ++k)
+                open[t.use(e, k).face] = 1;
+            continue;
+        }
+        const EdgeUse& a = t.use(e, 0);
+        const EdgeUse& b = t.use(e, 1);
+        neighbors[a.face].emplace_back(b.face, a.from == b.from);
+        neighbors[b.face].emplace_back(a.face, a.from == b.from);
+    }
+    std::vector<int> side(nf, -1);
+    std::vector<OrientationPatch> patches;
+    for (int seed = 0; seed < nf; ++seed) {
+        if (side[seed] >= 0)
+            continue;
+        OrientationPatch patch;
+        side[seed] = 0;
+        std::vector<int> stack = {seed};
+        while (!stack.empty()) {
+            const int f = stack.back();
+            stack.pop_back();
+            patch.faces.push_back(f);
+            patch.flip.push_back(static_cast<char>(side[f]));
+            patch.closed = patch.closed && !open[f];
+            for (const auto& [g, flip] : neighbors[f]) {
+                const int want = side[f] ^ static_cast<int>(flip);
+                if (side[g] < 0) {
+                    side[g] = want;
+                    stack.push_back(g);
+                } else if (side[g] != want) {
+                    throw TopologyError("cannot orient: the surface is not orientable (orientation conflict between "
+                                        "faces " + std::to_string(f) + " and " + std::to_string(g) + ")");
+                }
+            }
+        }
+        patches.push_back(std::move(patch));
+    }
+    return patches;
+}
+
+/// Six times the signed volume enclosed by the patch with the proposed flips applied.
+double Repairer::signed_volume(const OrientationPatch& patch) const
+{
+    double volume = 0.0;
+    for (std::size_t i = 0; i < patch.faces.size(); ++i) {
+        const auto& face = mesh_.faces[patch.faces[i]];
+        double face_volume = 0.0;
+        for (std::size_t k = 1; k + 1 < face.size(); ++k)
+            face_volume += mesh_.points[face[0]].dot(mesh_.points[face[k]].cross(mesh_.points[face[k + 1]]));
+        volume += patch.flip[i] ? -face_volume : face_volume;
+    }
+    return volume;
+}
+
+/// Each patch keeps the orientation of most of its faces, except a closed patch, which is turned outward.
+void Repairer::orient()
+{
+    const detail::MeshTopology t = detail::build_topology(mesh_);
+    for (const OrientationPatch& patch : orientation_patches(t)) {
+        const auto flips = std::count(patch.flip.begin(), patch.flip.end(), 1);
+        bool invert = 2 * flips > static_cast<long>(patch.faces.size());
+        if (patch.closed)
+            invert = signed_volume(patch) < 0.0;
+        for (std::size_t i = 0; i < patch.faces.size(); ++i)
+            if ((patch.flip[i] != 0) != invert) {
+                std::reverse(mesh_.faces[patch.faces[i]].begin(), mesh_.faces[patch.faces[i]].end());
+                ++report_.orientation_flips;
+            }
+    }
+    if (report_.orientation_flips > 0)
+        report_.messages.push_back("flipped " + std::to_string(report_.orientation_flips) +
+                                   " faces to make the orientation consistent");
+}
+
+void Repairer::require_manifold() const
+{
+    const MeshDiagnosis d = validate(mesh_);
+    if (d.non_manifold_edges == 0 && d.non_manifold_vertices == 0)
+        return;
+    std::string first;
+    for (const std::string& m : d.messages)
+        if (m.find("shared by") != std::string::npos || m.find("pinched") != std::string::npos) {
+            first = m;
+            break;
+        }
+    throw TopologyError("the mesh is still non-manifold after repair: " + std::to_string(d.non_manifold_edges) +
+                        " non-manifold edges, " + std::to_string(d.non_manifold_vertices) +
+                        " non-manifold vertices; first: " + first);
+}
+
+} // namespace
+
+bool RepairReport::changed() const
+{
+    return duplicate_vertices_merged + unreferenced_vertices_removed + degenerate_faces_removed + orientation_flips > 0;
+}
+
+RepairReport repair(PolygonMesh& mesh)
+{
+    Repairer repairer(mesh);
+    RepairReport report = repairer.run();
+    mesh = repairer.take_mesh();
+    return report;
+}
+
+} // namespace remesh::io

@@ -1,0 +1,189 @@
+// Gmsh MSH 4.1 ascii writer (triangles, quads, fan-triangulated polygons, $ElementData) and legacy VTK POLYDATA writer.
+#include "io/text_writer.h"
+#include "io/writers.h"
+
+#include <algorithm>
+
+namespace remesh::io::detail {
+namespace {
+
+/// The cell fields to write: the caller's, plus the region label when the mesh has one.
+std::vector<CellField> fields_to_write(const PolygonMesh& mesh, const WriteOptions& options)
+{
+    std::vector<CellField> fields = options.cell_fields;
+    if (options.face_colors && !mesh.face_region.empty())
+        fields.push_back({"region", {mesh.face_region.begin(), mesh.face_region.end()}});
+    return fields;
+}
+
+/// A name without whitespace or quotes (both formats delimit names with them).
+std::string clean_name(const std::string& name)
+{
+    std::string s = name.empty() ? std::string("field") : name;
+    std::replace_if(s.begin(), s.end(), [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '"'; }, '_');
+    return s;
+}
+
+/// The Gmsh elements of a mesh: each face is one triangle (type 2) or quad (type 3); a larger polygon is a
+/// fan of triangles from its first vertex. face[k] says which face element k came from.
+struct MshElements {
+    std::vector<std::vector<int>> triangles, quads;
+    std::vector<int> triangle_face, quad_face;
+    int fanned_polygons = 0;
+};
+
+MshElements msh_elements(const PolygonMesh& mesh)
+{
+    MshElements e;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        const auto& face = mesh.faces[f];
+        if (face.size() == 4) {
+            e.quads.push_back(face);
+            e.quad_face.push_back(static_cast<int>(f));
+            continue;
+        }
+        e.fanned_polygons += face.size() > 4;
+        for (std::size_t k = 1; k + 1 < face.size(); ++k) {
+            e.triangles.push_back({face[0], face[k], face[k + 1]});
+            e.triangle_face.push_back(static_cast<int>(f));
+        }
+    }
+    return e;
+}
+
+void append_msh_header(std::string& out, const PolygonMesh& mesh, const MshElements& e)
+{
+    out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+    if (e.fanned_polygons > 0)
+        out += "$Comments\n" + std::to_string(e.fanned_polygons) +
+               " polygons with more than four vertices were fan-triangulated from their first vertex; their cell "
+               "data is repeated on each triangle\n$EndComments\n";
+    Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+    if (!mesh.points.empty()) {
+        lo = hi = mesh.points.front();
+        for (const Vec3& p : mesh.points)
+            lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    }
+    out += "$Entities\n0 0 1 0\n1 ";
+    append_point(out, lo);
+    out += ' ';
+    append_point(out, hi);
+    out += " 0 0\n$EndEntities\n";
+}
+
+void append_msh_nodes(std::string& out, const PolygonMesh& mesh)
+{
+    const std::size_t n = mesh.points.size();
+    out += "$Nodes\n";
+    out += n == 0 ? "0 0 0 0\n" : "1 " + std::to_string(n) + " 1 " + std::to_string(n) + "\n";
+    if (n > 0) {
+        out += "2 1 0 " + std::to_string(n) + "\n";
+        for (std::size_t v = 1; v <= n; ++v) {
+            append_number(out, v);
+            out += '\n';
+        }
+        for (const Vec3& p : mesh.points) {
+            append_point(out, p);
+            out += '\n';
+        }
+    }
+    out += "$EndNodes\n";
+}
+
+void append_msh_block(std::string& out, int type, const std::vector<std::vector<int>>& cells, std::size_t& tag)
+{
+    out += "2 1 " + std::to_string(type) + " " + std::to_string(cells.size()) + "\n";
+    for (const auto& cell : cells) {
+        append_number(out, ++tag);
+        for (int v : cell) {
+            out += ' ';
+            append_number(out, v + 1);
+        }
+        out += '\n';
+    }
+}
+
+void append_msh_elements(std::string& out, const MshElements& e)
+{
+    const std::size_t total = e.triangles.size() + e.quads.size();
+    const int blocks = !e.triangles.empty() + !e.quads.empty();
+    out += "$Elements\n" + std::to_string(blocks) + " " + std::to_string(total) + " " +
+           (total ? "1 " : "0 ") + std::to_string(total) + "\n";
+    std::size_t tag = 0;
+    if (!e.triangles.empty())
+        append_msh_block(out, 2, e.triangles, tag);
+    if (!e.quads.empty())
+        append_msh_block(out, 3, e.quads, tag);
+    out += "$EndElements\n";
+}
+
+void append_msh_field(std::string& out, const CellField& field, const MshElements& e)
+{
+    const std::size_t total = e.triangles.size() + e.quads.size();
+    out += "$ElementData\n1\n\"" + clean_name(field.name) + "\"\n1\n0\n3\n0\n1\n" + std::to_string(total) + "\n";
+    std::size_t tag = 0;
+    for (const auto* faces : {&e.triangle_face, &e.quad_face})
+        for (int f : *faces) {
+            append_number(out, ++tag);
+            out += ' ';
+            append_number(out, field.values[f]);
+            out += '\n';
+        }
+    out += "$EndElementData\n";
+}
+
+} // namespace
+
+std::string format_msh(const PolygonMesh& mesh, const WriteOptions& options)
+{
+    const MshElements elements = msh_elements(mesh);
+    std::string out;
+    append_msh_header(out, mesh, elements);
+    append_msh_nodes(out, mesh);
+    append_msh_elements(out, elements);
+    for (const CellField& field : fields_to_write(mesh, options))
+        append_msh_field(out, field, elements);
+    return out;
+}
+
+std::string format_vtk(const PolygonMesh& mesh, const WriteOptions& options)
+{
+    std::string out = "# vtk DataFile Version 3.0\nquadmesh polygon mesh\nASCII\nDATASET POLYDATA\n";
+    out += "POINTS " + std::to_string(mesh.points.size()) + " double\n";
+    for (const Vec3& p : mesh.points) {
+        append_point(out, p);
+        out += '\n';
+    }
+    std::size_t size = 0;
+    for (const auto& face : mesh.faces)
+        size += face.size() + 1;
+    out += "POLYGONS " + std::to_string(mesh.faces.size()) + " " + std::to_string(size) + "\n";
+    for (const auto& face : mesh.faces) {
+        append_number(out, face.size());
+        for (int v : face) {
+            out += ' ';
+            append_number(out, v);
+        }
+        out += '\n';
+    }
+    const std::vector<CellField> fields = fields_to_write(mesh, options);
+    if (!fields.empty())
+        out += "CELL_DATA " + std::to_string(mesh.faces.size()) + "\n";
+    for (const CellField& field : fields) {
+        out += "SCALARS " + clean_name(field.name) + " double 1\nLOOKUP_TABLE default\n";
+        for (double v : field.values) {
+            append_number(out, v);
+            out += '\n';
+        }
+    }
+    if (options.vertex_normals && !mesh.normals.empty()) {
+        out += "POINT_DATA " + std::to_string(mesh.points.size()) + "\nNORMALS normals double\n";
+        for (const Vec3& n : mesh.normals) {
+            append_point(out, n);
+            out += '\n';
+        }
+    }
+    return out;
+}
+
+} // namespace remesh::io::detail
