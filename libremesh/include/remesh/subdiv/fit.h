@@ -30,7 +30,7 @@ struct FitError {
 };
 
 struct FitResult {
-    PolygonMesh cage;                 ///< the input cage with moved control points (topology and attributes kept)
+    PolygonMesh cage;                 ///< the input cage with moved control points (faces, regions, feature edges kept; normals dropped)
     FitError before;                  ///< of the unfitted cage
     FitError after;                   ///< of the returned cage
     std::vector<FitError> history;    ///< after each iteration
