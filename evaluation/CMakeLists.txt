@@ -6,5 +6,5 @@ add_library(remesh::evaluation ALIAS remesh_evaluation)
 target_include_directories(remesh_evaluation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(remesh_evaluation PUBLIC remesh_core PRIVATE CGAL::CGAL)
+target_link_libraries(remesh_evaluation PUBLIC remesh_core PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json)
 target_compile_options(remesh_evaluation PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)

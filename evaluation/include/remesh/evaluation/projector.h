@@ -7,7 +7,9 @@
 
 namespace remesh::eval {
 
-/// Closest points on a fixed polygon mesh (polygons are fan-triangulated). Thread-safe for queries.
+/// Closest points on a fixed polygon mesh (polygons are fan-triangulated from their first vertex; triangles of
+/// zero area are left out). Throws InvalidInput for an index out of range or a surface without area.
+/// Thread-safe for queries.
 class SurfaceProjector {
 public:
     explicit SurfaceProjector(const PolygonMesh& surface);
@@ -15,6 +17,14 @@ public:
     SurfaceProjector(SurfaceProjector&&) noexcept;
     SurfaceProjector& operator=(SurfaceProjector&&) noexcept;
 
+    /// A closest point with the face it lies on.
+    struct Projection {
+        Vec3 point = Vec3::Zero();
+        int face = -1;        ///< index of the face (of the polygon mesh) holding the point
+        double distance = 0.0;
+    };
+    /// The closest point of the surface to p, its face and its distance.
+    Projection project(const Vec3& p) const;
     /// The closest point of the surface to p.
     Vec3 closest_point(const Vec3& p) const;
     /// The distance from p to the surface.
