@@ -6,6 +6,8 @@
 #include "remesh/core/progress.h"
 
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <vector>
 
 namespace remesh {
@@ -30,12 +32,18 @@ struct SelectionOptions {
     std::uint64_t seed = 1;           ///< seed for any randomized tie-breaking or search
     double time_budget_s = 60.0;      ///< wall-time budget for one region; the best configuration so far is returned when it runs out
     int max_moves = 1000000;          ///< cap on accepted moves
+    int flatten_segments = 16;        ///< each candidate is flattened once into this many polyline segments to intersect it
+    double topology_penalty = 1e5;    ///< E of a face that is not a simple polygon: a hole not yet connected, or connected by a single curve
+    bool swap_neighbors_only = true;  ///< phase II swaps only pairs of curves that bound a common face (Figures 6 and 7 moves are local)
+    bool add_remove_moves = true;     ///< phase II also tries adding a curve between two free ports and removing a curve (beyond the paper)
     ProgressCallback progress;        ///< called with stage "selection"
 };
 
 struct SelectionStats {
     int candidates = 0;
-    long long moves_evaluated = 0;
+    int usable_candidates = 0;        ///< candidates whose flattened polyline is simple and stays inside the domain
+    long long moves_evaluated = 0;    ///< moves whose energy change was computed (cache hits excluded)
+    long long moves_cached = 0;       ///< moves whose energy change was reused from the move cache
     int moves_accepted = 0;
     double phase1_s = 0, phase2_s = 0, phase3_s = 0;
     double energy_phase1 = 0, energy_phase2 = 0, energy_final = 0;
@@ -56,5 +64,35 @@ SelectionResult evaluate_selection(const RegionDomain& domain, const CandidateSe
 
 /// Phases I, II and III of Section 6.1 on one region.
 SelectionResult select_curves(const RegionDomain& domain, const CandidateSet& candidates, const SelectionOptions& options = {});
+
+/// The curve selection of one region as a steppable object: the current set of curves, its energy kept up
+/// to date incrementally (only the faces a move touches are rebuilt), single moves and the three phases.
+/// The domain and candidates must outlive it.
+class CurveSelector {
+public:
+    CurveSelector(const RegionDomain& domain, const CandidateSet& candidates, const SelectionOptions& options = {});
+    ~CurveSelector();
+    CurveSelector(const CurveSelector&) = delete;
+    CurveSelector& operator=(const CurveSelector&) = delete;
+
+    double energy() const;                  ///< E(L) of the current selection, maintained incrementally
+    std::vector<int> selected() const;      ///< current curves, ascending
+    bool usable(int curve) const;           ///< whether the curve may be selected at all
+    int curve_at_port(int port) const;      ///< the selected curve using a port, or -1
+    /// Energy change of replacing the selected curves `removed` by `added`; +infinity when the result is
+    /// invalid (two curves on one port, an unusable curve, a flipped face).
+    double move_delta(std::span<const int> removed, std::span<const int> added);
+    /// Applies the move when its energy change is finite; returns whether it did.
+    bool apply_move(std::span<const int> removed, std::span<const int> added);
+
+    void run_phase1();   ///< greedy selection by the end-point angle heuristic (Figure 5)
+    void run_phase2();   ///< steepest descent over swap, reconnect (and add/remove) moves (Figures 6, 7)
+    void run_phase3();   ///< remove curves crossing at small angles, re-saturate, keep the best
+    SelectionResult result() const; ///< the current selection, its mesh, energy and statistics
+
+private:
+    class Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 } // namespace remesh

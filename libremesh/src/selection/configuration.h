@@ -1,0 +1,74 @@
+// A set of selected curves with its arrangement, per-face energies and incremental move evaluation (paper Section 6.1).
+#pragma once
+
+#include "arrangement.h"
+#include "remesh/selection/selection.h"
+
+#include <cstdint>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+namespace remesh::selection_detail {
+
+/// The energy change of a move and the faces of the current arrangement it depends on: the change stays
+/// valid as long as all of these faces still exist.
+struct MoveEvaluation {
+    double delta = 0.0;
+    std::vector<std::uint64_t> faces;
+};
+
+/// The current selection L: its full arrangement (rebuilt when a move is applied), the energy E(L) kept as
+/// a running sum of move deltas, and the local evaluation of a move that rebuilds only the faces it touches.
+class Configuration {
+public:
+    Configuration(CurveGeometry& geometry, const SelectionOptions& options);
+
+    /// Replaces the selection and recomputes everything from scratch.
+    void reset(std::vector<int> selected);
+    /// E(L) maintained incrementally (sum of applied deltas since the last reset).
+    double energy() const { return energy_; }
+    /// E(L) summed over the faces of the current full arrangement.
+    double full_energy() const;
+    const std::vector<int>& selected() const { return selected_; }
+    bool is_selected(int curve) const { return slot_.count(curve) != 0; }
+    int port_owner(int port) const { return port_owner_[port]; }
+    const Arrangement& arrangement() const { return arrangement_; }
+    bool face_alive(std::uint64_t hash) const { return face_index_.count(hash) != 0; }
+    /// Selected curves that bound a common face with `curve` (which must be selected).
+    const std::vector<int>& neighbours(int curve) const { return neighbours_[slot_.at(curve)]; }
+
+    /// The energy change of removing `removed` (selected) and adding `added`, from the faces it touches only.
+    MoveEvaluation evaluate(std::span<const int> removed, std::span<const int> added);
+    /// Applies a move whose delta was evaluated: rebuilds the arrangement, energy += delta.
+    void apply(std::span<const int> removed, std::span<const int> added, double delta);
+
+    /// The mesh of the current arrangement (concave faces split) and its energy from scratch.
+    RegionMesh2D mesh(double* energy) const;
+
+private:
+    bool valid_move(std::span<const int> removed, std::span<const int> added) const;
+    double face_energy(const Arrangement& arrangement, int face);
+    int old_face_of_piece(int curve, double s0, double s1, bool backwards) const;
+    void collect_touched(std::span<const int> removed, std::span<const int> added, std::vector<int>& touched);
+    void rebuild();
+
+    CurveGeometry& geometry_;
+    const SelectionOptions& options_;
+    std::vector<int> selected_;                    ///< ascending
+    std::unordered_map<int, int> slot_;            ///< curve -> position in selected_
+    std::vector<int> port_owner_;
+    Arrangement arrangement_;
+    std::vector<std::pair<int, int>> curve_edges_; ///< per slot: its edges [first, last) in arrangement_
+    std::vector<double> face_energies_;            ///< per face of arrangement_ (0 for exterior faces)
+    std::vector<std::uint64_t> face_hashes_;
+    std::unordered_map<std::uint64_t, int> face_index_;
+    std::vector<std::vector<int>> vertex_faces_;   ///< per boundary point: the faces around it
+    std::vector<std::vector<int>> neighbours_;     ///< per slot
+    std::unordered_map<std::uint64_t, double> energy_cache_; ///< E(f) by face hash
+    std::vector<int> stamp_;                       ///< scratch marks per face of arrangement_
+    int stamp_value_ = 0;
+    double energy_ = 0.0;
+};
+
+} // namespace remesh::selection_detail

@@ -1,0 +1,364 @@
+// Combinatorial curve selection: greedy phase I, steepest-descent phase II, escape phase III (paper Section 6.1).
+#include "remesh/selection/selection.h"
+
+#include "configuration.h"
+#include "remesh/core/errors.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace remesh {
+
+using namespace selection_detail;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = std::numbers::pi;
+using Clock = std::chrono::steady_clock;
+
+/// A move of phase II: the selected curves it removes and the candidates it adds (sorted).
+struct Move {
+    std::vector<int> removed, added;
+};
+
+std::uint64_t move_key(const Move& m)
+{
+    std::uint64_t h = 1469598103934665603ULL;
+    auto eat = [&](std::uint64_t v) { h = (h ^ v) * 1099511628211ULL; };
+    for (int r : m.removed)
+        eat(static_cast<std::uint64_t>(r) + 1);
+    eat(0);
+    for (int a : m.added)
+        eat(static_cast<std::uint64_t>(a) + 1);
+    return h;
+}
+
+double unsigned_angle(const Vec2& a, const Vec2& b)
+{
+    return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0));
+}
+
+} // namespace
+
+class CurveSelector::Impl {
+public:
+    Impl(const RegionDomain& domain, const CandidateSet& candidates, const SelectionOptions& options)
+        : options_(options), candidates_(candidates), geometry_(domain, candidates, options.flatten_segments),
+          config_(geometry_, options_), start_(Clock::now())
+    {
+        port_curves_.resize(geometry_.port_count());
+        for (int c = 0; c < geometry_.curve_count(); ++c) {
+            if (!geometry_.usable(c))
+                continue;
+            ++stats_.usable_candidates;
+            const int a = geometry_.curve_port(c, 0), b = geometry_.curve_port(c, 1);
+            port_curves_[a].push_back(c);
+            port_curves_[b].push_back(c);
+            auto [it, inserted] = by_ports_.try_emplace(pair_key(a, b), c);
+            if (!inserted && candidates.curves[c].bending_energy < candidates.curves[it->second].bending_energy)
+                it->second = c;
+        }
+        stats_.candidates = geometry_.curve_count();
+    }
+
+    double energy() const { return config_.energy(); }
+    const std::vector<int>& selected() const { return config_.selected(); }
+    bool usable(int c) const { return c >= 0 && c < geometry_.curve_count() && geometry_.usable(c); }
+    int curve_at_port(int port) const { return config_.port_owner(port); }
+
+    double delta(const Move& m)
+    {
+        const std::uint64_t key = move_key(m);
+        auto it = cache_.find(key);
+        if (it != cache_.end() && it->second.move.removed == m.removed && it->second.move.added == m.added &&
+            std::all_of(it->second.eval.faces.begin(), it->second.eval.faces.end(),
+                        [&](std::uint64_t f) { return config_.face_alive(f); })) {
+            ++stats_.moves_cached;
+            return it->second.eval.delta;
+        }
+        ++stats_.moves_evaluated;
+        MoveEvaluation eval = config_.evaluate(m.removed, m.added);
+        const double d = eval.delta;
+        if (!eval.faces.empty()) // an invalid move (port conflict) depends on more than faces: not cached
+            cache_[key] = {m, std::move(eval)};
+        return d;
+    }
+
+    bool apply(const Move& m)
+    {
+        const double d = delta(m);
+        if (!std::isfinite(d))
+            return false;
+        config_.apply(m.removed, m.added, d);
+        ++stats_.moves_accepted;
+        return true;
+    }
+
+    void phase1()
+    {
+        const auto t0 = Clock::now();
+        std::vector<std::pair<double, int>> order;
+        for (int c = 0; c < geometry_.curve_count(); ++c)
+            if (geometry_.usable(c))
+                order.emplace_back(endpoint_score(c), c);
+        std::sort(order.begin(), order.end());
+        for (const auto& [score, c] : order) {
+            if (out_of_time())
+                break;
+            if (config_.port_owner(geometry_.curve_port(c, 0)) < 0 && config_.port_owner(geometry_.curve_port(c, 1)) < 0)
+                apply({{}, {c}});
+        }
+        stats_.phase1_s += seconds_since(t0);
+        stats_.energy_phase1 = energy();
+        report_progress(options_.progress, "selection", 1.0 / 3.0);
+    }
+
+    void phase2()
+    {
+        const auto t0 = Clock::now();
+        while (stats_.moves_accepted < options_.max_moves && !out_of_time()) {
+            Move best;
+            double best_delta = -1e-10 * std::max(1.0, std::abs(energy()));
+            for_each_move([&](Move&& m) {
+                const double d = delta(m);
+                if (d < best_delta) {
+                    best_delta = d;
+                    best = std::move(m);
+                }
+            });
+            if (best.removed.empty() && best.added.empty())
+                break;
+            apply(best);
+        }
+        stats_.phase2_s += seconds_since(t0);
+        stats_.energy_phase2 = energy();
+    }
+
+    void phase3()
+    {
+        const auto t0 = Clock::now();
+        const double p2 = stats_.phase2_s;
+        std::vector<int> best_selection = selected();
+        double best_energy = energy();
+        remove_small_angle_curves();
+        for (int round = 0; round < geometry_.port_count() && !out_of_time(); ++round) {
+            if (!add_least_energy_curve())
+                break;
+            phase2();
+            if (energy() < best_energy - 1e-10 * std::max(1.0, std::abs(best_energy))) {
+                best_energy = energy();
+                best_selection = selected();
+            }
+        }
+        if (selected() != best_selection)
+            config_.reset(best_selection);
+        stats_.phase2_s = p2; // the phase II runs inside phase III count as phase III
+        stats_.phase3_s += seconds_since(t0);
+        report_progress(options_.progress, "selection", 1.0);
+    }
+
+    SelectionResult result() const
+    {
+        SelectionResult r;
+        r.selected = selected();
+        r.mesh = config_.mesh(&r.energy);
+        r.stats = stats_;
+        r.stats.energy_final = r.energy;
+        return r;
+    }
+
+    double move_delta(std::span<const int> removed, std::span<const int> added)
+    {
+        return delta(sorted_move(removed, added));
+    }
+    bool apply_move(std::span<const int> removed, std::span<const int> added) { return apply(sorted_move(removed, added)); }
+
+private:
+    static std::uint64_t pair_key(int a, int b)
+    {
+        return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+    }
+    static Move sorted_move(std::span<const int> removed, std::span<const int> added)
+    {
+        Move m{{removed.begin(), removed.end()}, {added.begin(), added.end()}};
+        std::sort(m.removed.begin(), m.removed.end());
+        std::sort(m.added.begin(), m.added.end());
+        return m;
+    }
+    int curve_between(int p, int q) const
+    {
+        const auto it = by_ports_.find(pair_key(p, q));
+        return it == by_ports_.end() ? -1 : it->second;
+    }
+    int other_port(int c, int port) const
+    {
+        return geometry_.curve_port(c, 0) == port ? geometry_.curve_port(c, 1) : geometry_.curve_port(c, 0);
+    }
+    bool free(int port) const { return config_.port_owner(port) < 0; }
+
+    bool out_of_time()
+    {
+        if (seconds_since(start_) > options_.time_budget_s)
+            stats_.budget_exhausted = true;
+        return stats_.budget_exhausted;
+    }
+    static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+    /// Figure 5: sum over both ends of |xi - pi/2| for the angles between the chord and the boundary edges there.
+    double endpoint_score(int c) const
+    {
+        double score = 0.0;
+        for (int end = 0; end < 2; ++end) {
+            const int v = geometry_.curve_vertex(c, end);
+            const Vec2& p = geometry_.boundary_uv(v);
+            const Vec2 chord = geometry_.boundary_uv(geometry_.curve_vertex(c, 1 - end)) - p;
+            score += std::abs(unsigned_angle(chord, geometry_.boundary_uv(geometry_.boundary_next(v)) - p) - kPi / 2);
+            score += std::abs(unsigned_angle(chord, geometry_.boundary_uv(geometry_.boundary_prev(v)) - p) - kPi / 2);
+        }
+        return score;
+    }
+
+    /// All moves of phase II from the current selection: swaps (Figure 6), reconnections (Figure 7), and
+    /// optionally additions and removals.
+    template <class F>
+    void for_each_move(F&& visit)
+    {
+        const std::vector<int> current = selected();
+        for (int c1 : current) {
+            const std::vector<int> partners = options_.swap_neighbors_only ? config_.neighbours(c1) : current;
+            const int a = geometry_.curve_port(c1, 0), b = geometry_.curve_port(c1, 1);
+            for (int c2 : partners) {
+                if (c2 <= c1)
+                    continue;
+                const int c = geometry_.curve_port(c2, 0), d = geometry_.curve_port(c2, 1);
+                for (const auto& [p, q, r, s] : {std::array{a, c, b, d}, std::array{a, d, b, c}}) {
+                    const int x = curve_between(p, q), y = curve_between(r, s);
+                    if (x >= 0 && y >= 0 && x != y)
+                        visit(sorted_move(std::array{c1, c2}, std::array{x, y}));
+                }
+            }
+            for (int keep : {a, b})
+                for (int x : port_curves_[keep])
+                    if (x != c1 && free(other_port(x, keep)))
+                        visit(Move{{c1}, {x}});
+            if (options_.add_remove_moves)
+                visit(Move{{c1}, {}});
+        }
+        if (!options_.add_remove_moves)
+            return;
+        for (int p = 0; p < geometry_.port_count(); ++p)
+            if (free(p))
+                for (int x : port_curves_[p]) {
+                    const int q = other_port(x, p);
+                    if (q > p && free(q))
+                        visit(Move{{}, {x}});
+                }
+    }
+
+    void remove_small_angle_curves()
+    {
+        const std::vector<int>& current = selected();
+        std::vector<char> bad(current.size(), 0);
+        for (std::size_t i = 0; i < current.size(); ++i)
+            for (std::size_t j = i + 1; j < current.size(); ++j) {
+                if (!geometry_.box(current[i]).intersects(geometry_.box(current[j])))
+                    continue;
+                for (const Hit& hit : geometry_.hits(current[i], current[j]))
+                    if (crossing_angle(geometry_, current[i], current[j], hit) < options_.small_angle)
+                        bad[i] = bad[j] = 1;
+            }
+        std::vector<int> kept;
+        for (std::size_t i = 0; i < current.size(); ++i)
+            if (!bad[i])
+                kept.push_back(current[i]);
+        if (kept.size() != current.size())
+            config_.reset(kept);
+    }
+
+    /// Adds the curve between two free ports that gives the least energy; false when none is valid.
+    bool add_least_energy_curve()
+    {
+        int best = -1;
+        double best_delta = kInf;
+        for (int p = 0; p < geometry_.port_count(); ++p) {
+            if (!free(p))
+                continue;
+            for (int x : port_curves_[p]) {
+                const int q = other_port(x, p);
+                if (q <= p || !free(q))
+                    continue;
+                const double d = delta({{}, {x}});
+                if (d < best_delta) {
+                    best_delta = d;
+                    best = x;
+                }
+            }
+        }
+        return best >= 0 && apply({{}, {best}});
+    }
+
+    SelectionOptions options_;
+    const CandidateSet& candidates_;
+    CurveGeometry geometry_;
+    Configuration config_;
+    Clock::time_point start_;
+    SelectionStats stats_;
+    std::vector<std::vector<int>> port_curves_;     ///< usable candidates at each port
+    std::unordered_map<std::uint64_t, int> by_ports_; ///< port pair -> candidate of least bending energy
+    struct CachedMove {
+        Move move;
+        MoveEvaluation eval;
+    };
+    std::unordered_map<std::uint64_t, CachedMove> cache_;
+};
+
+CurveSelector::CurveSelector(const RegionDomain& domain, const CandidateSet& candidates, const SelectionOptions& options)
+    : impl_(std::make_unique<Impl>(domain, candidates, options))
+{
+}
+CurveSelector::~CurveSelector() = default;
+double CurveSelector::energy() const { return impl_->energy(); }
+std::vector<int> CurveSelector::selected() const { return impl_->selected(); }
+bool CurveSelector::usable(int curve) const { return impl_->usable(curve); }
+int CurveSelector::curve_at_port(int port) const { return impl_->curve_at_port(port); }
+double CurveSelector::move_delta(std::span<const int> removed, std::span<const int> added) { return impl_->move_delta(removed, added); }
+bool CurveSelector::apply_move(std::span<const int> removed, std::span<const int> added) { return impl_->apply_move(removed, added); }
+void CurveSelector::run_phase1() { impl_->phase1(); }
+void CurveSelector::run_phase2() { impl_->phase2(); }
+void CurveSelector::run_phase3() { impl_->phase3(); }
+SelectionResult CurveSelector::result() const { return impl_->result(); }
+
+SelectionResult evaluate_selection(const RegionDomain& domain, const CandidateSet& candidates, const std::vector<int>& selected,
+                                   const SelectionOptions& options)
+{
+    CurveGeometry geometry(domain, candidates, options.flatten_segments);
+    Configuration config(geometry, options);
+    config.reset(selected);
+    SelectionResult r;
+    r.selected = config.selected();
+    r.mesh = config.mesh(&r.energy);
+    for (int c : r.selected)
+        if (!geometry.usable(c))
+            r.energy = kInf;
+    r.stats.candidates = geometry.curve_count();
+    r.stats.energy_final = r.energy;
+    return r;
+}
+
+SelectionResult select_curves(const RegionDomain& domain, const CandidateSet& candidates, const SelectionOptions& options)
+{
+    CurveSelector selector(domain, candidates, options);
+    selector.run_phase1();
+    selector.run_phase2();
+    report_progress(options.progress, "selection", 2.0 / 3.0);
+    if (options.phase3)
+        selector.run_phase3();
+    report_progress(options.progress, "selection", 1.0);
+    return selector.result();
+}
+
+} // namespace remesh
