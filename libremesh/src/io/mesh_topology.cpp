@@ -12,10 +12,39 @@ bool is_usable_face(const std::vector<int>& face, int num_vertices)
     for (int v : face)
         if (v < 0 || v >= num_vertices)
             return false;
+    if (face.size() <= 8) {
+        for (std::size_t i = 0; i < face.size(); ++i)
+            for (std::size_t j = i + 1; j < face.size(); ++j)
+                if (face[i] == face[j])
+                    return false;
+        return true;
+    }
     std::vector<int> sorted = face;
     std::sort(sorted.begin(), sorted.end());
     return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
 }
+
+namespace {
+
+/// Sorts the uses by (lo, hi, corner): a counting sort by the lower vertex, then a small sort per bucket.
+void bucket_by_edge(std::vector<EdgeUse>& uses, int num_vertices)
+{
+    std::vector<int> start(static_cast<std::size_t>(num_vertices) + 1, 0);
+    for (const EdgeUse& u : uses)
+        ++start[u.lo() + 1];
+    for (int v = 0; v < num_vertices; ++v)
+        start[v + 1] += start[v];
+    std::vector<EdgeUse> sorted(uses.size());
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (const EdgeUse& u : uses) // uses arrive in corner order, so each bucket is already sorted by corner
+        sorted[next[u.lo()]++] = u;
+    for (int v = 0; v < num_vertices; ++v)
+        std::stable_sort(sorted.begin() + start[v], sorted.begin() + start[v + 1],
+                         [](const EdgeUse& x, const EdgeUse& y) { return x.hi() < y.hi(); });
+    uses = std::move(sorted);
+}
+
+} // namespace
 
 MeshTopology build_topology(const PolygonMesh& mesh)
 {
@@ -37,15 +66,9 @@ MeshTopology build_topology(const PolygonMesh& mesh)
             ++t.vertex_use_count[face[k]];
         }
     }
-    std::sort(t.uses.begin(), t.uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-        if (x.lo() != y.lo())
-            return x.lo() < y.lo();
-        if (x.hi() != y.hi())
-            return x.hi() < y.hi();
-        return x.corner < y.corner;
-    });
+    bucket_by_edge(t.uses, nv);
     for (std::size_t i = 0; i < t.uses.size(); ++i)
-        if (i == 0 || t.uses[i].lo() != t.uses[i - 1].lo() || t.uses[i].hi() != t.uses[i - 1].hi())
+        if (i == 0 || t.uses[i].key() != t.uses[i - 1].key())
             t.edge_begin.push_back(static_cast<int>(i));
     t.edge_begin.push_back(static_cast<int>(t.uses.size()));
     return t;

@@ -3,6 +3,7 @@
 
 #include "remesh/core/mesh.h"
 
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
@@ -36,6 +37,49 @@ private:
     std::vector<int> size_;
 };
 
+/// Disjoint sets that also keep each element's parity relative to its set's root: unite(a, b, odd) records
+/// that a and b differ (odd) or agree; it returns false when that contradicts what is already known.
+class ParityUnionFind {
+public:
+    explicit ParityUnionFind(std::size_t n) : parent_(n), parity_(n, 0) { std::iota(parent_.begin(), parent_.end(), 0); }
+    /// The root of x; parity receives x's parity relative to it.
+    int find(int x, int& parity)
+    {
+        int p = 0;
+        int r = x;
+        while (parent_[r] != r) {
+            p ^= parity_[r];
+            r = parent_[r];
+        }
+        // Compress the path: point every element straight at the root with its accumulated parity.
+        int q = p;
+        while (parent_[x] != x) {
+            const int next = parent_[x];
+            const int step = parity_[x];
+            parent_[x] = r;
+            parity_[x] = static_cast<char>(q);
+            q ^= step;
+            x = next;
+        }
+        parity = p;
+        return r;
+    }
+    bool unite(int a, int b, bool odd)
+    {
+        int pa = 0, pb = 0;
+        const int ra = find(a, pa), rb = find(b, pb);
+        if (ra == rb)
+            return (pa ^ pb) == static_cast<int>(odd);
+        parent_[rb] = ra;
+        parity_[rb] = static_cast<char>(pa ^ pb ^ static_cast<int>(odd));
+        return true;
+    }
+
+private:
+    std::vector<int> parent_;
+    std::vector<char> parity_;
+};
+
 /// One side of an edge: face `face` traverses it from `from` to `to` (its corner `corner` is at `from`).
 struct EdgeUse {
     int from = 0, to = 0;
@@ -43,6 +87,7 @@ struct EdgeUse {
     int corner = 0; ///< global corner index (MeshTopology::corner_offset[face] + position in the face)
     int lo() const { return from < to ? from : to; }
     int hi() const { return from < to ? to : from; }
+    std::uint64_t key() const { return std::uint64_t(std::uint32_t(lo())) << 32 | std::uint32_t(hi()); }
 };
 
 /// The undirected edges of the usable faces, each with the uses that share it.

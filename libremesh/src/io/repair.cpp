@@ -175,7 +175,7 @@ private:
 std::vector<Repairer::OrientationPatch> Repairer::orientation_patches(const detail::MeshTopology& t) const
 {
     const int nf = static_cast<int>(mesh_.faces.size());
-    std::vector<std::vector<std::pair<int, bool>>> neighbors(nf);
+    detail::ParityUnionFind sides(nf);
     std::vector<char> open(nf, 0);
     for (int e = 0; e < t.num_edges(); ++e) {
         if (t.edge_size(e) != 2) {
@@ -185,35 +185,24 @@ std::vector<Repairer::OrientationPatch> Repairer::orientation_patches(const deta
         }
         const EdgeUse& a = t.use(e, 0);
         const EdgeUse& b = t.use(e, 1);
-        neighbors[a.face].emplace_back(b.face, a.from == b.from);
-        neighbors[b.face].emplace_back(a.face, a.from == b.from);
+        if (!sides.unite(a.face, b.face, a.from == b.from))
+            throw TopologyError("cannot orient: the surface is not orientable (orientation conflict at edge (" +
+                                std::to_string(a.lo()) + ", " + std::to_string(a.hi()) + "), faces " +
+                                std::to_string(a.face) + " and " + std::to_string(b.face) + ")");
     }
-    std::vector<int> side(nf, -1);
+    std::vector<int> patch_of(nf, -1);
     std::vector<OrientationPatch> patches;
-    for (int seed = 0; seed < nf; ++seed) {
-        if (side[seed] >= 0)
-            continue;
-        OrientationPatch patch;
-        side[seed] = 0;
-        std::vector<int> stack = {seed};
-        while (!stack.empty()) {
-            const int f = stack.back();
-            stack.pop_back();
-            patch.faces.push_back(f);
-            patch.flip.push_back(static_cast<char>(side[f]));
-            patch.closed = patch.closed && !open[f];
-            for (const auto& [g, flip] : neighbors[f]) {
-                const int want = side[f] ^ static_cast<int>(flip);
-                if (side[g] < 0) {
-                    side[g] = want;
-                    stack.push_back(g);
-                } else if (side[g] != want) {
-                    throw TopologyError("cannot orient: the surface is not orientable (orientation conflict between "
-                                        "faces " + std::to_string(f) + " and " + std::to_string(g) + ")");
-                }
-            }
+    for (int f = 0; f < nf; ++f) {
+        int parity = 0;
+        const int root = sides.find(f, parity);
+        if (patch_of[root] < 0) {
+            patch_of[root] = static_cast<int>(patches.size());
+            patches.emplace_back();
         }
-        patches.push_back(std::move(patch));
+        OrientationPatch& patch = patches[patch_of[root]];
+        patch.faces.push_back(f);
+        patch.flip.push_back(static_cast<char>(parity));
+        patch.closed = patch.closed && !open[f];
     }
     return patches;
 }

@@ -171,40 +171,19 @@ private:
                 ++d_.boundary_loops;
     }
 
-    /// Two faces sharing a manifold edge must traverse it in opposite directions: 2-color the faces.
+    /// Two faces sharing a two-face edge must traverse it in opposite directions: 2-color the faces.
     void check_orientability()
     {
-        const int nf = static_cast<int>(mesh_.faces.size());
-        std::vector<std::vector<std::pair<int, bool>>> neighbors(nf); // (face, must flip relative)
-        for (int e = 0; e < topology_.num_edges(); ++e)
-            if (topology_.edge_size(e) == 2) {
-                const EdgeUse& a = topology_.use(e, 0);
-                const EdgeUse& b = topology_.use(e, 1);
-                const bool flip = a.from == b.from;
-                neighbors[a.face].emplace_back(b.face, flip);
-                neighbors[b.face].emplace_back(a.face, flip);
-            }
-        std::vector<int> side(nf, -1);
-        std::vector<int> stack;
-        for (int seed = 0; seed < nf && d_.orientable; ++seed) {
-            if (side[seed] >= 0 || !topology_.usable_face[seed])
+        detail::ParityUnionFind sides(mesh_.faces.size());
+        for (int e = 0; e < topology_.num_edges(); ++e) {
+            if (topology_.edge_size(e) != 2)
                 continue;
-            side[seed] = 0;
-            stack.push_back(seed);
-            while (!stack.empty() && d_.orientable) {
-                const int f = stack.back();
-                stack.pop_back();
-                for (const auto& [g, flip] : neighbors[f]) {
-                    const int want = side[f] ^ static_cast<int>(flip);
-                    if (side[g] < 0) {
-                        side[g] = want;
-                        stack.push_back(g);
-                    } else if (side[g] != want) {
-                        d_.orientable = false;
-                        d_.messages.push_back("the surface is not orientable (orientation conflict at face " +
-                                              std::to_string(g) + ")");
-                    }
-                }
+            const EdgeUse& a = topology_.use(e, 0);
+            const EdgeUse& b = topology_.use(e, 1);
+            if (!sides.unite(a.face, b.face, a.from == b.from) && d_.orientable) {
+                d_.orientable = false;
+                d_.messages.push_back("the surface is not orientable (orientation conflict at " +
+                                      edge_name(a.lo(), a.hi()) + ")");
             }
         }
     }
