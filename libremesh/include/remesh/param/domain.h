@@ -22,6 +22,15 @@ struct BoundaryPoint {
 /// clockwise for holes. Consecutive points are joined by a straight boundary edge of the output mesh.
 struct DomainLoop {
     std::vector<BoundaryPoint> points;
+
+    /// One boundary curve of the loop, in loop order (empty in synthetic domains).
+    struct Curve {
+        int arc = -1;           ///< index into SegmentationGraph::arcs
+        bool reversed = false;  ///< the loop walks the arc against Arc::vertices
+        Bezier2 curve;          ///< tilde C in the arc's own direction (u = t / s_m, as ArcConstraint::curve)
+        int first_point = 0;    ///< index in `points` of the curve's first point in loop order
+    };
+    std::vector<Curve> curves;
 };
 
 struct RegionDomain {

@@ -10,6 +10,7 @@ namespace remesh {
 
 struct LscmOptions {
     double flip_tolerance = 0.0; ///< a parameter triangle with signed area <= this (relative to the mean) counts as flipped
+    bool force_fallback = false; ///< skip LSCM and use the mean-value embedding directly (for tests and comparisons)
 };
 
 /// A region mapped to the plane.
@@ -22,9 +23,13 @@ struct RegionParam {
     double angle_distortion = 0.0;             ///< area-weighted mean of (sigma1/sigma2 + sigma2/sigma1)/2 - 1 (0 for conformal)
     double area_distortion = 0.0;              ///< area-weighted mean |log(A_2D / A_3D * total_3D / total_2D)|
     int flipped = 0;                           ///< parameter triangles with non-positive signed area (must be 0)
+    bool fallback = false;                     ///< true where LSCM folded and Floater's mean-value embedding (outer loop on a circle) was used
 };
 
-/// LSCM of one region (`region` in `face_region`). Throws SolverFailure if the system cannot be solved.
+/// LSCM of one region (`region` in `face_region`), pinning the two boundary vertices farthest apart; mirrored
+/// if it came out clockwise. Where LSCM flips a triangle, the region gets Floater's mean-value embedding instead
+/// (outer loop on a circle, holes closed by virtual fans), which cannot flip. Throws TopologyError for a region
+/// without boundary and SolverFailure if no map can be solved.
 RegionParam lscm_region(const TriMesh& mesh, const std::vector<int>& face_region, int region, const LscmOptions& options = {});
 
 } // namespace remesh
