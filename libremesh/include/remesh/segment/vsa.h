@@ -5,6 +5,7 @@
 #include "remesh/core/progress.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace remesh {
@@ -17,6 +18,8 @@ struct VsaOptions {
     int teleport_relax_steps = 5;  ///< Lloyd steps after a tentative teleport before it is judged
     std::uint64_t seed = 1;        ///< seed of the initial seeding
     bool split_non_disks = true;   ///< split regions that are not topological disks (with holes allowed)
+    double hole_min_flatness = 0.5; ///< a region with holes is kept only if |sum_f area_f n_f| / area (its projected area over its proxy plane, the mean cosine of its normals' deviation) is at least this; a band around an axis has about 0 and is split
+    int insert_relax_steps = 2;    ///< Lloyd steps after each round of seed insertion (not full convergence)
     ProgressCallback progress;     ///< called with stage "segmentation"
 };
 
@@ -31,8 +34,45 @@ struct Segmentation {
     int regions_split = 0;            ///< regions split because they were not disks
 };
 
+/// The steppable VSA: seeding, Lloyd steps, tentative teleports and the splitting of non-disk regions.
+/// Deterministic for a given VsaOptions::seed. segment_vsa runs it to the end.
+class VsaSegmenter {
+public:
+    /// Validates the options (InvalidInput as for segment_vsa) and precomputes the face data; no regions yet.
+    VsaSegmenter(const TriMesh& mesh, const VsaOptions& options);
+    ~VsaSegmenter();
+    VsaSegmenter(VsaSegmenter&&) noexcept;
+    VsaSegmenter& operator=(VsaSegmenter&&) noexcept;
+
+    /// Incremental seeding: one region per connected component, then new seeds at the worst face of the
+    /// worst regions with a few Lloyd steps per round, until S regions (or the tolerance) are reached.
+    void seed();
+    /// One Lloyd iteration: refit proxies, pick the best face of every region as its seed, flood. Returns the energy.
+    double lloyd_step();
+    /// Lloyd iterations until the energy stops decreasing (at most `max_steps`); keeps the best labeling. Returns steps run.
+    int relax(int max_steps);
+    /// One tentative teleport (merge the cheapest adjacent pair, re-seed in the worst region, relax
+    /// teleport_relax_steps); kept only if the energy is lower, else rolled back. Returns whether it was kept.
+    bool try_teleport();
+    /// Splits every region that is not a disk (possibly with holes) until none is left; returns the number of splits.
+    int split_non_disks();
+
+    const std::vector<int>& labels() const;
+    int num_regions() const;
+    double energy() const;
+    const std::vector<Vec3>& proxy_normals() const;
+    /// The current state as a Segmentation (with the counters of iterations, teleports and splits).
+    Segmentation result() const;
+
+private:
+    class Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
 /// Segments `mesh` into regions (one connected set of faces each, every one a topological disk,
 /// possibly with holes). Throws InvalidInput for regions <= 0 with no tolerance, or more regions than faces.
+/// A mesh with more connected components than S gets one region per component; splitting non-disks
+/// may add regions, so Segmentation::num_regions can exceed S.
 Segmentation segment_vsa(const TriMesh& mesh, const VsaOptions& options = {});
 
 /// The L2,1 energy of a labeling (independent of how it was produced).

@@ -1,0 +1,540 @@
+// Variational Shape Approximation with the L2,1 metric, incremental seeding and tentative teleporting (paper Section 3).
+#include "remesh/segment/vsa.h"
+
+#include "face_data.h"
+#include "remesh/core/errors.h"
+#include "remesh/segment/topology.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <utility>
+
+namespace remesh {
+
+using segment_detail::FaceData;
+
+namespace {
+
+constexpr double kRelativeDecrease = 1e-6; ///< a Lloyd step must lower the energy by this fraction to count as progress
+constexpr int kMaxSplitPasses = 16;
+constexpr int kInsertDivisor = 4; ///< a seeding round adds one seed per region to the worst quarter of the regions
+
+struct QueueEntry {
+    float cost;
+    int face;
+    int region;
+};
+
+// Min-heap order on the cost (the order among equal costs is fixed by the push sequence, so deterministic).
+inline bool costlier(const QueueEntry& a, const QueueEntry& b) { return a.cost > b.cost; }
+
+struct Snapshot {
+    std::vector<int> labels;
+    std::vector<Vec3> proxies;
+    double energy = 0.0;
+};
+
+void check_options(const TriMesh& mesh, const VsaOptions& options)
+{
+    if (mesh.n_faces() == 0)
+        throw InvalidInput("segment_vsa: the mesh has no faces");
+    if (options.regions <= 0 && !(options.tolerance > 0.0))
+        throw InvalidInput("segment_vsa: need a region count S > 0 or a positive error tolerance (got S = " +
+                           std::to_string(options.regions) + ")");
+    if (options.regions > static_cast<int>(mesh.n_faces()))
+        throw InvalidInput("segment_vsa: " + std::to_string(options.regions) + " regions requested for a mesh of " +
+                           std::to_string(mesh.n_faces()) + " faces");
+    if (options.max_iterations < 1 || options.teleport_relax_steps < 1 || options.insert_relax_steps < 0)
+        throw InvalidInput("segment_vsa: max_iterations and teleport_relax_steps must be >= 1, insert_relax_steps >= 0");
+}
+
+} // namespace
+
+class VsaSegmenter::Impl {
+public:
+    Impl(const TriMesh& mesh, const VsaOptions& options)
+        : mesh_(mesh), options_(options), faces_(segment_detail::compute_face_data(mesh))
+    {
+        check_options(mesh, options);
+    }
+
+    void seed();
+    double lloyd_step();
+    int relax(int max_steps);
+    bool try_teleport();
+    int split_non_disks();
+
+    const std::vector<int>& labels() const { return labels_; }
+    int num_regions() const { return regions_; }
+    double energy() const { return energy_; }
+    const std::vector<Vec3>& proxies() const { return proxies_; }
+    Segmentation result() const;
+
+private:
+    int target_regions() const { return std::max(options_.regions, faces_.num_components); }
+    bool target_reached() const;
+    double distortion(int f, int r) const { return faces_.area[f] * (faces_.normal[f] - proxies_[r]).squaredNorm(); }
+
+    void fit_proxies();
+    double compute_energy() const;
+    std::vector<double> region_errors() const;
+    std::vector<int> best_faces() const;
+    int worst_face(int region, int excluded) const;
+    void grow(const std::vector<std::pair<int, int>>& seeds);
+    void flood_from_best_faces(std::vector<std::pair<int, int>> extra_seeds);
+    void finish_step();
+    void insert_round();
+    std::pair<int, int> merge_candidate(int rank) const;
+    Snapshot snapshot() const { return {labels_, proxies_, energy_}; }
+    void restore(const Snapshot& s);
+    bool acceptable(int region, const RegionTopology& topology, const std::vector<Vec3>& sums,
+                    const std::vector<double>& areas) const;
+    void split_region(int region, int best);
+
+    const TriMesh& mesh_;
+    VsaOptions options_;
+    FaceData faces_;
+    std::vector<int> labels_;
+    std::vector<Vec3> proxies_;
+    int regions_ = 0;
+    double energy_ = 0.0;
+    bool converged_ = false;
+    int iterations_ = 0, teleports_tried_ = 0, teleports_kept_ = 0, regions_split_ = 0;
+    int rejected_in_a_row_ = 0;
+    std::vector<QueueEntry> heap_; // scratch of grow()
+    std::vector<float> pending_;   // scratch of grow(): the lowest queued cost of every face
+};
+
+// --- proxies and energies -------------------------------------------------------------------------
+
+void VsaSegmenter::Impl::fit_proxies()
+{
+    const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
+    for (int r = 0; r < regions_; ++r) {
+        const double len = sums[r].norm();
+        if (len > 0.0 && std::isfinite(len))
+            proxies_[r] = sums[r] / len; // an empty or zero-sum region keeps its previous proxy
+    }
+}
+
+double VsaSegmenter::Impl::compute_energy() const
+{
+    double e = 0.0;
+    for (int f = 0; f < faces_.size(); ++f)
+        e += distortion(f, labels_[f]);
+    return e;
+}
+
+std::vector<double> VsaSegmenter::Impl::region_errors() const
+{
+    std::vector<double> errors(regions_, 0.0);
+    for (int f = 0; f < faces_.size(); ++f)
+        errors[labels_[f]] += distortion(f, labels_[f]);
+    return errors;
+}
+
+bool VsaSegmenter::Impl::target_reached() const
+{
+    if (options_.regions > 0)
+        return regions_ >= target_regions();
+    return energy_ <= options_.tolerance * faces_.total_area || regions_ >= faces_.size();
+}
+
+// --- flooding -------------------------------------------------------------------------------------
+
+// The face of least distortion of every region (-1 for an empty region).
+std::vector<int> VsaSegmenter::Impl::best_faces() const
+{
+    std::vector<int> best(regions_, -1);
+    std::vector<double> cost(regions_, 0.0);
+    for (int f = 0; f < faces_.size(); ++f) {
+        const int r = labels_[f];
+        const double d = distortion(f, r);
+        if (best[r] < 0 || d < cost[r]) {
+            best[r] = f;
+            cost[r] = d;
+        }
+    }
+    return best;
+}
+
+// The face of largest distortion in a region other than `excluded` (ties: farthest from it); -1 if none.
+int VsaSegmenter::Impl::worst_face(int region, int excluded) const
+{
+    int worst = -1;
+    double worst_cost = -1.0, worst_dist = -1.0;
+    const Vec3 origin = excluded >= 0 ? faces_.centroid[excluded] : Vec3::Zero();
+    for (int f = 0; f < faces_.size(); ++f) {
+        if (labels_[f] != region || f == excluded)
+            continue;
+        const double d = distortion(f, region);
+        const double dist = (faces_.centroid[f] - origin).squaredNorm();
+        if (d > worst_cost || (d == worst_cost && dist > worst_dist)) {
+            worst = f;
+            worst_cost = d;
+            worst_dist = dist;
+        }
+    }
+    return worst;
+}
+
+// Priority-queue flooding: faces labeled -1 are distributed among the seeds (face, region); every
+// region grows from its seed through edges, so each stays connected. Other labels are left alone.
+void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
+{
+    auto& heap = heap_;
+    heap.clear();
+    // A face is queued again only at a lower cost than its best queued one (higher entries would be stale).
+    pending_.assign(faces_.size(), std::numeric_limits<float>::infinity());
+    auto push_neighbours = [&](int f, int r) {
+        for (int g : faces_.adjacent[f]) {
+            if (g < 0 || labels_[g] >= 0)
+                continue;
+            const auto cost = static_cast<float>(distortion(g, r));
+            if (cost < pending_[g]) {
+                pending_[g] = cost;
+                heap.push_back({cost, g, r});
+                std::push_heap(heap.begin(), heap.end(), costlier);
+            }
+        }
+    };
+    for (const auto& [f, r] : seeds)
+        labels_[f] = r;
+    for (const auto& [f, r] : seeds)
+        push_neighbours(f, r);
+    while (!heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end(), costlier);
+        const QueueEntry top = heap.back();
+        heap.pop_back();
+        if (labels_[top.face] >= 0)
+            continue;
+        labels_[top.face] = top.region;
+        push_neighbours(top.face, top.region);
+    }
+}
+
+// Re-floods the whole mesh from the best face of every non-empty region plus `extra_seeds`.
+void VsaSegmenter::Impl::flood_from_best_faces(std::vector<std::pair<int, int>> extra_seeds)
+{
+    const auto best = best_faces();
+    for (int r = 0; r < static_cast<int>(best.size()); ++r)
+        if (best[r] >= 0)
+            extra_seeds.emplace_back(best[r], r);
+    labels_.assign(faces_.size(), -1);
+    grow(extra_seeds);
+}
+
+void VsaSegmenter::Impl::finish_step()
+{
+    fit_proxies();
+    energy_ = compute_energy();
+    ++iterations_;
+}
+
+double VsaSegmenter::Impl::lloyd_step()
+{
+    if (regions_ == 0)
+        seed();
+    fit_proxies();
+    flood_from_best_faces({});
+    finish_step();
+    converged_ = false;
+    return energy_;
+}
+
+int VsaSegmenter::Impl::relax(int max_steps)
+{
+    Snapshot best = snapshot();
+    int steps = 0;
+    converged_ = false;
+    while (steps < max_steps) {
+        lloyd_step();
+        ++steps;
+        if (energy_ < best.energy * (1.0 - kRelativeDecrease)) {
+            best = snapshot();
+        } else {
+            converged_ = true;
+            break;
+        }
+    }
+    if (energy_ > best.energy)
+        restore(best);
+    return steps;
+}
+
+void VsaSegmenter::Impl::restore(const Snapshot& s)
+{
+    labels_ = s.labels;
+    proxies_ = s.proxies;
+    regions_ = static_cast<int>(proxies_.size());
+    energy_ = s.energy;
+}
+
+// --- seeding --------------------------------------------------------------------------------------
+
+// Adds seeds at the worst face of the worst regions (one per region, a quarter of the count per round).
+void VsaSegmenter::Impl::insert_round()
+{
+    const auto errors = region_errors();
+    const auto best = best_faces();
+    std::vector<int> sizes(regions_, 0);
+    for (int r : labels_)
+        ++sizes[r];
+    std::vector<int> order(regions_);
+    for (int r = 0; r < regions_; ++r)
+        order[r] = r;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return errors[a] != errors[b] ? errors[a] > errors[b] : sizes[a] > sizes[b];
+    });
+    int wanted = std::max(1, regions_ / kInsertDivisor);
+    if (options_.regions > 0)
+        wanted = std::min(wanted, target_regions() - regions_);
+    std::vector<std::pair<int, int>> seeds;
+    for (int r : order) {
+        if (static_cast<int>(seeds.size()) == wanted)
+            break;
+        const int f = sizes[r] > 1 ? worst_face(r, best[r]) : -1;
+        if (f < 0)
+            continue;
+        seeds.emplace_back(f, regions_ + static_cast<int>(seeds.size()));
+        proxies_.push_back(faces_.normal[f]);
+    }
+    regions_ += static_cast<int>(seeds.size());
+    flood_from_best_faces(std::move(seeds));
+    finish_step();
+}
+
+void VsaSegmenter::Impl::seed()
+{
+    // One region per connected component, at a face drawn from the seeded generator.
+    std::mt19937_64 rng(options_.seed);
+    std::vector<std::vector<int>> members(faces_.num_components);
+    for (int f = 0; f < faces_.size(); ++f)
+        members[faces_.component[f]].push_back(f);
+    labels_.assign(faces_.size(), -1);
+    proxies_.clear();
+    std::vector<std::pair<int, int>> seeds;
+    for (const auto& m : members) {
+        const int f = m[std::uniform_int_distribution<std::size_t>(0, m.size() - 1)(rng)];
+        seeds.emplace_back(f, static_cast<int>(proxies_.size()));
+        proxies_.push_back(faces_.normal[f]);
+    }
+    regions_ = static_cast<int>(proxies_.size());
+    grow(seeds);
+    finish_step();
+    while (!target_reached()) {
+        const int before = regions_;
+        insert_round();
+        if (regions_ == before)
+            break; // every region is a single face
+        for (int k = 0; k < options_.insert_relax_steps; ++k)
+            lloyd_step();
+        const double done = options_.regions > 0 ? double(regions_) / target_regions() : 0.5;
+        report_progress(options_.progress, "segmentation", 0.5 * std::min(done, 1.0));
+    }
+    relax(options_.max_iterations);
+}
+
+// --- tentative teleporting ------------------------------------------------------------------------
+
+// The adjacent region pair (kept, removed) of the `rank`-th smallest merge cost; (-1, -1) if none.
+// With fitted proxies a region's energy is 2 (A - |sum a n|), so merging i and j costs 2 (|s_i| + |s_j| - |s_i + s_j|).
+std::pair<int, int> VsaSegmenter::Impl::merge_candidate(int rank) const
+{
+    const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
+    std::vector<std::pair<int, int>> pairs;
+    for (int f = 0; f < faces_.size(); ++f)
+        for (int g : faces_.adjacent[f])
+            if (g >= 0 && labels_[f] < labels_[g])
+                pairs.emplace_back(labels_[f], labels_[g]);
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    if (rank >= static_cast<int>(pairs.size()))
+        return {-1, -1};
+    auto cost = [&](const std::pair<int, int>& p) {
+        return sums[p.first].norm() + sums[p.second].norm() - (sums[p.first] + sums[p.second]).norm();
+    };
+    std::stable_sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) { return cost(a) < cost(b); });
+    return pairs[rank];
+}
+
+bool VsaSegmenter::Impl::try_teleport()
+{
+    if (regions_ == 0)
+        seed();
+    const auto [kept, removed] = merge_candidate(rejected_in_a_row_);
+    if (kept < 0)
+        return false;
+    const Snapshot before = snapshot();
+    for (int& r : labels_)
+        if (r == removed)
+            r = kept;
+    fit_proxies();
+    const auto errors = region_errors();
+    const auto best = best_faces();
+    int worst = -1;
+    for (int r = 0; r < regions_; ++r)
+        if (r != removed && (worst < 0 || errors[r] > errors[worst]))
+            worst = r;
+    const int f = worst >= 0 ? worst_face(worst, best[worst]) : -1;
+    if (f < 0) {
+        restore(before);
+        return false;
+    }
+    ++teleports_tried_;
+    proxies_[removed] = faces_.normal[f];
+    flood_from_best_faces({{f, removed}});
+    finish_step();
+    for (int k = 0; k < options_.teleport_relax_steps; ++k)
+        lloyd_step();
+    if (energy_ < before.energy * (1.0 - kRelativeDecrease)) {
+        ++teleports_kept_;
+        rejected_in_a_row_ = 0;
+        relax(options_.max_iterations);
+        return true;
+    }
+    const bool was_converged = converged_;
+    restore(before);
+    ++rejected_in_a_row_;
+    if (!was_converged)
+        relax(options_.max_iterations);
+    return false;
+}
+
+// --- splitting regions that are not disks ---------------------------------------------------------
+
+// A region is kept if it is a disk; with holes only if it is nearly a height field over its proxy plane:
+// its projected area |sum a n| must be at least hole_min_flatness times its area. A flat face with holes
+// (projected area = area) is kept, an annulus wrapping around a cylinder (projected area about 0) is cut,
+// and so is every closed region and every region with a handle.
+bool VsaSegmenter::Impl::acceptable(int region, const RegionTopology& topology, const std::vector<Vec3>& sums,
+                                    const std::vector<double>& areas) const
+{
+    if (!topology.is_disk_with_holes())
+        return false;
+    return topology.boundary_loops == 1 || sums[region].norm() >= options_.hole_min_flatness * areas[region];
+}
+
+// Splits a region by flooding it from two seeds: its best-fitting face and its worst one (the farthest
+// face from the first where all distortions are equal), each with its own normal as proxy.
+void VsaSegmenter::Impl::split_region(int region, int best)
+{
+    int other = worst_face(region, best);
+    if (other < 0)
+        return;
+    for (int& r : labels_)
+        if (r == region)
+            r = -1;
+    proxies_[region] = faces_.normal[best];
+    proxies_.push_back(faces_.normal[other]);
+    grow({{best, region}, {other, regions_}});
+    ++regions_;
+    ++regions_split_;
+    for (int& r : labels_)
+        if (r < 0)
+            r = region; // unreachable for a connected region
+}
+
+int VsaSegmenter::Impl::split_non_disks()
+{
+    if (regions_ == 0)
+        seed();
+    const int before = regions_split_;
+    for (int pass = 0; pass < kMaxSplitPasses; ++pass) {
+        const auto topology = region_topology(mesh_, labels_, regions_);
+        const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
+        std::vector<double> areas(regions_, 0.0);
+        for (int f = 0; f < faces_.size(); ++f)
+            areas[labels_[f]] += faces_.area[f];
+        const auto best = best_faces();
+        std::vector<int> bad;
+        for (int r = 0; r < regions_; ++r)
+            if (!acceptable(r, topology[r], sums, areas))
+                bad.push_back(r);
+        if (bad.empty())
+            break;
+        for (int r : bad)
+            split_region(r, best[r]);
+        fit_proxies();
+        energy_ = compute_energy();
+    }
+    return regions_split_ - before;
+}
+
+Segmentation VsaSegmenter::Impl::result() const
+{
+    Segmentation s;
+    s.face_region = labels_;
+    s.num_regions = regions_;
+    s.proxy_normals = proxies_;
+    s.energy = energy_;
+    s.iterations = iterations_;
+    s.teleports_tried = teleports_tried_;
+    s.teleports_kept = teleports_kept_;
+    s.regions_split = regions_split_;
+    return s;
+}
+
+// --- public interface -----------------------------------------------------------------------------
+
+VsaSegmenter::VsaSegmenter(const TriMesh& mesh, const VsaOptions& options) : impl_(std::make_unique<Impl>(mesh, options)) {}
+VsaSegmenter::~VsaSegmenter() = default;
+VsaSegmenter::VsaSegmenter(VsaSegmenter&&) noexcept = default;
+VsaSegmenter& VsaSegmenter::operator=(VsaSegmenter&&) noexcept = default;
+
+void VsaSegmenter::seed() { impl_->seed(); }
+double VsaSegmenter::lloyd_step() { return impl_->lloyd_step(); }
+int VsaSegmenter::relax(int max_steps) { return impl_->relax(max_steps); }
+bool VsaSegmenter::try_teleport() { return impl_->try_teleport(); }
+int VsaSegmenter::split_non_disks() { return impl_->split_non_disks(); }
+const std::vector<int>& VsaSegmenter::labels() const { return impl_->labels(); }
+int VsaSegmenter::num_regions() const { return impl_->num_regions(); }
+double VsaSegmenter::energy() const { return impl_->energy(); }
+const std::vector<Vec3>& VsaSegmenter::proxy_normals() const { return impl_->proxies(); }
+Segmentation VsaSegmenter::result() const { return impl_->result(); }
+
+Segmentation segment_vsa(const TriMesh& mesh, const VsaOptions& options)
+{
+    VsaSegmenter vsa(mesh, options);
+    vsa.seed();
+    const int teleports = options.max_teleports < 0 ? vsa.num_regions() / 2 : options.max_teleports;
+    for (int k = 0; k < teleports; ++k) {
+        vsa.try_teleport();
+        report_progress(options.progress, "segmentation", 0.5 + 0.5 * (k + 1) / teleports);
+    }
+    if (options.split_non_disks)
+        vsa.split_non_disks();
+    report_progress(options.progress, "segmentation", 1.0);
+    Segmentation result = vsa.result();
+#ifdef REMESH_CHECK_INVARIANTS
+    if (options.split_non_disks)
+        for (const auto& t : region_topology(mesh, result.face_region, result.num_regions))
+            if (!t.is_disk_with_holes())
+                throw Error("segment_vsa: a region is not a disk after splitting");
+#endif
+    return result;
+}
+
+double l21_energy(const TriMesh& mesh, const std::vector<int>& face_region, int num_regions)
+{
+    if (face_region.size() != mesh.n_faces())
+        throw InvalidInput("l21_energy: " + std::to_string(face_region.size()) + " labels for " +
+                           std::to_string(mesh.n_faces()) + " faces");
+    for (int r : face_region)
+        if (r < 0 || r >= num_regions)
+            throw InvalidInput("l21_energy: label " + std::to_string(r) + " outside [0, " + std::to_string(num_regions) + ")");
+    const FaceData faces = segment_detail::compute_face_data(mesh);
+    auto proxies = segment_detail::weighted_normal_sums(faces, face_region, num_regions);
+    for (Vec3& n : proxies)
+        if (n.norm() > 0.0)
+            n.normalize();
+    double e = 0.0;
+    for (int f = 0; f < faces.size(); ++f)
+        e += faces.area[f] * (faces.normal[f] - proxies[face_region[f]]).squaredNorm();
+    return e;
+}
+
+} // namespace remesh
