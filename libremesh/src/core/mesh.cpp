@@ -4,6 +4,8 @@
 #include "remesh/core/errors.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <numeric>
 #include <string>
 
 namespace remesh {
@@ -34,15 +36,28 @@ double bounding_box_diagonal(const TriMesh& mesh)
     return (hi - lo).norm();
 }
 
-TriMesh build_trimesh(const PolygonMesh& in)
+namespace {
+
+/// A triangle of the fan triangulation, with the polygon face it came from.
+struct Triangle {
+    std::array<int, 3> v;
+    int face;
+};
+
+std::string face_text(const PolygonMesh& in, int f)
 {
-    TriMesh mesh;
-    mesh.reserve(in.points.size(), 3 * in.faces.size(), 2 * in.faces.size());
-    std::vector<TriMesh::VertexHandle> vh;
-    vh.reserve(in.points.size());
-    for (const Vec3& p : in.points)
-        vh.push_back(mesh.add_vertex(to_openmesh(p)));
+    std::string s = "face " + std::to_string(f) + " (vertices";
+    for (int v : in.faces[f])
+        s += " " + std::to_string(v);
+    return s + ")";
+}
+
+/// Fan-triangulates every face from its first vertex; InvalidInput for short faces and bad indices.
+std::vector<Triangle> fan_triangles(const PolygonMesh& in)
+{
     const int nv = static_cast<int>(in.points.size());
+    std::vector<Triangle> triangles;
+    triangles.reserve(in.faces.size());
     for (std::size_t f = 0; f < in.faces.size(); ++f) {
         const auto& face = in.faces[f];
         if (face.size() < 3)
@@ -51,13 +66,85 @@ TriMesh build_trimesh(const PolygonMesh& in)
             if (v < 0 || v >= nv)
                 throw InvalidInput("face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
                                    " which does not exist (" + std::to_string(nv) + " vertices)");
-        for (std::size_t k = 1; k + 1 < face.size(); ++k) {
-            const auto fh = mesh.add_face(vh[face[0]], vh[face[k]], vh[face[k + 1]]);
-            if (!fh.is_valid())
-                throw TopologyError("face " + std::to_string(f) + " (vertices " + std::to_string(face[0]) + ", " +
-                                    std::to_string(face[k]) + ", " + std::to_string(face[k + 1]) +
-                                    ") cannot be added: non-manifold edge or vertex, or inconsistent orientation");
+        for (std::size_t k = 1; k + 1 < face.size(); ++k)
+            triangles.push_back({{face[0], face[k], face[k + 1]}, static_cast<int>(f)});
+    }
+    return triangles;
+}
+
+/// Disjoint sets over triangle corners (3 t + k), for the fans around each vertex.
+int find_root(std::vector<int>& parent, int x)
+{
+    while (parent[x] != x)
+        x = parent[x] = parent[parent[x]];
+    return x;
+}
+
+/// Throws TopologyError for the first triangle OpenMesh's add_face would refuse (so it never logs): a
+/// repeated vertex, a directed edge used twice (a non-manifold edge or inconsistent orientation), or a
+/// vertex whose triangles form more than one fan.
+void check_manifold(const PolygonMesh& in, const std::vector<Triangle>& triangles)
+{
+    const auto key = [](int a, int b) { return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b); };
+    std::vector<std::pair<std::uint64_t, int>> halfedges; // (directed edge, corner at its start)
+    halfedges.reserve(3 * triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+        const auto& v = triangles[t].v;
+        if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
+            throw TopologyError(face_text(in, triangles[t].face) + " repeats a vertex (degenerate face)");
+        for (int k = 0; k < 3; ++k)
+            halfedges.emplace_back(key(v[k], v[(k + 1) % 3]), static_cast<int>(3 * t + k));
+    }
+    std::sort(halfedges.begin(), halfedges.end());
+    for (std::size_t i = 1; i < halfedges.size(); ++i)
+        if (halfedges[i].first == halfedges[i - 1].first) {
+            const int a = static_cast<int>(halfedges[i].first >> 32), b = static_cast<int>(halfedges[i].first);
+            throw TopologyError(face_text(in, triangles[halfedges[i].second / 3].face) + " uses edge (" +
+                                std::to_string(a) + ", " + std::to_string(b) + ") in the same direction as " +
+                                face_text(in, triangles[halfedges[i - 1].second / 3].face) +
+                                ": non-manifold edge or inconsistent orientation");
         }
+    // Join the corners of two triangles across each interior edge, at both of its ends.
+    std::vector<int> parent(3 * triangles.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto corner_of = [&](int corner, int k) { return 3 * (corner / 3) + (corner % 3 + k) % 3; };
+    for (const auto& [edge, corner] : halfedges) {
+        const auto twin = std::lower_bound(halfedges.begin(), halfedges.end(),
+                                           std::pair{key(static_cast<int>(edge), static_cast<int>(edge >> 32)), 0});
+        if (twin == halfedges.end() || twin->first != key(static_cast<int>(edge), static_cast<int>(edge >> 32)))
+            continue;
+        // corner starts a -> b; twin starts b -> a: a is corner and twin's next; b is corner's next and twin.
+        parent[find_root(parent, corner)] = find_root(parent, corner_of(twin->second, 1));
+        parent[find_root(parent, corner_of(corner, 1))] = find_root(parent, twin->second);
+    }
+    std::vector<int> fan(in.points.size(), -1);
+    for (std::size_t c = 0; c < parent.size(); ++c) {
+        const int v = triangles[c / 3].v[c % 3];
+        const int root = find_root(parent, static_cast<int>(c));
+        if (fan[v] < 0)
+            fan[v] = root;
+        else if (fan[v] != root)
+            throw TopologyError(face_text(in, triangles[c / 3].face) + " touches vertex " + std::to_string(v) +
+                                " of another fan of faces: non-manifold vertex");
+    }
+}
+
+} // namespace
+
+TriMesh build_trimesh(const PolygonMesh& in)
+{
+    const std::vector<Triangle> triangles = fan_triangles(in);
+    check_manifold(in, triangles);
+    TriMesh mesh;
+    mesh.reserve(in.points.size(), 3 * triangles.size(), triangles.size());
+    std::vector<TriMesh::VertexHandle> vh;
+    vh.reserve(in.points.size());
+    for (const Vec3& p : in.points)
+        vh.push_back(mesh.add_vertex(to_openmesh(p)));
+    for (const Triangle& t : triangles) {
+        const auto fh = mesh.add_face(vh[t.v[0]], vh[t.v[1]], vh[t.v[2]]);
+        if (!fh.is_valid()) // not expected after check_manifold
+            throw TopologyError(face_text(in, t.face) + " cannot be added to the half-edge mesh");
     }
     mesh.update_face_normals();
     return mesh;
