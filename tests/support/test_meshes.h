@@ -119,4 +119,37 @@ inline PolygonMesh make_sphere(int n, double r = 1.0)
     return m;
 }
 
+/// A torus around the z axis (major radius R, minor radius r), nu segments around the axis, nv around the tube; closed, outward oriented.
+inline PolygonMesh make_torus(int nu, int nv, double R = 2.0, double r = 0.5)
+{
+    PolygonMesh m;
+    for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+            const double u = 2 * std::numbers::pi * i / nu, v = 2 * std::numbers::pi * j / nv;
+            m.points.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+        }
+    auto id = [&](int i, int j) { return (i % nu) * nv + (j % nv); };
+    for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nv; ++j) {
+            m.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+            m.faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+    return m;
+}
+
+/// Two meshes side by side as one mesh of two components (b translated by `offset`).
+inline PolygonMesh make_union(const PolygonMesh& a, const PolygonMesh& b, const Vec3& offset)
+{
+    PolygonMesh m = a;
+    const int base = static_cast<int>(a.points.size());
+    for (const Vec3& p : b.points)
+        m.points.push_back(p + offset);
+    for (auto face : b.faces) {
+        for (int& v : face)
+            v += base;
+        m.faces.push_back(face);
+    }
+    return m;
+}
+
 } // namespace remesh::test

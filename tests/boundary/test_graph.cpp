@@ -1,0 +1,216 @@
+// Tests of the segmentation graph: anchors, arcs and ordered region boundary loops (paper Section 4).
+#include "remesh/boundary/graph.h"
+#include "remesh/core/errors.h"
+#include "remesh/io/io.h"
+#include "remesh/segment/topology.h"
+#include "remesh/segment/vsa.h"
+#include "test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+namespace remesh {
+namespace {
+
+int face_region_of(const TriMesh& mesh, const std::vector<int>& labels, TriMesh::HalfedgeHandle h)
+{
+    const auto f = mesh.face_handle(h);
+    return f.is_valid() ? labels[f.idx()] : -1;
+}
+
+// Checks the graph against the mesh: arcs are edge paths with the stated regions on their sides, every
+// separating edge is on exactly one arc, the arc ends are the anchors, loops are closed and walked with
+// their region on the left.
+void expect_valid_graph(const TriMesh& mesh, const std::vector<int>& labels, int regions, const SegmentationGraph& g,
+                        int min_arcs = 3)
+{
+    std::map<int, int> edge_use; // edge -> number of arcs on it
+    std::set<int> ends;
+    for (const Arc& arc : g.arcs) {
+        ASSERT_GE(arc.vertices.size(), 2u);
+        EXPECT_GE(arc.left_region, 0);
+        EXPECT_NE(arc.left_region, arc.right_region);
+        ends.insert(arc.vertices.front());
+        ends.insert(arc.vertices.back());
+        for (std::size_t i = 0; i + 1 < arc.vertices.size(); ++i) {
+            const auto h = mesh.find_halfedge(TriMesh::VertexHandle(arc.vertices[i]), TriMesh::VertexHandle(arc.vertices[i + 1]));
+            ASSERT_TRUE(h.is_valid()) << "arc vertices " << arc.vertices[i] << ", " << arc.vertices[i + 1] << " share no edge";
+            EXPECT_EQ(face_region_of(mesh, labels, h), arc.left_region);
+            EXPECT_EQ(face_region_of(mesh, labels, mesh.opposite_halfedge_handle(h)), arc.right_region);
+            ++edge_use[mesh.edge_handle(h).idx()];
+        }
+    }
+    for (auto e : mesh.edges()) {
+        const int a = face_region_of(mesh, labels, mesh.halfedge_handle(e, 0));
+        const int b = face_region_of(mesh, labels, mesh.halfedge_handle(e, 1));
+        EXPECT_EQ(edge_use[e.idx()], a != b ? 1 : 0) << "edge " << e.idx();
+    }
+    EXPECT_EQ(std::set<int>(g.anchors.begin(), g.anchors.end()), ends);
+    ASSERT_EQ(static_cast<int>(g.regions.size()), regions);
+    for (int r = 0; r < regions; ++r) {
+        double outer = -1.0;
+        for (const RegionLoop& loop : g.regions[r].loops) {
+            ASSERT_FALSE(loop.arcs.empty());
+            EXPECT_GE(static_cast<int>(loop.arcs.size()), min_arcs);
+            double length = 0.0;
+            for (std::size_t k = 0; k < loop.arcs.size(); ++k) {
+                const LoopArc& u = loop.arcs[k];
+                const LoopArc& next = loop.arcs[(k + 1) % loop.arcs.size()];
+                const Arc& a = g.arcs[u.arc];
+                const Arc& b = g.arcs[next.arc];
+                EXPECT_EQ(u.reversed ? a.right_region : a.left_region, r);
+                EXPECT_EQ(u.reversed ? a.vertices.front() : a.vertices.back(), next.reversed ? b.vertices.back() : b.vertices.front());
+                for (std::size_t i = 0; i + 1 < a.vertices.size(); ++i)
+                    length += (mesh.point(TriMesh::VertexHandle(a.vertices[i])) - mesh.point(TriMesh::VertexHandle(a.vertices[i + 1]))).norm();
+            }
+            if (outer < 0.0)
+                outer = length;
+            EXPECT_LE(length, outer + 1e-12) << "the outer loop of region " << r << " is not the longest";
+        }
+    }
+}
+
+std::vector<int> cube_side_labels(const TriMesh& mesh)
+{
+    std::vector<int> labels;
+    for (auto f : mesh.faces()) {
+        const auto n = mesh.calc_face_normal(f);
+        int axis = 0;
+        for (int k = 1; k < 3; ++k)
+            if (std::abs(n[k]) > std::abs(n[axis]))
+                axis = k;
+        labels.push_back(2 * axis + (n[axis] > 0 ? 1 : 0));
+    }
+    return labels;
+}
+
+TEST(SegmentationGraph, CubeSidesGiveTheCubeGraph)
+{
+    const TriMesh mesh = build_trimesh(test::make_cube(5));
+    const auto labels = cube_side_labels(mesh);
+    const SegmentationGraph g = build_segmentation_graph(mesh, labels, 6);
+    expect_valid_graph(mesh, labels, 6, g, 4);
+    EXPECT_EQ(g.anchors.size(), 8u);
+    EXPECT_EQ(g.arcs.size(), 12u);
+    for (const auto& region : g.regions) {
+        ASSERT_EQ(region.loops.size(), 1u);
+        EXPECT_EQ(region.loops[0].arcs.size(), 4u);
+    }
+    for (int v : g.anchors) { // the anchors are the cube's corners
+        const auto p = mesh.point(TriMesh::VertexHandle(v));
+        for (int k = 0; k < 3; ++k)
+            EXPECT_TRUE(p[k] == 0.0 || p[k] == 1.0);
+    }
+}
+
+TEST(SegmentationGraph, SingleSquareRegionIsSplitAtItsCorners)
+{
+    const TriMesh mesh = build_trimesh(test::make_grid(10, 10));
+    const std::vector<int> labels(mesh.n_faces(), 0);
+    const SegmentationGraph g = build_segmentation_graph(mesh, labels, 1);
+    expect_valid_graph(mesh, labels, 1, g);
+    for (const Arc& arc : g.arcs)
+        EXPECT_EQ(arc.right_region, -1);
+    std::set<int> anchors(g.anchors.begin(), g.anchors.end());
+    for (int corner : {0, 10, 110, 120})
+        EXPECT_TRUE(anchors.count(corner)) << "square corner " << corner << " is not an anchor";
+    ASSERT_EQ(g.regions[0].loops.size(), 1u);
+}
+
+TEST(SegmentationGraph, CircleWithoutAnchorsGetsInsertedSharedAnchors)
+{
+    // A disk region inside an annulus region of a planar grid; with the corner split disabled, the circle
+    // gets exactly min_arcs_per_loop arcs from inserted anchors.
+    const TriMesh mesh = build_trimesh(test::make_grid(40, 40));
+    std::vector<int> labels;
+    for (auto f : mesh.faces()) {
+        const auto c = mesh.calc_face_centroid(f);
+        labels.push_back((c[0] - 0.5) * (c[0] - 0.5) + (c[1] - 0.5) * (c[1] - 0.5) < 0.09 ? 1 : 0);
+    }
+    GraphOptions options;
+    options.corner_angle_deg = 180.0;
+    options.min_arcs_per_loop = 4;
+    const SegmentationGraph g = build_segmentation_graph(mesh, labels, 2, options);
+    expect_valid_graph(mesh, labels, 2, g, 4);
+    ASSERT_EQ(g.regions[1].loops.size(), 1u);
+    ASSERT_EQ(g.regions[0].loops.size(), 2u);
+    EXPECT_EQ(g.regions[1].loops[0].arcs.size(), 4u);
+    // The hole loop of the annulus uses the same arcs as the disk's loop, walked the other way.
+    std::set<int> disk, hole;
+    for (const LoopArc& u : g.regions[1].loops[0].arcs) {
+        disk.insert(u.arc);
+        EXPECT_EQ(g.arcs[u.arc].right_region == 1, u.reversed);
+    }
+    for (const LoopArc& u : g.regions[0].loops[1].arcs)
+        hole.insert(u.arc);
+    EXPECT_EQ(disk, hole);
+    for (const LoopArc& u : g.regions[0].loops[0].arcs)
+        EXPECT_EQ(g.arcs[u.arc].right_region, -1);
+}
+
+TEST(SegmentationGraph, ArcsAreSplitAtCornersButNotAtStaircaseNoise)
+{
+    // Lower-left quadrant against the rest: the arc between them turns by 90 degrees at (0.5, 0.5).
+    const int n = 20;
+    const TriMesh mesh = build_trimesh(test::make_grid(n, n));
+    std::vector<int> quadrant, diagonal;
+    for (auto f : mesh.faces()) {
+        const auto c = mesh.calc_face_centroid(f);
+        quadrant.push_back(c[0] < 0.5 && c[1] < 0.5 ? 1 : 0);
+        diagonal.push_back(c[0] + c[1] < 1.0 ? 1 : 0);
+    }
+    const SegmentationGraph q = build_segmentation_graph(mesh, quadrant, 2);
+    expect_valid_graph(mesh, quadrant, 2, q);
+    const int centre = (n / 2) * (n + 1) + n / 2;
+    EXPECT_TRUE(std::count(q.anchors.begin(), q.anchors.end(), centre));
+    // The diagonal boundary is a staircase of grid edges: one arc between the two mesh-boundary anchors.
+    const SegmentationGraph d = build_segmentation_graph(mesh, diagonal, 2);
+    expect_valid_graph(mesh, diagonal, 2, d);
+    int inner = 0;
+    for (const Arc& arc : d.arcs)
+        inner += arc.right_region >= 0 ? 1 : 0;
+    EXPECT_EQ(inner, 1);
+}
+
+TEST(SegmentationGraph, VsaSegmentationsGiveValidGraphs)
+{
+    for (const auto& input : {test::make_cylinder(48, 10, 1.0, 1.0), test::make_torus(40, 16), test::make_sphere(16)}) {
+        const TriMesh mesh = build_trimesh(input);
+        VsaOptions options;
+        options.regions = 5;
+        const Segmentation s = segment_vsa(mesh, options);
+        const SegmentationGraph g = build_segmentation_graph(mesh, s.face_region, s.num_regions);
+        expect_valid_graph(mesh, s.face_region, s.num_regions, g);
+    }
+}
+
+TEST(SegmentationGraph, FandiskGraphSatisfiesEulersFormula)
+{
+    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.obj")));
+    VsaOptions options;
+    options.regions = 30;
+    const Segmentation s = segment_vsa(mesh, options);
+    const SegmentationGraph g = build_segmentation_graph(mesh, s.face_region, s.num_regions);
+    expect_valid_graph(mesh, s.face_region, s.num_regions, g);
+    // A closed genus-0 surface cut into disks: anchors - arcs + regions = 2 (holes disconnect the
+    // graph: each adds one component, V - E + F = 1 + components).
+    int holes = 0;
+    for (const auto& region : g.regions)
+        holes += static_cast<int>(region.loops.size()) - 1;
+    EXPECT_EQ(static_cast<int>(g.anchors.size()) - static_cast<int>(g.arcs.size()) + s.num_regions, 2 + holes);
+}
+
+TEST(SegmentationGraph, BadLabelsAreInvalidInput)
+{
+    const TriMesh mesh = build_trimesh(test::make_grid(2, 2));
+    EXPECT_THROW(build_segmentation_graph(mesh, std::vector<int>(3, 0), 1), InvalidInput);
+    EXPECT_THROW(build_segmentation_graph(mesh, std::vector<int>(8, 2), 2), InvalidInput);
+    GraphOptions options;
+    options.min_arcs_per_loop = 0;
+    EXPECT_THROW(build_segmentation_graph(mesh, std::vector<int>(8, 0), 1, options), InvalidInput);
+}
+
+} // namespace
+} // namespace remesh

@@ -1,0 +1,234 @@
+// Tests of the VSA segmentation with L2,1 and tentative teleporting (paper Section 3).
+#include "remesh/core/errors.h"
+#include "remesh/io/io.h"
+#include "remesh/segment/topology.h"
+#include "remesh/segment/vsa.h"
+#include "test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace remesh {
+namespace {
+
+// L2,1 energy recomputed from OpenMesh's own normals and areas (independent of the library's face arrays).
+double independent_energy(const TriMesh& mesh, const std::vector<int>& labels, int regions)
+{
+    std::vector<Vec3> sums(regions, Vec3::Zero());
+    std::vector<Vec3> normals;
+    std::vector<double> areas;
+    for (auto f : mesh.faces()) {
+        normals.push_back(to_eigen(mesh.calc_face_normal(f)));
+        areas.push_back(mesh.calc_face_area(f));
+        sums[labels[f.idx()]] += areas.back() * normals.back();
+    }
+    double e = 0.0;
+    for (auto f : mesh.faces())
+        e += areas[f.idx()] * (normals[f.idx()] - sums[labels[f.idx()]].normalized()).squaredNorm();
+    return e;
+}
+
+void expect_partition(const TriMesh& mesh, const Segmentation& s)
+{
+    ASSERT_EQ(s.face_region.size(), mesh.n_faces());
+    std::vector<int> count(s.num_regions, 0);
+    for (int r : s.face_region) {
+        ASSERT_GE(r, 0);
+        ASSERT_LT(r, s.num_regions);
+        ++count[r];
+    }
+    for (int r = 0; r < s.num_regions; ++r)
+        EXPECT_GT(count[r], 0) << "region " << r << " is empty";
+}
+
+void expect_disks(const TriMesh& mesh, const Segmentation& s)
+{
+    const auto topology = region_topology(mesh, s.face_region, s.num_regions);
+    for (int r = 0; r < s.num_regions; ++r)
+        EXPECT_TRUE(topology[r].is_disk_with_holes())
+            << "region " << r << ": components " << topology[r].components << ", loops " << topology[r].boundary_loops
+            << ", genus " << topology[r].genus;
+}
+
+TEST(Vsa, CubeGivesItsSixFacesWithZeroEnergy)
+{
+    const TriMesh mesh = build_trimesh(test::make_cube(4, 3.0));
+    VsaOptions options;
+    options.regions = 6;
+    const Segmentation s = segment_vsa(mesh, options);
+    ASSERT_EQ(s.num_regions, 6);
+    EXPECT_NEAR(s.energy, 0.0, 1e-12);
+    EXPECT_NEAR(l21_energy(mesh, s.face_region, s.num_regions), 0.0, 1e-12);
+    // Every region is exactly the faces of one cube side: one normal per region, six different normals.
+    std::vector<std::set<std::tuple<long, long, long>>> normals(6);
+    for (auto f : mesh.faces()) {
+        const auto n = mesh.calc_face_normal(f);
+        normals[s.face_region[f.idx()]].insert({std::lround(n[0]), std::lround(n[1]), std::lround(n[2])});
+    }
+    std::set<std::tuple<long, long, long>> all;
+    for (const auto& n : normals) {
+        EXPECT_EQ(n.size(), 1u);
+        all.insert(n.begin(), n.end());
+    }
+    EXPECT_EQ(all.size(), 6u);
+    expect_disks(mesh, s);
+}
+
+TEST(Vsa, PlanarSquareIsOneDisk)
+{
+    const TriMesh mesh = build_trimesh(test::make_grid(12, 9, 2.0, 1.5));
+    VsaOptions options;
+    options.regions = 1;
+    const Segmentation s = segment_vsa(mesh, options);
+    ASSERT_EQ(s.num_regions, 1);
+    EXPECT_NEAR(s.energy, 0.0, 1e-12);
+    const auto t = region_topology(mesh, s.face_region, 1)[0];
+    EXPECT_EQ(t.components, 1);
+    EXPECT_EQ(t.boundary_loops, 1);
+    EXPECT_EQ(t.genus, 0);
+    EXPECT_EQ(t.euler, 1);
+}
+
+TEST(Vsa, CylinderWithoutCapsIsCutIntoDisks)
+{
+    const TriMesh mesh = build_trimesh(test::make_cylinder(48, 10, 1.0, 1.0));
+    for (int regions : {1, 2, 3}) {
+        VsaOptions options;
+        options.regions = regions;
+        const Segmentation s = segment_vsa(mesh, options);
+        expect_partition(mesh, s);
+        const auto topology = region_topology(mesh, s.face_region, s.num_regions);
+        for (int r = 0; r < s.num_regions; ++r) {
+            EXPECT_TRUE(topology[r].is_disk_with_holes());
+            EXPECT_EQ(topology[r].boundary_loops, 1) << "S = " << regions << ": region " << r << " wraps around the axis";
+        }
+        if (regions == 1)
+            EXPECT_GE(s.regions_split, 1);
+    }
+}
+
+TEST(Vsa, ClosedAndHandleRegionsAreSplit)
+{
+    for (const auto& input : {test::make_sphere(12), test::make_torus(40, 16)}) {
+        const TriMesh mesh = build_trimesh(input);
+        VsaOptions options;
+        options.regions = 1;
+        const Segmentation s = segment_vsa(mesh, options);
+        expect_partition(mesh, s);
+        expect_disks(mesh, s);
+        EXPECT_GE(s.num_regions, 2);
+    }
+}
+
+TEST(Vsa, RegionTopologyOfKnownSurfaces)
+{
+    // Whole surfaces as one region: V - E + F and the loops are those of the surface itself.
+    const TriMesh cylinder = build_trimesh(test::make_cylinder(16, 4));
+    const auto c = region_topology(cylinder, std::vector<int>(cylinder.n_faces(), 0), 1)[0];
+    EXPECT_EQ(c.euler, 0);
+    EXPECT_EQ(c.boundary_loops, 2);
+    EXPECT_EQ(c.genus, 0);
+    const TriMesh torus = build_trimesh(test::make_torus(12, 8));
+    const auto t = region_topology(torus, std::vector<int>(torus.n_faces(), 0), 1)[0];
+    EXPECT_EQ(t.euler, 0);
+    EXPECT_EQ(t.boundary_loops, 0);
+    EXPECT_EQ(t.genus, 1);
+    EXPECT_FALSE(t.is_disk_with_holes());
+}
+
+TEST(Vsa, RealMeshIsPartitionedIntoDisksWithTheReportedEnergy)
+{
+    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.obj")));
+    VsaOptions options;
+    options.regions = 30;
+    options.max_teleports = 4;
+    const Segmentation s = segment_vsa(mesh, options);
+    expect_partition(mesh, s);
+    expect_disks(mesh, s);
+    EXPECT_GE(s.num_regions, 30);
+    EXPECT_GE(s.teleports_tried, s.teleports_kept);
+    const double e = independent_energy(mesh, s.face_region, s.num_regions);
+    EXPECT_NEAR(s.energy, e, 1e-9 * (1.0 + e));
+    EXPECT_NEAR(l21_energy(mesh, s.face_region, s.num_regions), e, 1e-9 * (1.0 + e));
+}
+
+TEST(Vsa, DeterministicForASeed)
+{
+    const TriMesh mesh = build_trimesh(test::make_sphere(16));
+    VsaOptions options;
+    options.regions = 9;
+    options.max_teleports = 3;
+    options.seed = 7;
+    const Segmentation a = segment_vsa(mesh, options);
+    const Segmentation b = segment_vsa(mesh, options);
+    EXPECT_EQ(a.face_region, b.face_region);
+    EXPECT_EQ(a.energy, b.energy);
+}
+
+TEST(Vsa, TeleportsAndRelaxationNeverRaiseTheEnergy)
+{
+    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.obj")));
+    VsaOptions options;
+    options.regions = 20;
+    VsaSegmenter vsa(mesh, options);
+    vsa.seed();
+    for (int k = 0; k < 4; ++k) {
+        const double before = vsa.energy();
+        const int regions = vsa.num_regions();
+        vsa.try_teleport();
+        EXPECT_LE(vsa.energy(), before);
+        EXPECT_EQ(vsa.num_regions(), regions);
+        EXPECT_NEAR(vsa.energy(), l21_energy(mesh, vsa.labels(), vsa.num_regions()), 1e-9);
+    }
+    const double before = vsa.energy();
+    vsa.relax(50);
+    EXPECT_LE(vsa.energy(), before);
+}
+
+TEST(Vsa, SeveralComponentsGetTheirOwnRegions)
+{
+    const TriMesh mesh = build_trimesh(test::make_union(test::make_cube(3), test::make_cube(3), Vec3(2.0, 0.0, 0.0)));
+    VsaOptions options;
+    options.regions = 12;
+    const Segmentation s = segment_vsa(mesh, options);
+    ASSERT_EQ(s.num_regions, 12);
+    EXPECT_NEAR(s.energy, 0.0, 1e-12);
+    options.regions = 1; // fewer regions than components: one per component
+    const Segmentation t = segment_vsa(mesh, options);
+    EXPECT_GE(t.num_regions, 2);
+    expect_disks(mesh, t);
+}
+
+TEST(Vsa, ToleranceChoosesTheRegionCount)
+{
+    const TriMesh mesh = build_trimesh(test::make_sphere(16));
+    VsaOptions options;
+    options.tolerance = 0.01;
+    options.split_non_disks = false;
+    const Segmentation s = segment_vsa(mesh, options);
+    double area = 0.0;
+    for (auto f : mesh.faces())
+        area += mesh.calc_face_area(f);
+    EXPECT_LE(s.energy, options.tolerance * area);
+    EXPECT_GT(s.num_regions, 1);
+}
+
+TEST(Vsa, BadRequestsAreInvalidInput)
+{
+    const TriMesh mesh = build_trimesh(test::make_grid(2, 2)); // 8 faces
+    VsaOptions options;
+    options.regions = 9;
+    EXPECT_THROW(segment_vsa(mesh, options), InvalidInput);
+    options.regions = 0;
+    EXPECT_THROW(segment_vsa(mesh, options), InvalidInput);
+    options.regions = -3;
+    EXPECT_THROW(segment_vsa(mesh, options), InvalidInput);
+    options.regions = 8; // exactly one face per region is allowed
+    EXPECT_EQ(segment_vsa(mesh, options).num_regions, 8);
+    EXPECT_THROW(l21_energy(mesh, std::vector<int>(3, 0), 1), InvalidInput);
+    EXPECT_THROW(l21_energy(mesh, std::vector<int>(8, 1), 1), InvalidInput);
+}
+
+} // namespace
+} // namespace remesh
