@@ -170,6 +170,20 @@ TEST(Lscm, FallbackEmbeddingPutsTheOuterLoopOnACircle)
     }
 }
 
+TEST(Lscm, FoldedInputIsMappedWithoutFlips)
+{
+    // An inner vertex of a planar grid pushed past its two right neighbours: the triangles between them fold over
+    // (their normals point down), so no orientation-preserving conformal map exists and LSCM folds too.
+    for (int row : {3, 1}) { // inside, and next to the boundary
+        auto grid = test::make_grid(6, 6);
+        grid.points[row * 7 + 3].x() += 0.45;
+        const TriMesh mesh = build_trimesh(grid);
+        const RegionParam p = lscm_region(mesh, std::vector<int>(grid.faces.size(), 0), 0);
+        expect_all_counter_clockwise(p);
+        EXPECT_TRUE(p.repaired || p.fallback) << "row " << row;
+    }
+}
+
 TEST(Lscm, ClosedSurfaceCannotBeMapped)
 {
     const PolygonMesh sphere = test::make_sphere(6);

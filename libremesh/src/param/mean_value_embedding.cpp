@@ -1,4 +1,4 @@
-// Floater's mean-value embedding of a region with holes: the flip-free fallback where LSCM folds (paper Section 4).
+// Mean-value (Floater) maps of a region: local repair of LSCM folds, and the flip-free global embedding with holes (paper Section 4).
 #include "region_mesh.h"
 
 #include <Eigen/Sparse>
@@ -35,7 +35,7 @@ ClosedDisk close_holes(const RegionMesh& r)
 
 // Mean-value weights w_ij = (tan(a/2) + tan(b/2)) / |p_j - p_i| summed per triangle corner, plus a tiny
 // uniform share so every weight stays positive (Floater's theorem needs positive weights only).
-Eigen::SparseMatrix<double> mean_value_weights(const ClosedDisk& d)
+Eigen::SparseMatrix<double, Eigen::RowMajor> mean_value_weights(const ClosedDisk& d)
 {
     double mean_edge = 0.0;
     for (const auto& t : d.triangles)
@@ -58,9 +58,57 @@ Eigen::SparseMatrix<double> mean_value_weights(const ClosedDisk& d)
             entries.emplace_back(i, j, (lij > 0.0 ? half_tan / lij : 0.0) + floor_weight);
             entries.emplace_back(i, k, (lik > 0.0 ? half_tan / lik : 0.0) + floor_weight);
         }
-    Eigen::SparseMatrix<double> w(static_cast<Eigen::Index>(d.points.size()), static_cast<Eigen::Index>(d.points.size()));
+    Eigen::SparseMatrix<double, Eigen::RowMajor> w(static_cast<Eigen::Index>(d.points.size()),
+                                                   static_cast<Eigen::Index>(d.points.size()));
     w.setFromTriplets(entries.begin(), entries.end());
     return w;
+}
+
+using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+// Solves sum_j w_ij (x_i - x_j) = 0 for the vertices with free[i] >= 0 (their unknown index), the others
+// fixed at `uv`; writes the solution into uv. False if the solve fails.
+bool solve_harmonic(const RowMatrix& w, const std::vector<int>& free, int num_free, std::vector<Vec2>& uv)
+{
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_free, 2);
+    for (int i = 0; i < static_cast<int>(free.size()); ++i) {
+        if (free[i] < 0)
+            continue;
+        double sum = 0.0;
+        for (RowMatrix::InnerIterator it(w, i); it; ++it) {
+            const int j = static_cast<int>(it.col());
+            if (j == i)
+                continue;
+            sum += it.value();
+            if (free[j] >= 0)
+                entries.emplace_back(free[i], free[j], -it.value());
+            else
+                rhs.row(free[i]) += it.value() * uv[j].transpose();
+        }
+        entries.emplace_back(free[i], free[i], sum);
+    }
+    Eigen::SparseMatrix<double> a(num_free, num_free);
+    a.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
+    solver.compute(a);
+    if (solver.info() != Eigen::Success)
+        return false;
+    const Eigen::MatrixX2d x = solver.solve(rhs);
+    if (solver.info() != Eigen::Success || !x.allFinite())
+        return false;
+    for (int i = 0; i < static_cast<int>(free.size()); ++i)
+        if (free[i] >= 0)
+            uv[i] = x.row(free[i]).transpose();
+    return true;
+}
+
+bool has_flip(const RegionMesh& r, const std::vector<Vec2>& uv)
+{
+    for (const auto& t : r.triangles)
+        if (!(signed_area(uv, t) > 0.0))
+            return true;
+    return false;
 }
 
 // The outer loop on a circle whose circumference is the loop's 3D length, spaced by 3D arc length.
@@ -87,47 +135,62 @@ std::optional<std::vector<Vec2>> solve_mean_value_embedding(const RegionMesh& r)
 {
     const ClosedDisk d = close_holes(r);
     const int n = static_cast<int>(d.points.size());
-    std::vector<int> fixed(n, -1);
+    std::vector<Vec2> uv(n, Vec2::Zero());
+    std::vector<int> free(n, 0);
     const auto circle = circle_positions(r);
-    for (std::size_t i = 0; i < r.loops.front().size(); ++i)
-        fixed[r.loops.front()[i]] = static_cast<int>(i);
-
-    // Row i: sum_j w_ij (x_i - x_j) = 0 for a free vertex, x_i = circle position for a fixed one.
-    const Eigen::SparseMatrix<double> w = mean_value_weights(d);
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
-    for (int i = 0; i < n; ++i) {
-        if (fixed[i] >= 0) {
-            entries.emplace_back(i, i, 1.0);
-            rhs.row(i) = circle[fixed[i]].transpose();
-        }
+    for (std::size_t i = 0; i < r.loops.front().size(); ++i) {
+        uv[r.loops.front()[i]] = circle[i];
+        free[r.loops.front()[i]] = -1;
     }
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> rows = w;
-    for (int i = 0; i < n; ++i) {
-        if (fixed[i] >= 0)
-            continue;
-        double sum = 0.0;
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, i); it; ++it) {
-            if (it.col() == i)
-                continue;
-            entries.emplace_back(i, static_cast<int>(it.col()), -it.value());
-            sum += it.value();
-        }
-        entries.emplace_back(i, i, sum);
-    }
-    Eigen::SparseMatrix<double> a(n, n);
-    a.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
-    solver.compute(a);
-    if (solver.info() != Eigen::Success)
+    int num_free = 0;
+    for (int& f : free)
+        if (f >= 0)
+            f = num_free++;
+    if (!solve_harmonic(mean_value_weights(d), free, num_free, uv))
         return std::nullopt;
-    const Eigen::MatrixX2d x = solver.solve(rhs);
-    if (solver.info() != Eigen::Success || !x.allFinite())
-        return std::nullopt;
-    std::vector<Vec2> uv(r.points.size());
-    for (std::size_t i = 0; i < uv.size(); ++i)
-        uv[i] = x.row(static_cast<Eigen::Index>(i)).transpose();
+    uv.resize(r.points.size()); // drop the virtual hole centres
     return uv;
+}
+
+bool untangle_folds(const RegionMesh& r, std::vector<Vec2>& uv)
+{
+    const int n = static_cast<int>(r.points.size());
+    std::vector<char> boundary(n, 0);
+    for (const auto& loop : r.loops)
+        for (int v : loop)
+            boundary[v] = 1;
+    const RowMatrix w = mean_value_weights(ClosedDisk{r.points, r.triangles});
+    std::vector<char> seeds(n, 0);
+    for (const auto& t : r.triangles)
+        if (!(signed_area(uv, t) > 0.0))
+            for (int v : t)
+                seeds[v] = 1;
+    // Free the vertices within a growing number of rings around the flips: inner vertices only first, then
+    // boundary vertices too (a fold along the region's boundary cannot be undone with its boundary fixed).
+    for (bool move_boundary : {false, true})
+        for (int rings : {1, 2, 4, 8, 16}) {
+            std::vector<char> grown = seeds;
+            for (int ring = 0; ring < rings; ++ring) {
+                std::vector<char> next = grown;
+                for (const auto& t : r.triangles)
+                    if (grown[t[0]] || grown[t[1]] || grown[t[2]])
+                        next[t[0]] = next[t[1]] = next[t[2]] = 1;
+                grown.swap(next);
+            }
+            std::vector<int> free(n, -1);
+            int num_free = 0;
+            for (int i = 0; i < n; ++i)
+                if (grown[i] && (move_boundary || !boundary[i]))
+                    free[i] = num_free++;
+            if (num_free == 0 || num_free == n)
+                continue;
+            std::vector<Vec2> trial = uv;
+            if (solve_harmonic(w, free, num_free, trial) && !has_flip(r, trial)) {
+                uv = std::move(trial);
+                return true;
+            }
+        }
+    return false;
 }
 
 } // namespace remesh::param_detail

@@ -196,7 +196,14 @@ RegionParam parametrize_region_mesh(const RegionMesh& r, const LscmOptions& opti
         measure(r, param, options);
         if (param.flipped == 0)
             return param;
+        if (untangle_folds(r, param.uv)) {
+            param.repaired = true;
+            measure(r, param, options);
+            if (param.flipped == 0)
+                return param;
+        }
     }
+    param.repaired = false;
     uv = solve_mean_value_embedding(r);
     if (!uv)
         throw SolverFailure("lscm: region " + std::to_string(r.region) + " could not be mapped to the plane");

@@ -34,6 +34,11 @@ std::optional<std::vector<Vec2>> solve_lscm(const RegionMesh& region, int pin_a,
 /// A valid (flip-free, counter-clockwise) embedding of any disk with holes; std::nullopt if the solve fails.
 std::optional<std::vector<Vec2>> solve_mean_value_embedding(const RegionMesh& region);
 
+/// Repairs a map with a few flipped triangles (folds of the input, slivers): the inner vertices around the
+/// flips, in growing rings, are re-placed by the mean-value (convex-combination) system with every other vertex
+/// fixed. True if a flip-free map was found (then written to uv); uv is left unchanged otherwise.
+bool untangle_folds(const RegionMesh& region, std::vector<Vec2>& uv);
+
 /// Two boundary vertices far apart (two sweeps of farthest point in 3D over the boundary).
 std::array<int, 2> far_apart_boundary_pair(const RegionMesh& region);
 
@@ -43,8 +48,8 @@ double signed_area(const std::vector<Vec2>& uv, const std::array<int, 3>& t);
 /// Fills the distortion measures and the flip count of a parametrization.
 void measure(const RegionMesh& region, RegionParam& param, const LscmOptions& options);
 
-/// Maps a region: LSCM, mirrored if it came out clockwise, with the mean-value embedding as fallback
-/// where LSCM flips a triangle.
+/// Maps a region: LSCM, mirrored if it came out clockwise; where it flips triangles, first a local repair
+/// (untangle_folds), then the global mean-value embedding as the last resort.
 RegionParam parametrize_region_mesh(const RegionMesh& region, const LscmOptions& options);
 
 } // namespace remesh::param_detail
