@@ -7,7 +7,7 @@ foreach(src ${BENCH_SOURCES})
   target_compile_definitions(bench_${name} PRIVATE REMESH_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
   if(name MATCHES "^cgal_")
     find_package(CGAL 5.5 REQUIRED)
-    include(CGAL_Eigen3_support)
+    include(${CGAL_MODULES_DIR}/CGAL_Eigen3_support.cmake) # by path: a second find_package(CGAL) does not extend CMAKE_MODULE_PATH
     target_link_libraries(bench_${name} PRIVATE CGAL::CGAL CGAL::Eigen3_support)
   endif()
 endforeach()

@@ -1,18 +1,70 @@
-// quadmesh segment: placeholder registration until the subcommand is implemented.
+// quadmesh segment: VSA segmentation of a triangle mesh, written with per-face region colors (paper Section 3).
 #include "commands.h"
+#include "input.h"
+#include "progress_bar.h"
 
+#include "remesh/io/io.h"
+#include "remesh/segment/vsa.h"
+
+#include <chrono>
+#include <cstdio>
 #include <iostream>
+#include <memory>
 
 namespace quadmesh {
 
+namespace {
+
+struct SegmentArgs {
+    std::string input, output;
+    int regions = 0, teleports = -1;
+    double tolerance = 0.0;
+    std::uint64_t seed = 1;
+    bool quiet = false;
+};
+
+int run_segment(const SegmentArgs& args)
+{
+    LoadedInput in = load_input(args.input);
+    if (!args.quiet)
+        for (const auto& r : in.repairs)
+            std::cerr << "repaired: " << r << "\n";
+    ProgressBar bar(!args.quiet);
+    remesh::VsaOptions options;
+    options.regions = args.regions;
+    options.tolerance = args.tolerance;
+    options.max_teleports = args.teleports;
+    options.seed = args.seed;
+    options.progress = bar.callback();
+    const auto start = std::chrono::steady_clock::now();
+    const remesh::Segmentation s = remesh::segment_vsa(in.mesh, options);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bar.finish();
+
+    remesh::PolygonMesh out = remesh::to_polygon_mesh(in.mesh);
+    out.face_region = s.face_region;
+    remesh::io::write_mesh(out, args.output);
+    std::printf("regions %d (requested %d, %d split)  L2,1 energy %.6g  teleports kept %d of %d  iterations %d  time %.3f s\n",
+                s.num_regions, args.regions, s.regions_split, s.energy, s.teleports_kept, s.teleports_tried, s.iterations,
+                seconds);
+    return 0;
+}
+
+} // namespace
+
 Command register_segment(CLI::App& parent)
 {
+    auto args = std::make_shared<SegmentArgs>();
     Command cmd;
-    cmd.app = parent.add_subcommand("segment", "(not implemented yet)");
-    cmd.run = [] {
-        std::cerr << "quadmesh segment: not implemented yet\n";
-        return 3;
-    };
+    cmd.app = parent.add_subcommand("segment", "VSA segmentation (L2,1, tentative teleports); writes per-face region colors");
+    cmd.app->add_option("input", args->input, "input triangle mesh (.obj .off .ply .stl)")->required();
+    cmd.app->add_option("-o,--output", args->output, "output mesh with region colors (.ply .glb .gltf .obj .off ...)")->required();
+    cmd.app->add_option("-r,--regions", args->regions, "S: number of regions (0: choose from --tolerance)");
+    cmd.app->add_option("--tolerance", args->tolerance, "with --regions 0: stop when L2,1 energy / area is below this");
+    cmd.app->add_option("--teleports", args->teleports, "tentative teleports to try (-1: regions / 2)");
+    cmd.app->add_option("--seed", args->seed, "seed of the initial seeding");
+    cmd.app->add_flag("-q,--quiet", args->quiet, "no progress bar");
+    cmd.run = [args] { return run_segment(*args); };
     return cmd;
 }
 
