@@ -5,6 +5,7 @@
 #include "remesh/core/progress.h"
 #include "remesh/param/domain.h"
 
+#include <numbers>
 #include <vector>
 
 namespace remesh {
@@ -26,6 +27,8 @@ struct CandidateCurve {
 
 struct CandidateOptions {
     double max_tangent_scale = 4.0; ///< upper bound of lambda and mu, as a multiple of |c_a - c_b|
+    double min_tangent_scale = 0.01; ///< lower bound of lambda and mu, as a multiple of |c_a - c_b| (the energy diverges at 0)
+    double max_turning = 1.5 * std::numbers::pi; ///< a cubic whose tangent turns more than this in total (radians) is a loop: rejected
     ProgressCallback progress;      ///< called with stage "candidates"
 };
 

@@ -1,0 +1,302 @@
+// Bending energy of planar cubics and the minimum bending energy cubic between two clamped end points (paper Section 5).
+#include "plane_geometry.h"
+#include "remesh/candidates/candidates.h"
+#include "remesh/core/errors.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace remesh {
+namespace {
+
+using candidates_detail::cross2;
+using candidates_detail::segments_intersect;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// The integrand cross(b', b'')^2 / |b'|^5 of the bending energy at u.
+double curvature_density(const Bezier2& b, double u)
+{
+    const Vec2 d1 = b.d1(u);
+    const double c = cross2(d1, b.d2(u));
+    const double s2 = d1.squaredNorm();
+    if (c == 0.0)
+        return 0.0;
+    if (s2 == 0.0)
+        return kInf;
+    return c * c / (s2 * s2 * std::sqrt(s2));
+}
+
+/// Five-point Gauss-Legendre rule on [a, b].
+double gauss5(const Bezier2& b, double a, double c)
+{
+    static constexpr double x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+    static constexpr double w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                                    0.2369268850561891};
+    const double h = 0.5 * (c - a), m = 0.5 * (c + a);
+    double total = 0.0;
+    for (int k = 0; k < 5; ++k)
+        total += w[k] * curvature_density(b, m + h * x[k]);
+    return total * h;
+}
+
+/// Adaptive bisection of the 5-point rule; `budget` caps the number of subdivisions, so a (near) cusp,
+/// where the integrand is not integrable, costs bounded work.
+double adaptive_gauss(const Bezier2& b, double a, double c, double whole, double tol, int depth, int& budget)
+{
+    const double m = 0.5 * (a + c);
+    const double left = gauss5(b, a, m), right = gauss5(b, m, c);
+    if (!std::isfinite(left + right))
+        return kInf;
+    if (depth <= 0 || budget <= 0 || std::abs(left + right - whole) <= tol)
+        return left + right;
+    --budget;
+    return adaptive_gauss(b, a, m, left, 0.5 * tol, depth - 1, budget) +
+           adaptive_gauss(b, m, c, right, 0.5 * tol, depth - 1, budget);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// The minimization, in a normalized frame: c_a at the origin, |c_a - c_b| = 1, so lambda and mu are dimensionless
+// and the energy is the true energy times |c_a - c_b|.
+
+/// Composite 4-point Gauss-Legendre nodes on breakpoints graded towards both ends (where small lambda or mu
+/// concentrate the curvature). Smooth in (lambda, mu), unlike an adaptive rule, so its gradient is exact.
+struct GradedRule {
+    static constexpr int kSegments = 12;
+    std::array<double, 4 * kSegments> u{}, w{};
+    GradedRule()
+    {
+        static constexpr double breaks[kSegments + 1] = {0.0, 0.01, 0.03, 0.07, 0.15, 0.3, 0.5, 0.7, 0.85, 0.93, 0.97, 0.99, 1.0};
+        static constexpr double x[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+        static constexpr double wx[4] = {0.3478548451374539, 0.6521451548625461, 0.6521451548625461, 0.3478548451374539};
+        for (int s = 0; s < kSegments; ++s) {
+            const double h = 0.5 * (breaks[s + 1] - breaks[s]), m = 0.5 * (breaks[s + 1] + breaks[s]);
+            for (int k = 0; k < 4; ++k) {
+                u[4 * s + k] = m + h * x[k];
+                w[4 * s + k] = h * wx[k];
+            }
+        }
+    }
+};
+
+const GradedRule& graded_rule()
+{
+    static const GradedRule rule; // immutable quadrature table, not state
+    return rule;
+}
+
+struct EnergyGrad {
+    double e = kInf;
+    Vec2 g = Vec2::Zero();
+};
+
+class CubicProblem {
+public:
+    CubicProblem(const Vec2& qa, const Vec2& cb, const Vec2& qb, double lo, double hi)
+        : qa_(qa), cb_(cb), qb_(qb), lo_(lo), hi_(hi)
+    {
+    }
+
+    double lo() const { return lo_; }
+    double hi() const { return hi_; }
+
+    /// Whether the control polygon's end legs [c_a, c_a + x q_a] and [c_b, c_b + y q_b] are disjoint.
+    bool admissible(const Vec2& x) const { return !segments_intersect(Vec2::Zero(), x[0] * qa_, cb_, cb_ + x[1] * qb_); }
+
+    Bezier2 bezier(const Vec2& x) const { return Bezier2{{Vec2::Zero(), x[0] * qa_, cb_ + x[1] * qb_, cb_}}; }
+
+    double energy(const Vec2& x) const { return evaluate(x, false).e; }
+
+    /// Energy and its analytic gradient with respect to (lambda, mu).
+    EnergyGrad evaluate(const Vec2& x, bool with_gradient = true) const
+    {
+        const Bezier2 b = bezier(x);
+        const GradedRule& rule = graded_rule();
+        EnergyGrad out{0.0, Vec2::Zero()};
+        for (std::size_t k = 0; k < rule.u.size(); ++k) {
+            const double u = rule.u[k], v = 1.0 - u;
+            const Vec2 d1 = b.d1(u), d2 = b.d2(u);
+            const double c = cross2(d1, d2), s2 = d1.squaredNorm();
+            if (s2 <= 1e-300)
+                return {};
+            const double inv = 1.0 / (s2 * s2 * std::sqrt(s2));
+            out.e += rule.w[k] * c * c * inv;
+            if (!with_gradient)
+                continue;
+            // d b'/d lambda, d b''/d lambda, d b'/d mu, d b''/d mu
+            const Vec2 d1l = 3 * v * (1 - 3 * u) * qa_, d2l = 6 * (3 * u - 2) * qa_;
+            const Vec2 d1m = 3 * u * (2 - 3 * u) * qb_, d2m = 6 * (1 - 3 * u) * qb_;
+            const double cl = cross2(d1l, d2) + cross2(d1, d2l), cm = cross2(d1m, d2) + cross2(d1, d2m);
+            const double k5 = 2.5 * c * c * inv / s2;
+            out.g[0] += rule.w[k] * (2 * c * cl * inv - k5 * 2 * d1.dot(d1l));
+            out.g[1] += rule.w[k] * (2 * c * cm * inv - k5 * 2 * d1.dot(d1m));
+        }
+        return out;
+    }
+
+private:
+    Vec2 qa_, cb_, qb_;
+    double lo_, hi_;
+};
+
+Vec2 clamp_box(const Vec2& x, double lo, double hi) { return x.cwiseMax(lo).cwiseMin(hi); }
+
+/// Descent direction of projected Newton: variables held at a bound by the gradient are fixed; the
+/// Hessian (finite differences of the analytic gradient) is used where positive definite.
+Vec2 newton_direction(const CubicProblem& p, const Vec2& x, const Vec2& g)
+{
+    bool free[2];
+    for (int i = 0; i < 2; ++i)
+        free[i] = !((x[i] <= p.lo() && g[i] > 0) || (x[i] >= p.hi() && g[i] < 0));
+    const double h = 1e-6;
+    Eigen::Matrix2d hess;
+    for (int i = 0; i < 2; ++i) {
+        Vec2 xp = x, xm = x;
+        xp[i] += h;
+        xm[i] -= h;
+        hess.col(i) = (p.evaluate(xp).g - p.evaluate(xm).g) / (2 * h);
+    }
+    hess = 0.5 * (hess + hess.transpose()).eval();
+    Vec2 d = Vec2::Zero();
+    if (free[0] && free[1] && hess(0, 0) > 0 && hess.determinant() > 0)
+        return -hess.ldlt().solve(g);
+    for (int i = 0; i < 2; ++i)
+        if (free[i])
+            d[i] = hess(i, i) > 0 ? -g[i] / hess(i, i) : -g[i];
+    if (!(free[0] && free[1]) || d.dot(g) < 0)
+        return d;
+    return -g;
+}
+
+/// Projected Newton with an Armijo backtracking line search; trial points whose end legs intersect are
+/// ignored, as the paper prescribes.
+Vec2 minimize_from(const CubicProblem& p, Vec2 x)
+{
+    EnergyGrad cur = p.evaluate(x);
+    for (int it = 0; it < 60 && std::isfinite(cur.e); ++it) {
+        Vec2 d = newton_direction(p, x, cur.g);
+        if (d.norm() > 1.0)
+            d *= 1.0 / d.norm(); // a trust bound: lambda and mu are O(1) in the normalized frame
+        bool moved = false;
+        for (double t = 1.0; t > 1e-10; t *= 0.5) {
+            const Vec2 xn = clamp_box(x + t * d, p.lo(), p.hi());
+            if ((xn - x).norm() < 1e-13)
+                break;
+            if (!p.admissible(xn))
+                continue;
+            const EnergyGrad next = p.evaluate(xn);
+            if (next.e <= cur.e + 1e-4 * cur.g.dot(xn - x)) {
+                moved = (xn - x).norm() > 1e-11;
+                x = xn;
+                cur = next;
+                break;
+            }
+        }
+        if (!moved)
+            break;
+    }
+    return x;
+}
+
+/// Total absolute turning of the tangent, integral of |kappa| ds (radians).
+double total_turning(const Bezier2& b)
+{
+    const int n = 64;
+    double total = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const double u = (k + 0.5) / n;
+        const Vec2 d1 = b.d1(u);
+        total += std::abs(cross2(d1, b.d2(u))) / std::max(d1.squaredNorm(), 1e-300) / n;
+    }
+    return total;
+}
+
+bool self_intersects(const Bezier2& b)
+{
+    const int n = 32;
+    std::array<Vec2, n + 1> pts;
+    for (int k = 0; k <= n; ++k)
+        pts[k] = b.eval(double(k) / n);
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 2; j < n; ++j)
+            if (segments_intersect(pts[i], pts[i + 1], pts[j], pts[j + 1]))
+                return true;
+    return false;
+}
+
+} // namespace
+
+double bending_energy(const Bezier2& curve)
+{
+    const int pieces = 8;
+    double total = 0.0;
+    for (int s = 0; s < pieces; ++s) {
+        const double a = double(s) / pieces, c = double(s + 1) / pieces;
+        total += gauss5(curve, a, c);
+    }
+    if (!std::isfinite(total))
+        return kInf;
+    // Relative tolerance, with an absolute floor for (near) straight curves: energy scales as 1 / length.
+    const double length = (curve.p[1] - curve.p[0]).norm() + (curve.p[2] - curve.p[1]).norm() + (curve.p[3] - curve.p[2]).norm();
+    const double tol = 1e-10 * std::max(total, 1e-6 / std::max(length, 1e-300)) / pieces;
+    double refined = 0.0;
+    int budget = 600;
+    for (int s = 0; s < pieces; ++s) {
+        const double a = double(s) / pieces, c = double(s + 1) / pieces;
+        refined += adaptive_gauss(curve, a, c, gauss5(curve, a, c), tol, 40, budget);
+    }
+    return refined;
+}
+
+bool min_bending_cubic(const Vec2& c_a, const Vec2& q_a, const Vec2& c_b, const Vec2& q_b, CandidateCurve& out,
+                       const CandidateOptions& options)
+{
+    if (!c_a.allFinite() || !c_b.allFinite() || !q_a.allFinite() || !q_b.allFinite() || q_a.norm() == 0 || q_b.norm() == 0)
+        throw InvalidInput("min_bending_cubic: non-finite point or zero tangent");
+    if (!(options.max_tangent_scale > options.min_tangent_scale) || !(options.min_tangent_scale > 0))
+        throw InvalidInput("min_bending_cubic: need 0 < min_tangent_scale < max_tangent_scale");
+    const double dist = (c_b - c_a).norm();
+    if (dist <= 1e-12 * std::max({1.0, c_a.norm(), c_b.norm()}))
+        return false;
+    const CubicProblem problem(q_a.normalized(), (c_b - c_a) / dist, q_b.normalized(), options.min_tangent_scale,
+                               options.max_tangent_scale);
+
+    // Starting points: the best admissible nodes of a small log-spaced grid, refined by projected Newton.
+    static constexpr double seeds[5] = {0.1, 0.2, 1.0 / 3.0, 0.6, 1.2};
+    Vec2 best[2] = {Vec2::Zero(), Vec2::Zero()};
+    double best_e[2] = {kInf, kInf};
+    for (double sx : seeds)
+        for (double sy : seeds) {
+            const Vec2 x = clamp_box(Vec2(sx, sy), problem.lo(), problem.hi());
+            if (!problem.admissible(x))
+                continue;
+            const double e = problem.energy(x);
+            if (e < best_e[0]) {
+                best[1] = best[0], best_e[1] = best_e[0];
+                best[0] = x, best_e[0] = e;
+            } else if (e < best_e[1]) {
+                best[1] = x, best_e[1] = e;
+            }
+        }
+    if (!std::isfinite(best_e[0]))
+        return false;
+    Vec2 x = minimize_from(problem, best[0]);
+    if (std::isfinite(best_e[1])) {
+        const Vec2 y = minimize_from(problem, best[1]);
+        if (problem.energy(y) < problem.energy(x))
+            x = y;
+    }
+
+    const Bezier2 unit = problem.bezier(x);
+    if (self_intersects(unit) || total_turning(unit) > options.max_turning)
+        return false;
+    out.lambda = x[0] * dist;
+    out.mu = x[1] * dist;
+    out.bezier = Bezier2{{c_a, c_a + out.lambda * q_a.normalized(), c_b + out.mu * q_b.normalized(), c_b}};
+    out.bending_energy = bending_energy(out.bezier);
+    return std::isfinite(out.bending_energy);
+}
+
+} // namespace remesh

@@ -1,0 +1,206 @@
+// All candidate curves of a region: minimum bending energy cubics between ports, minus those crossing or leaving the domain (paper Section 5).
+#include "plane_geometry.h"
+#include "remesh/candidates/candidates.h"
+#include "remesh/core/errors.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace remesh {
+namespace {
+
+using candidates_detail::inside_polygon;
+using candidates_detail::overlap_beyond_shared_end;
+using candidates_detail::segments_intersect;
+
+constexpr int kFlatSegments = 24; // segments of a candidate's polyline for the boundary tests
+
+/// A straight boundary edge between two consecutive constraint points of one loop.
+struct BoundaryEdge {
+    Vec2 a, b;
+    int loop = -1, i = -1, j = -1; ///< loop and the indices of its two points
+};
+
+/// Where a curve's polyline touches the boundary legitimately: at its own end point (loop, index).
+struct EndPoint {
+    Vec2 uv;
+    int loop = -1, index = -1;
+    bool is_end_of(const BoundaryEdge& e) const { return e.loop == loop && (e.i == index || e.j == index); }
+};
+
+/// The boundary edges of a domain in a uniform grid, with the loop polygons for inside tests.
+class BoundaryIndex {
+public:
+    explicit BoundaryIndex(const RegionDomain& domain)
+    {
+        Vec2 lo = Vec2::Constant(INFINITY), hi = Vec2::Constant(-INFINITY);
+        double total = 0.0;
+        for (int l = 0; l < int(domain.loops.size()); ++l) {
+            const auto& pts = domain.loops[l].points;
+            polygons_.emplace_back();
+            for (int i = 0; i < int(pts.size()); ++i) {
+                const int j = (i + 1) % int(pts.size());
+                edges_.push_back({pts[i].uv, pts[j].uv, l, i, j});
+                polygons_.back().push_back(pts[i].uv);
+                lo = lo.cwiseMin(pts[i].uv);
+                hi = hi.cwiseMax(pts[i].uv);
+                total += (pts[j].uv - pts[i].uv).norm();
+            }
+        }
+        const Vec2 extent = hi - lo;
+        cell_ = std::max({total / edges_.size(), 1e-3 * extent.maxCoeff(), 1e-300});
+        origin_ = lo;
+        nx_ = std::clamp(int(extent.x() / cell_) + 1, 1, 512);
+        ny_ = std::clamp(int(extent.y() / cell_) + 1, 1, 512);
+        cell_ = std::max(cell_, std::max(extent.x() / nx_, extent.y() / ny_) * (1 + 1e-9));
+        cells_.assign(std::size_t(nx_) * ny_, {});
+        for (int e = 0; e < int(edges_.size()); ++e)
+            for_cells(edges_[e].a, edges_[e].b, [&](int c) { cells_[c].push_back(e); });
+        stamp_.assign(edges_.size(), 0);
+    }
+
+    /// Whether the polyline from a to b meets a boundary edge anywhere but at its own two end points.
+    bool crosses(const std::array<Vec2, kFlatSegments + 1>& line, const EndPoint& a, const EndPoint& b)
+    {
+        for (int s = 0; s < kFlatSegments; ++s) {
+            const Vec2& p = line[s];
+            const Vec2& q = line[s + 1];
+            ++query_;
+            bool hit = false;
+            for_cells(p, q, [&](int c) {
+                for (int e : cells_[c]) {
+                    if (hit || stamp_[e] == query_)
+                        continue;
+                    stamp_[e] = query_;
+                    hit = segment_hits_edge(p, q, s, edges_[e], a, b);
+                }
+            });
+            if (hit)
+                return true;
+        }
+        return false;
+    }
+
+    /// Inside the outer loop and outside every hole (even-odd per loop).
+    bool inside(const Vec2& q) const
+    {
+        if (!inside_polygon(polygons_[0], q))
+            return false;
+        for (std::size_t l = 1; l < polygons_.size(); ++l)
+            if (inside_polygon(polygons_[l], q))
+                return false;
+        return true;
+    }
+
+private:
+    bool segment_hits_edge(const Vec2& p, const Vec2& q, int s, const BoundaryEdge& e, const EndPoint& a,
+                           const EndPoint& b) const
+    {
+        // The first and last polyline segments start at a boundary point shared with its incident edges.
+        if (s == 0 && a.is_end_of(e))
+            return overlap_beyond_shared_end(a.uv, q, e.i == a.index ? e.b : e.a) ||
+                   (b.is_end_of(e) && kFlatSegments == 1);
+        if (s == kFlatSegments - 1 && b.is_end_of(e))
+            return overlap_beyond_shared_end(b.uv, p, e.i == b.index ? e.b : e.a);
+        return segments_intersect(p, q, e.a, e.b);
+    }
+
+    template <class F>
+    void for_cells(const Vec2& p, const Vec2& q, F&& f) const
+    {
+        const auto ix = [&](double x) { return std::clamp(int((x - origin_.x()) / cell_), 0, nx_ - 1); };
+        const auto iy = [&](double y) { return std::clamp(int((y - origin_.y()) / cell_), 0, ny_ - 1); };
+        const int x0 = ix(std::min(p.x(), q.x())), x1 = ix(std::max(p.x(), q.x()));
+        const int y0 = iy(std::min(p.y(), q.y())), y1 = iy(std::max(p.y(), q.y()));
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x)
+                f(y * nx_ + x);
+    }
+
+    std::vector<BoundaryEdge> edges_;
+    std::vector<std::vector<Vec2>> polygons_;
+    std::vector<std::vector<int>> cells_;
+    std::vector<unsigned> stamp_;
+    unsigned query_ = 0;
+    Vec2 origin_ = Vec2::Zero();
+    double cell_ = 1.0;
+    int nx_ = 1, ny_ = 1;
+};
+
+void validate(const RegionDomain& domain)
+{
+    if (domain.loops.empty())
+        throw InvalidInput("compute_candidates: region " + std::to_string(domain.region) + " has no boundary loop");
+    for (const DomainLoop& loop : domain.loops) {
+        if (loop.points.size() < 3)
+            throw InvalidInput("compute_candidates: a boundary loop of region " + std::to_string(domain.region) +
+                               " has fewer than three points");
+        for (const BoundaryPoint& p : loop.points)
+            if (!p.uv.allFinite())
+                throw InvalidInput("compute_candidates: non-finite parameter position in region " +
+                                   std::to_string(domain.region));
+    }
+}
+
+std::vector<Port> collect_ports(const RegionDomain& domain)
+{
+    std::vector<Port> ports;
+    for (int l = 0; l < int(domain.loops.size()); ++l)
+        for (int i = 0; i < int(domain.loops[l].points.size()); ++i)
+            for (int t = 0; t < int(domain.loops[l].points[i].tangents.size()); ++t)
+                ports.push_back({l, i, t});
+    return ports;
+}
+
+std::array<Vec2, kFlatSegments + 1> flatten(const Bezier2& b)
+{
+    std::array<Vec2, kFlatSegments + 1> line;
+    for (int k = 0; k <= kFlatSegments; ++k)
+        line[k] = b.eval(double(k) / kFlatSegments);
+    line.front() = b.p[0];
+    line.back() = b.p[3];
+    return line;
+}
+
+} // namespace
+
+CandidateSet compute_candidates(const RegionDomain& domain, const CandidateOptions& options)
+{
+    validate(domain);
+    CandidateSet set;
+    set.ports = collect_ports(domain);
+    BoundaryIndex boundary(domain);
+    const auto point_of = [&](const Port& p) -> const BoundaryPoint& { return domain.loops[p.loop].points[p.point]; };
+    const int n = int(set.ports.size());
+    for (int i = 0; i < n; ++i) {
+        report_progress(options.progress, "candidates", double(i) / std::max(n, 1));
+        const Port& pa = set.ports[i];
+        const BoundaryPoint& a = point_of(pa);
+        for (int j = i + 1; j < n; ++j) {
+            const Port& pb = set.ports[j];
+            if (pa.loop == pb.loop && pa.point == pb.point)
+                continue;
+            const BoundaryPoint& b = point_of(pb);
+            CandidateCurve curve;
+            if (!min_bending_cubic(a.uv, a.tangents[pa.tangent], b.uv, b.tangents[pb.tangent], curve, options)) {
+                ++set.discarded_failed;
+                continue;
+            }
+            const auto line = flatten(curve.bezier);
+            if (boundary.crosses(line, {a.uv, pa.loop, pa.point}, {b.uv, pb.loop, pb.point}) ||
+                !boundary.inside(line[kFlatSegments / 2])) {
+                ++set.discarded_crossing;
+                continue;
+            }
+            curve.port_a = i;
+            curve.port_b = j;
+            set.curves.push_back(curve);
+        }
+    }
+    report_progress(options.progress, "candidates", 1.0);
+    return set;
+}
+
+} // namespace remesh

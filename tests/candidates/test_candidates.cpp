@@ -1,0 +1,161 @@
+// Tests of candidate generation on synthetic domains: straight lines of a square, holes, concave corners (paper Section 5).
+#include "remesh/candidates/candidates.h"
+#include "test_domains.h"
+#include "remesh/core/errors.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace remesh {
+namespace {
+
+const BoundaryPoint& point_of(const RegionDomain& d, const Port& p) { return d.loops[p.loop].points[p.point]; }
+
+/// Dense samples of a candidate (independent of the library's 24-segment flattening).
+std::vector<Vec2> samples(const CandidateCurve& c, int n = 400)
+{
+    std::vector<Vec2> out;
+    for (int k = 1; k < n; ++k)
+        out.push_back(c.bezier.eval(double(k) / n));
+    return out;
+}
+
+int pair_count(const CandidateSet& set)
+{
+    int pairs = 0;
+    for (std::size_t i = 0; i < set.ports.size(); ++i)
+        for (std::size_t j = i + 1; j < set.ports.size(); ++j)
+            if (set.ports[i].loop != set.ports[j].loop || set.ports[i].point != set.ports[j].point)
+                ++pairs;
+    return pairs;
+}
+
+TEST(Candidates, SquareHasEveryStraightLine)
+{
+    const int n = 6;
+    const double s = 3.0;
+    const RegionDomain d = test::make_square_domain(n, s);
+    const CandidateSet set = compute_candidates(d);
+    EXPECT_EQ(int(set.ports.size()), 4 * (n - 1)); // corners (90 degrees < psi) take no curve
+    EXPECT_EQ(int(set.curves.size()) + set.discarded_crossing + set.discarded_failed, pair_count(set));
+
+    int straight = 0;
+    for (const CandidateCurve& c : set.curves) {
+        const Vec2 a = point_of(d, set.ports[c.port_a]).uv, b = point_of(d, set.ports[c.port_b]).uv;
+        // Between opposite sides: the same x from bottom to top, or the same y from left to right.
+        const bool vertical = std::abs(a.x() - b.x()) < 1e-12 && std::abs(std::abs(a.y() - b.y()) - s) < 1e-12;
+        const bool horizontal = std::abs(a.y() - b.y()) < 1e-12 && std::abs(std::abs(a.x() - b.x()) - s) < 1e-12;
+        if (vertical || horizontal) {
+            ++straight;
+            EXPECT_LT(c.bending_energy, 1e-10 / s);
+        }
+    }
+    EXPECT_EQ(straight, 2 * (n - 1)); // n-1 horizontal and n-1 vertical lines between opposite sides
+}
+
+TEST(Candidates, CurvesStayInsideTheSquareAndJoinTheirPorts)
+{
+    const double s = 0.02; // nothing assumes a scale
+    const RegionDomain d = test::make_square_domain(5, s);
+    const CandidateSet set = compute_candidates(d);
+    ASSERT_FALSE(set.curves.empty());
+    for (const CandidateCurve& c : set.curves) {
+        ASSERT_LT(c.port_a, c.port_b);
+        EXPECT_EQ(c.bezier.p[0], point_of(d, set.ports[c.port_a]).uv);
+        EXPECT_EQ(c.bezier.p[3], point_of(d, set.ports[c.port_b]).uv);
+        for (const Vec2& p : samples(c)) {
+            EXPECT_GT(p.x(), 0.0);
+            EXPECT_GT(p.y(), 0.0);
+            EXPECT_LT(p.x(), s);
+            EXPECT_LT(p.y(), s);
+        }
+    }
+}
+
+TEST(Candidates, DeterministicOrder)
+{
+    const RegionDomain d = test::make_disk_domain(24);
+    const CandidateSet a = compute_candidates(d), b = compute_candidates(d);
+    ASSERT_EQ(a.curves.size(), b.curves.size());
+    for (std::size_t i = 0; i < a.curves.size(); ++i) {
+        EXPECT_EQ(a.curves[i].port_a, b.curves[i].port_a);
+        EXPECT_EQ(a.curves[i].port_b, b.curves[i].port_b);
+        EXPECT_EQ(a.curves[i].bending_energy, b.curves[i].bending_energy);
+    }
+    for (std::size_t i = 1; i < a.curves.size(); ++i)
+        EXPECT_LT(std::pair(a.curves[i - 1].port_a, a.curves[i - 1].port_b), std::pair(a.curves[i].port_a, a.curves[i].port_b));
+}
+
+TEST(Candidates, DiskDiametersAreStraight)
+{
+    const int m = 20;
+    const double r = 7.0;
+    const RegionDomain d = test::make_disk_domain(m, r);
+    const CandidateSet set = compute_candidates(d);
+    int diameters = 0;
+    for (const CandidateCurve& c : set.curves)
+        if (set.ports[c.port_b].point - set.ports[c.port_a].point == m / 2) {
+            ++diameters;
+            EXPECT_LT(c.bending_energy, 1e-10 / r);
+        }
+    EXPECT_EQ(diameters, m / 2);
+}
+
+TEST(Candidates, CurveThroughHoleIsDiscarded)
+{
+    const int n = 2; // outer points every 0.5: the lines y = 0.5 and y = 1.5 exist
+    const RegionDomain d = test::make_holed_square_domain(n, 1.0);
+    const CandidateSet set = compute_candidates(d);
+    EXPECT_GT(set.discarded_crossing, 0);
+    bool found_clear_line = false;
+    for (const CandidateCurve& c : set.curves) {
+        const Vec2 a = point_of(d, set.ports[c.port_a]).uv, b = point_of(d, set.ports[c.port_b]).uv;
+        // The horizontal line y = 1.5 from the left side to the right side runs through the hole.
+        EXPECT_FALSE(std::abs(a.y() - 1.5) < 1e-12 && std::abs(b.y() - 1.5) < 1e-12 && a.x() * b.x() == 0.0 &&
+                     std::abs(a.x() - b.x()) == 3.0);
+        if (std::abs(a.y() - 0.5) < 1e-12 && std::abs(b.y() - 0.5) < 1e-12)
+            found_clear_line = true;
+        for (const Vec2& p : samples(c)) {
+            const bool in_hole = p.x() > 1 && p.x() < 2 && p.y() > 1 && p.y() < 2;
+            EXPECT_FALSE(in_hole) << p.transpose();
+        }
+    }
+    EXPECT_TRUE(found_clear_line);
+}
+
+TEST(Candidates, ConcaveCornerHasTwoPortsAndCurvesStayInTheL)
+{
+    const int n = 3;
+    const RegionDomain d = test::make_l_domain(n, 1.0);
+    const CandidateSet set = compute_candidates(d);
+    int corner_ports = 0;
+    for (const Port& p : set.ports)
+        if ((point_of(d, p).uv - Vec2(1, 1)).norm() < 1e-12)
+            ++corner_ports;
+    EXPECT_EQ(corner_ports, 2);
+    ASSERT_FALSE(set.curves.empty());
+    for (const CandidateCurve& c : set.curves)
+        for (const Vec2& p : samples(c)) {
+            const bool in_l = p.x() > 0 && p.y() > 0 && p.x() < 2 && p.y() < 2 && !(p.x() > 1 && p.y() > 1);
+            EXPECT_TRUE(in_l) << p.transpose();
+        }
+}
+
+TEST(Candidates, PointsWithoutTangentsGiveNoCurves)
+{
+    RegionDomain d = test::make_square_domain(2);
+    for (BoundaryPoint& p : d.loops[0].points)
+        p.tangents.clear();
+    const CandidateSet set = compute_candidates(d);
+    EXPECT_TRUE(set.ports.empty());
+    EXPECT_TRUE(set.curves.empty());
+}
+
+TEST(Candidates, RejectsEmptyDomain)
+{
+    EXPECT_THROW(compute_candidates(RegionDomain{}), InvalidInput);
+}
+
+} // namespace
+} // namespace remesh
