@@ -80,6 +80,20 @@ double SurfaceProjector::distance(const Vec3& p) const
     return std::sqrt(impl_->tree.squared_distance(to_cgal(p)));
 }
 
+void SurfaceProjector::distances(std::span<const Vec3> points, std::span<double> out) const
+{
+    if (points.empty())
+        return;
+    const Point first = to_cgal(points[0]);
+    auto hint = impl_->tree.closest_point_and_primitive(first);
+    out[0] = std::sqrt(CGAL::squared_distance(first, hint.first));
+    for (std::size_t i = 1; i < points.size() && i < out.size(); ++i) {
+        const Point q = to_cgal(points[i]);
+        hint = impl_->tree.closest_point_and_primitive(q, hint);
+        out[i] = std::sqrt(CGAL::squared_distance(q, hint.first));
+    }
+}
+
 struct SegmentSet::Impl {
     std::vector<Segment> segments;
     SegmentTree tree;
@@ -107,6 +121,16 @@ double SegmentSet::distance(const Vec3& p) const
     if (empty())
         return std::numeric_limits<double>::infinity();
     return std::sqrt(impl_->tree.squared_distance(to_cgal(p)));
+}
+
+bool SegmentSet::within(const Vec3& p, double r) const
+{
+    if (empty())
+        return false;
+    const CGAL::Bbox_3 box(p.x() - r, p.y() - r, p.z() - r, p.x() + r, p.y() + r, p.z() + r);
+    if (!impl_->tree.do_intersect(box))
+        return false;
+    return impl_->tree.squared_distance(to_cgal(p)) <= r * r;
 }
 
 } // namespace remesh::eval

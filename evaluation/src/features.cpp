@@ -59,7 +59,7 @@ bool edge_covered(const SegmentSet& result_edges, const Vec3& a, const Vec3& b, 
     const double length = (b - a).norm();
     const int steps = std::clamp(static_cast<int>(std::ceil(length / tolerance)), 2, kMaxEdgeSamples - 1);
     for (int i = 0; i <= steps; ++i)
-        if (result_edges.distance(a + (b - a) * (static_cast<double>(i) / steps)) > tolerance)
+        if (!result_edges.within(a + (b - a) * (static_cast<double>(i) / steps), tolerance))
             return false;
     return true;
 }
@@ -69,22 +69,32 @@ bool edge_covered(const SegmentSet& result_edges, const Vec3& a, const Vec3& b, 
 std::vector<std::array<int, 2>> sharp_edges(const PolygonMesh& mesh, double angle_deg)
 {
     check_polygon_mesh(mesh, "features:");
-    std::unordered_map<std::uint64_t, std::vector<int>> edge_faces;
+    struct EdgeFaces {
+        int first = -1, second = -1, count = 0;
+    };
+    std::unordered_map<std::uint64_t, EdgeFaces> edge_faces;
+    edge_faces.reserve(2 * mesh.faces.size());
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
         const auto& face = mesh.faces[f];
-        for (std::size_t i = 0; i < face.size(); ++i)
-            if (face[i] != face[(i + 1) % face.size()])
-                edge_faces[edge_key(face[i], face[(i + 1) % face.size()])].push_back(static_cast<int>(f));
+        for (std::size_t i = 0; i < face.size(); ++i) {
+            const int a = face[i], b = face[(i + 1) % face.size()];
+            if (a == b)
+                continue;
+            EdgeFaces& e = edge_faces[edge_key(a, b)];
+            (e.count == 0 ? e.first : e.second) = static_cast<int>(f);
+            e.count++;
+        }
     }
+    std::vector<Vec3> normals(mesh.faces.size());
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+        normals[f] = face_normal(mesh, mesh.faces[f]);
     const double cos_limit = std::cos(angle_deg * std::numbers::pi / 180.0);
     std::vector<std::array<int, 2>> sharp;
-    for (const auto& [key, faces] : edge_faces) {
-        if (faces.size() != 2)
+    for (const auto& [key, e] : edge_faces) {
+        if (e.count != 2)
             continue;
-        const Vec3 n0 = face_normal(mesh, mesh.faces[faces[0]]), n1 = face_normal(mesh, mesh.faces[faces[1]]);
-        if (n0.squaredNorm() == 0.0 || n1.squaredNorm() == 0.0)
-            continue;
-        if (n0.dot(n1) < cos_limit)
+        const Vec3 &n0 = normals[e.first], &n1 = normals[e.second];
+        if (n0.squaredNorm() > 0.0 && n1.squaredNorm() > 0.0 && n0.dot(n1) < cos_limit)
             sharp.push_back({static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu)});
     }
     std::sort(sharp.begin(), sharp.end());

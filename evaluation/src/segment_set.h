@@ -20,6 +20,8 @@ public:
     bool empty() const;
     /// The distance from p to the nearest segment (+infinity for an empty set).
     double distance(const Vec3& p) const;
+    /// Whether some segment passes within distance r of p (a box test first, so far points are cheap).
+    bool within(const Vec3& p, double r) const;
 
 private:
     struct Impl;

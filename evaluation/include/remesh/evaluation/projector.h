@@ -4,6 +4,7 @@
 #include "remesh/core/mesh.h"
 
 #include <memory>
+#include <span>
 
 namespace remesh::eval {
 
@@ -29,6 +30,9 @@ public:
     Vec3 closest_point(const Vec3& p) const;
     /// The distance from p to the surface.
     double distance(const Vec3& p) const;
+    /// The distances of a run of points (out[i] for points[i]); each query starts from the previous answer,
+    /// which is faster than distance() when consecutive points are close. Same values up to rounding in ties.
+    void distances(std::span<const Vec3> points, std::span<double> out) const;
 
 private:
     struct Impl;
