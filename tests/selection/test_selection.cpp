@@ -158,9 +158,8 @@ TEST(Selection, PhaseTwoSwapsTheCrossedLinesOfFigure5)
 }
 
 /// Random valid moves on a region; after each, the incrementally kept energy must equal the energy from scratch.
-void check_random_moves(const RegionDomain& d, int steps, unsigned seed)
+void check_random_moves(const RegionDomain& d, const CandidateSet& c, int steps, unsigned seed)
 {
-    const CandidateSet c = tangent_cubics(d);
     CurveSelector s(d, c);
     std::mt19937 rng(seed);
     std::vector<int> usable;
@@ -204,14 +203,16 @@ void check_random_moves(const RegionDomain& d, int steps, unsigned seed)
 
 TEST(Selection, IncrementalEnergyEqualsFromScratchOnASquare)
 {
-    check_random_moves(square_domain(4, 1.0, 0.2, 3), 300, 11);
+    const RegionDomain d = square_domain(4, 1.0, 0.2, 3);
+    check_random_moves(d, tangent_cubics(d), 300, 11);
 }
 
 TEST(Selection, IncrementalEnergyEqualsFromScratchWithAHole)
 {
     DomainLoop outer = polygon_loop({{0, 0}, {3, 0}, {3, 3}, {0, 3}}, {5, 5, 5, 5}, 0.2, 5);
     DomainLoop hole = polygon_loop({{1, 1}, {1, 2}, {2, 2}, {2, 1}}, {1, 1, 1, 1}, 0.2, 7); // clockwise
-    check_random_moves(make_domain({outer, hole}), 300, 13);
+    const RegionDomain d = make_domain({outer, hole});
+    check_random_moves(d, tangent_cubics(d), 300, 13);
 }
 
 TEST(Selection, SelectionWithAHoleConnectsIt)
@@ -227,6 +228,57 @@ TEST(Selection, SelectionWithAHoleConnectsIt)
         const auto poly = face_polygon(r.mesh, f);
         EXPECT_FALSE(element_energy(std::span<const Vec2>(poly)).flipped);
     }
+}
+
+RegionDomain disk_domain(int n, double radius)
+{
+    RegionDomain d;
+    DomainLoop loop;
+    for (int i = 0; i < n; ++i) {
+        BoundaryPoint p;
+        const double a = 2 * std::numbers::pi * i / n;
+        p.uv = Vec2(radius * std::cos(a), radius * std::sin(a));
+        loop.points.push_back(p);
+    }
+    d.loops.push_back(loop);
+    assign_tangents(d);
+    return d;
+}
+
+TEST(Selection, IncrementalEnergyEqualsFromScratchOnADiskWithComputedCandidates)
+{
+    const RegionDomain d = disk_domain(30, 0.01);
+    check_random_moves(d, compute_candidates(d), 400, 17);
+}
+
+TEST(Selection, DiskWithComputedCandidatesIsQuadDominant)
+{
+    // Points on a circle; tangents along the inward normals (towards the centre); real candidates.
+    const int n = 24;
+    const RegionDomain d = disk_domain(n, 3.0);
+    for (const auto& p : d.loops[0].points) {
+        ASSERT_EQ(p.tangents.size(), 1u);
+        EXPECT_NEAR(p.tangents[0].dot(-p.uv.normalized()), 1.0, 1e-9);
+    }
+    const CandidateSet c = compute_candidates(d);
+    const SelectionResult r = select_curves(d, c);
+    ASSERT_TRUE(std::isfinite(r.energy));
+    EXPECT_NEAR(mesh_area(r.mesh), signed_area(face_polygon(r.mesh, [&] {
+                    std::vector<int> all(n);
+                    for (int i = 0; i < n; ++i)
+                        all[i] = i;
+                    return all;
+                }())),
+                1e-9);
+    int quads = 0;
+    for (const auto& f : r.mesh.faces) {
+        const auto poly = face_polygon(r.mesh, f);
+        const ElementEnergy e = element_energy(std::span<const Vec2>(poly));
+        EXPECT_FALSE(e.flipped);
+        quads += e.effective_valence == 4;
+    }
+    EXPECT_GT(2 * quads, static_cast<int>(r.mesh.faces.size()));
+    EXPECT_NEAR(mesh_energy(r.mesh), r.energy, 1e-9 * std::max(1.0, r.energy));
 }
 
 } // namespace

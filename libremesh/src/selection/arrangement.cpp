@@ -17,6 +17,13 @@ constexpr double kEndEps = 1e-7;    // polyline parameter (in segments) below wh
 
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+/// A number in [0, 4) increasing with the direction's angle in [0, 2pi) (cheaper than atan2, same order).
+double pseudo_angle(const Vec2& d)
+{
+    const double p = d.y() / (std::abs(d.x()) + std::abs(d.y()));
+    return d.x() < 0.0 ? 2.0 - p : (d.y() < 0.0 ? 4.0 + p : p);
+}
+
 /// Crossing of segments [a0, a1] and [b0, b1]: their parameters t, u in [0, 1] when they cross.
 bool segment_hit(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1, double& t, double& u)
 {
@@ -66,6 +73,12 @@ CurveGeometry::CurveGeometry(const RegionDomain& domain, const CandidateSet& can
             loop_of_.push_back(static_cast<int>(l));
             index_in_loop_.push_back(i);
         }
+    }
+    if (!boundary_uv_.empty()) {
+        Box2 box(boundary_uv_.front());
+        for (const Vec2& p : boundary_uv_)
+            box.extend(p);
+        scale_ = box.diagonal().norm();
     }
     for (const Port& port : candidates.ports) {
         if (port.loop < 0 || port.loop >= static_cast<int>(domain.loops.size()) || port.point < 0 ||
@@ -254,7 +267,7 @@ namespace {
 /// Builds vertices, edges, the angular order around vertices and the face cycles.
 class ArrangementBuilder {
 public:
-    ArrangementBuilder(CurveGeometry& geometry, Arrangement& out) : g_(geometry), a_(out) {}
+    ArrangementBuilder(CurveGeometry& geometry, Arrangement& out) : g_(geometry), a_(out), local_(geometry.boundary_count(), -1) {}
 
     void run(std::span<const int> curves, std::span<const int> boundary_edges)
     {
@@ -273,10 +286,11 @@ public:
 private:
     int boundary_vertex(int b)
     {
-        auto [it, inserted] = local_.try_emplace(b, static_cast<int>(a_.vertices.size()));
-        if (inserted)
+        if (local_[b] < 0) {
+            local_[b] = static_cast<int>(a_.vertices.size());
             a_.vertices.push_back({g_.boundary_uv(b), static_cast<std::uint64_t>(b), b});
-        return it->second;
+        }
+        return local_[b];
     }
 
     void split_curves(std::span<const int> curves)
@@ -339,7 +353,7 @@ private:
         std::vector<Out> outs(nh);
         for (int h = 0; h < nh; ++h) {
             const Vec2 d = direction(h);
-            outs[h] = {a_.origin(h), std::atan2(d.y(), d.x()), h};
+            outs[h] = {a_.origin(h), pseudo_angle(d), h};
         }
         std::sort(outs.begin(), outs.end(), [](const Out& x, const Out& y) {
             return x.vertex != y.vertex ? x.vertex < y.vertex : (x.angle != y.angle ? x.angle < y.angle : x.h < y.h);
@@ -416,7 +430,7 @@ private:
 
     CurveGeometry& g_;
     Arrangement& a_;
-    std::unordered_map<int, int> local_;
+    std::vector<int> local_; ///< boundary point -> its vertex, or -1
 };
 
 } // namespace

@@ -32,6 +32,8 @@ public:
     int curve_count() const { return static_cast<int>(polylines_.size()); }
     int boundary_count() const { return static_cast<int>(boundary_uv_.size()); }
     int port_count() const { return static_cast<int>(port_vertex_.size()); }
+    /// Bounding-box diagonal of the boundary points: the length scale of the region.
+    double scale() const { return scale_; }
 
     const Vec2& boundary_uv(int b) const { return boundary_uv_[b]; }
     int boundary_next(int b) const { return boundary_next_[b]; }
@@ -64,6 +66,7 @@ private:
     std::vector<Hit> compute_hits(int a, int b) const;
 
     int segments_ = 16;
+    double scale_ = 0.0;
     std::vector<Vec2> boundary_uv_;
     std::vector<int> boundary_next_, boundary_prev_, loop_of_, index_in_loop_;
     std::vector<int> port_vertex_;

@@ -18,8 +18,19 @@ namespace remesh::selection_detail {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDegenerateSide = 1e-9; // a face side shorter than this times the region's size is degenerate
 
 bool contains(std::span<const int> list, int value) { return std::find(list.begin(), list.end(), value) != list.end(); }
+
+bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly)
+{
+    bool inside = false;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+        if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
+            p.x() < poly[j].x() + (p.y() - poly[j].y()) / (poly[i].y() - poly[j].y()) * (poly[i].x() - poly[j].x()))
+            inside = !inside;
+    return inside;
+}
 } // namespace
 
 Configuration::Configuration(CurveGeometry& geometry, const SelectionOptions& options)
@@ -131,7 +142,13 @@ double Configuration::face_energy(const Arrangement& arrangement, int f)
     pts.reserve(ids.size());
     for (int v : ids)
         pts.push_back(arrangement.vertices[v].p);
-    const double e = rate_face(ids, pts, options_);
+    // Near-coincident vertices (three curves through one point, a crossing on a boundary point) make the
+    // arrangement ill-defined: such a configuration is rejected.
+    const double min_side = kDegenerateSide * geometry_.scale();
+    bool degenerate = false;
+    for (std::size_t i = 0; i < pts.size() && !degenerate; ++i)
+        degenerate = (pts[(i + 1) % pts.size()] - pts[i]).norm() <= min_side;
+    const double e = degenerate ? kInf : rate_face(ids, pts, options_);
     energy_cache_.emplace(hash, e);
     return e;
 }
@@ -282,14 +299,67 @@ void Configuration::apply(std::span<const int> removed, std::span<const int> add
     selected_ = std::move(next);
     rebuild();
     energy_ += delta;
+    if (!std::isfinite(delta) || !std::isfinite(energy_))
+        energy_ = full_energy();
 #ifdef REMESH_CHECK_INVARIANTS
     const double full = full_energy();
-    if (std::isfinite(full) && std::abs(full - energy_) > 1e-7 * std::max(1.0, std::abs(full)))
+    if (std::abs(full - energy_) > 1e-7 * std::max(1.0, std::abs(full)))
         throw Error("selection: incremental energy " + std::to_string(energy_) + " differs from the full energy " +
                     std::to_string(full));
 #endif
-    if (!std::isfinite(energy_))
-        energy_ = full_energy();
+}
+
+std::vector<std::vector<int>> Configuration::face_cycles() const
+{
+    std::vector<std::vector<int>> cycles;
+    auto positions = [&](const std::vector<int>& ids) {
+        std::vector<Vec2> pts;
+        for (int v : ids)
+            pts.push_back(arrangement_.vertices[v].p);
+        return pts;
+    };
+    const int nf = static_cast<int>(arrangement_.faces.size());
+    for (int f = 0; f < nf; ++f)
+        if (arrangement_.kinds[f] == FaceKind::Regular)
+            cycles.push_back(arrangement_.face_vertices(f));
+    for (int f = 0; f < nf; ++f) {
+        if (arrangement_.kinds[f] != FaceKind::Outline)
+            continue;
+        const std::vector<int> outline = arrangement_.face_vertices(f);
+        const Vec2 p = arrangement_.vertices[outline[0]].p;
+        int best = -1;
+        double best_area = kInf;
+        for (int i = 0; i < static_cast<int>(cycles.size()); ++i) {
+            const std::vector<Vec2> poly = positions(cycles[i]);
+            const double area = signed_area(poly);
+            if (area > 0.0 && area < best_area && point_in_polygon(p, poly)) {
+                best = i;
+                best_area = area;
+            }
+        }
+        if (best < 0)
+            continue;
+        // Splice through a doubled edge between the closest vertices of the face and the outline.
+        std::vector<int>& outer = cycles[best];
+        std::size_t bi = 0, bj = 0;
+        double best_d = kInf;
+        for (std::size_t i = 0; i < outer.size(); ++i)
+            for (std::size_t j = 0; j < outline.size(); ++j) {
+                const double d = (arrangement_.vertices[outer[i]].p - arrangement_.vertices[outline[j]].p).squaredNorm();
+                if (d < best_d) {
+                    best_d = d;
+                    bi = i;
+                    bj = j;
+                }
+            }
+        std::vector<int> spliced;
+        for (std::size_t k = 0; k <= outer.size(); ++k)
+            spliced.push_back(outer[(bi + k) % outer.size()]);
+        for (std::size_t k = 0; k <= outline.size(); ++k)
+            spliced.push_back(outline[(bj + k) % outline.size()]);
+        outer = std::move(spliced);
+    }
+    return cycles;
 }
 
 RegionMesh2D Configuration::mesh(double* energy) const
@@ -304,22 +374,14 @@ RegionMesh2D Configuration::mesh(double* energy) const
         }
         out.points.push_back(p);
     }
-    double sum = 0.0;
-    for (int f = 0; f < static_cast<int>(arrangement_.faces.size()); ++f) {
-        if (arrangement_.kinds[f] == FaceKind::Exterior)
-            continue;
-        if (arrangement_.kinds[f] == FaceKind::Outline) {
-            sum += options_.topology_penalty;
-            continue;
-        }
-        const std::vector<int> ids = arrangement_.face_vertices(f);
+    for (const std::vector<int>& cycle : face_cycles()) {
         std::vector<Vec2> pts;
-        for (int v : ids)
+        for (int v : cycle)
             pts.push_back(arrangement_.vertices[v].p);
-        sum += rate_face(ids, pts, options_, &out.faces);
+        rate_face(cycle, pts, options_, &out.faces);
     }
     if (energy)
-        *energy = sum;
+        *energy = full_energy();
     return out;
 }
 

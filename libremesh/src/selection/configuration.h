@@ -43,10 +43,14 @@ public:
     /// Applies a move whose delta was evaluated: rebuilds the arrangement, energy += delta.
     void apply(std::span<const int> removed, std::span<const int> added, double delta);
 
-    /// The mesh of the current arrangement (concave faces split) and its energy from scratch.
+    /// The mesh of the current arrangement (concave faces split) and its energy from the face energies.
     RegionMesh2D mesh(double* energy) const;
 
 private:
+    /// Vertex cycles of the regular faces; an outline (a hole not yet connected to the outer loop) is spliced
+    /// into the face containing it through a doubled edge between their closest vertices.
+    std::vector<std::vector<int>> face_cycles() const;
+
     bool valid_move(std::span<const int> removed, std::span<const int> added) const;
     double face_energy(const Arrangement& arrangement, int face);
     int old_face_of_piece(int curve, double s0, double s1, bool backwards) const;

@@ -63,6 +63,8 @@ public:
                 it->second = c;
         }
         stats_.candidates = geometry_.curve_count();
+        for (const DomainLoop& loop : domain.loops)
+            loop_sizes_.push_back(static_cast<int>(loop.points.size()));
     }
 
     double energy() const { return config_.energy(); }
@@ -91,7 +93,7 @@ public:
     bool apply(const Move& m)
     {
         const double d = delta(m);
-        if (!std::isfinite(d))
+        if (!(d < kInf)) // -infinity (from an invalid configuration to a valid one) is applied
             return false;
         config_.apply(m.removed, m.added, d);
         ++stats_.moves_accepted;
@@ -130,9 +132,8 @@ public:
                     best = std::move(m);
                 }
             });
-            if (best.removed.empty() && best.added.empty())
+            if ((best.removed.empty() && best.added.empty()) || !apply(best))
                 break;
-            apply(best);
         }
         stats_.phase2_s += seconds_since(t0);
         stats_.energy_phase2 = energy();
@@ -200,6 +201,24 @@ private:
     }
     bool free(int port) const { return config_.port_owner(port) < 0; }
 
+    /// Whether an end of c1 and an end of c2 lie within swap_port_window points of each other on one loop.
+    bool ends_close(int c1, int c2) const
+    {
+        if (options_.swap_port_window <= 0)
+            return true;
+        for (int e1 = 0; e1 < 2; ++e1)
+            for (int e2 = 0; e2 < 2; ++e2) {
+                const int u = geometry_.curve_vertex(c1, e1), v = geometry_.curve_vertex(c2, e2);
+                if (geometry_.loop_of(u) != geometry_.loop_of(v))
+                    continue;
+                const int n = loop_sizes_[geometry_.loop_of(u)];
+                const int d = std::abs(geometry_.index_in_loop(u) - geometry_.index_in_loop(v));
+                if (std::min(d, n - d) <= options_.swap_port_window)
+                    return true;
+            }
+        return false;
+    }
+
     bool out_of_time()
     {
         if (seconds_since(start_) > options_.time_budget_s)
@@ -232,7 +251,7 @@ private:
             const std::vector<int> partners = options_.swap_neighbors_only ? config_.neighbours(c1) : current;
             const int a = geometry_.curve_port(c1, 0), b = geometry_.curve_port(c1, 1);
             for (int c2 : partners) {
-                if (c2 <= c1)
+                if (c2 <= c1 || !ends_close(c1, c2))
                     continue;
                 const int c = geometry_.curve_port(c2, 0), d = geometry_.curve_port(c2, 1);
                 for (const auto& [p, q, r, s] : {std::array{a, c, b, d}, std::array{a, d, b, c}}) {
@@ -307,6 +326,7 @@ private:
     Configuration config_;
     Clock::time_point start_;
     SelectionStats stats_;
+    std::vector<int> loop_sizes_;
     std::vector<std::vector<int>> port_curves_;     ///< usable candidates at each port
     std::unordered_map<std::uint64_t, int> by_ports_; ///< port pair -> candidate of least bending energy
     struct CachedMove {

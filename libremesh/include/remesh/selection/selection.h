@@ -35,6 +35,7 @@ struct SelectionOptions {
     int flatten_segments = 16;        ///< each candidate is flattened once into this many polyline segments to intersect it
     double topology_penalty = 1e5;    ///< E of a face that is not a simple polygon: a hole not yet connected, or connected by a single curve
     bool swap_neighbors_only = true;  ///< phase II swaps only pairs of curves that bound a common face (Figures 6 and 7 moves are local)
+    int swap_port_window = 3;         ///< ... and only when two of their end points are at most this many boundary points apart on one loop (0 = any)
     bool add_remove_moves = true;     ///< phase II also tries adding a curve between two free ports and removing a curve (beyond the paper)
     ProgressCallback progress;        ///< called with stage "selection"
 };
