@@ -289,3 +289,13 @@ TEST(ReadMesh, GarbageNeverCrashes)
         }
     SUCCEED();
 }
+
+TEST(ObjReader, NormalsAreKeptWhenEveryCornerNamesItsVertexNormal)
+{
+    const std::string vertices = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 0 1 0\nvn 1 0 0\n";
+    const auto per_vertex = parse(vertices + "f 1//1 2//2 3//3\n", "obj");
+    ASSERT_EQ(per_vertex.normals.size(), 3u);
+    EXPECT_EQ(per_vertex.normals[1], Vec3(0, 1, 0));
+    EXPECT_TRUE(parse(vertices + "f 1//2 2//1 3//3\n", "obj").normals.empty());
+    EXPECT_TRUE(parse(vertices + "f 1 2 3\n", "obj").normals.empty());
+}

@@ -69,8 +69,11 @@ int triangles_of(const PolygonMesh& m)
 TEST_F(RoundTrip, ObjKeepsEverythingExactly)
 {
     const PolygonMesh m = mixed_mesh();
-    io::write_mesh(m, path("m.obj"));
+    io::WriteOptions options;
+    options.vertex_normals = true;
+    io::write_mesh(m, path("m.obj"), options);
     const PolygonMesh r = io::read_mesh(path("m.obj"));
+    EXPECT_EQ(r.normals, m.normals);
     EXPECT_EQ(r.points, m.points);
     EXPECT_EQ(r.faces, m.faces);
     EXPECT_EQ(r.face_region, m.face_region);

@@ -18,15 +18,24 @@ namespace {
 
 std::string system_error_text() { return std::strerror(errno); }
 
+/// A mkstemp template beside the target: "dir/.name.partial-XXXXXX".
+std::string temporary_name(const std::string& target)
+{
+    const std::filesystem::path path(target);
+    std::string name = path.parent_path().string();
+    if (!name.empty())
+        name += '/';
+    name += '.';
+    name += path.filename().string();
+    name += ".partial-XXXXXX";
+    return name;
+}
+
 /// Closes a file descriptor and removes the temporary file unless released.
 class TemporaryFile {
 public:
-    explicit TemporaryFile(const std::string& target)
-        : name_(std::filesystem::path(target).parent_path() /
-                ("." + std::filesystem::path(target).filename().string() + ".partial-XXXXXX"))
+    explicit TemporaryFile(const std::string& target) : name_(temporary_name(target))
     {
-        if (std::filesystem::path(target).parent_path().empty())
-            name_ = "." + std::filesystem::path(target).filename().string() + ".partial-XXXXXX";
         fd_ = ::mkstemp(name_.data());
         if (fd_ < 0)
             throw IoError(target + ": cannot create a temporary file beside it: " + system_error_text());

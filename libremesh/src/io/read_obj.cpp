@@ -1,4 +1,4 @@
-// Wavefront OBJ reader: v, f (v, v/vt, v//vn, v/vt/vn, negative indices, polygons), l as feature edges, g region_N groups.
+// Wavefront OBJ reader: v, vn, f (v, v/vt, v//vn, v/vt/vn, negative indices, polygons), l as feature edges, g region_N groups.
 #include "io/readers.h"
 #include "io/text_scanner.h"
 
@@ -20,6 +20,8 @@ public:
         check_indices();
         if (!any_region_)
             mesh_.face_region.clear();
+        if (normals_per_vertex_ && !mesh_.faces.empty() && normals_.size() == mesh_.points.size())
+            mesh_.normals = std::move(normals_);
         return std::move(mesh_);
     }
 
@@ -29,6 +31,8 @@ private:
         const std::string_view keyword = next_token(rest);
         if (keyword == "v")
             read_vertex(rest);
+        else if (keyword == "vn")
+            read_normal(rest);
         else if (keyword == "f")
             read_face(rest);
         else if (keyword == "l")
@@ -51,28 +55,57 @@ private:
         mesh_.points.push_back(p);
     }
 
-    /// The vertex index of a v, v/vt, v//vn or v/vt/vn reference, resolved (0-based) but not range checked.
-    std::int64_t vertex_reference(std::string_view token)
+    void read_normal(std::string_view rest)
     {
-        const std::string_view index = token.substr(0, token.find('/'));
+        Vec3 n;
+        for (int k = 0; k < 3; ++k)
+            if (!parse_double(next_token(rest), n[k]))
+                scan_.fail("malformed vertex normal");
+        normals_.push_back(n);
+    }
+
+    /// A 1-based (or negative, relative to count) OBJ index resolved to 0-based; not range checked.
+    std::int64_t resolve_index(std::string_view index, std::string_view token, std::size_t count)
+    {
         std::int64_t i = 0;
         if (!parse_integer(index, i))
             scan_.fail("malformed vertex index " + quoted(token));
         if (i == 0)
             scan_.fail("vertex index 0 (OBJ indices start at 1)");
-        const std::int64_t resolved = i > 0 ? i - 1 : static_cast<std::int64_t>(mesh_.points.size()) + i;
+        return i > 0 ? i - 1 : static_cast<std::int64_t>(count) + i;
+    }
+
+    /// Normals are per vertex only when every corner names the normal with its vertex's index.
+    void note_normal_reference(std::string_view token, std::int64_t vertex)
+    {
+        const std::size_t first = token.find('/');
+        const std::size_t second = first == std::string_view::npos ? first : token.find('/', first + 1);
+        if (second == std::string_view::npos) {
+            normals_per_vertex_ = false;
+            return;
+        }
+        normals_per_vertex_ =
+            normals_per_vertex_ && resolve_index(token.substr(second + 1), token, normals_.size()) == vertex;
+    }
+
+    /// The vertex index of a v, v/vt, v//vn or v/vt/vn reference, resolved (0-based) but not range checked.
+    std::int64_t vertex_reference(std::string_view token)
+    {
+        const std::int64_t resolved = resolve_index(token.substr(0, token.find('/')), token, mesh_.points.size());
         if (resolved < 0)
-            scan_.fail("relative vertex index " + std::to_string(i) + " points before the first vertex");
+            scan_.fail("relative vertex reference " + quoted(token) + " points before the first vertex");
         if (resolved > kMaxIndex)
-            scan_.fail("vertex index " + std::to_string(i) + " is out of range");
+            scan_.fail("vertex index " + quoted(token) + " is out of range");
         return resolved;
     }
 
     void read_face(std::string_view rest)
     {
         std::vector<int> face;
-        for (std::string_view token = next_token(rest); !token.empty(); token = next_token(rest))
+        for (std::string_view token = next_token(rest); !token.empty(); token = next_token(rest)) {
             face.push_back(static_cast<int>(vertex_reference(token)));
+            note_normal_reference(token, face.back());
+        }
         if (face.empty())
             scan_.fail("face without vertices");
         remember_line(face);
@@ -129,6 +162,8 @@ private:
 
     LineScanner scan_;
     PolygonMesh mesh_;
+    std::vector<Vec3> normals_;
+    bool normals_per_vertex_ = true;
     int region_ = -1;
     bool any_region_ = false;
     std::int64_t max_index_ = -1;

@@ -4,7 +4,6 @@
 #include "io/mesh_topology.h"
 
 #include <cmath>
-#include <map>
 #include <unordered_map>
 
 namespace remesh::io {

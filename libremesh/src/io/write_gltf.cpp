@@ -6,6 +6,7 @@
 #include <tiny_gltf.h>
 
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 namespace remesh::io::detail {

@@ -55,14 +55,24 @@ struct RepairReport {
     int duplicate_vertices_merged = 0;
     int unreferenced_vertices_removed = 0;
     int degenerate_faces_removed = 0;
-    int orientation_flips = 0;
+    int orientation_flips = 0; ///< faces whose vertex order was reversed
     std::vector<std::string> messages;
     bool changed() const;
 };
 
-/// Repairs what can be repaired without changing the surface: merges duplicate vertices, removes
-/// unreferenced vertices and degenerate faces, makes orientation consistent where the surface is orientable.
-/// Throws TopologyError (with counts and the first offending element) if the result is still non-manifold.
+/// Repairs what can be repaired without changing the surface, in this order:
+/// 1. merges vertices at exactly the same (finite) position into the first of them;
+/// 2. drops a vertex repeated right after itself in a face, then removes faces that are still degenerate
+///    (fewer than three distinct vertices, an index out of range, or exactly zero area; note that removing
+///    a zero-area sliver between other faces can open a slit, which validate() then reports as boundary);
+/// 3. removes unreferenced vertices (renumbering faces, normals and feature edges; face_region follows
+///    the faces that are kept);
+/// 4. orients faces consistently: faces connected across two-face edges are flipped together so that each
+///    such edge is traversed both ways; a patch without boundary or non-manifold edges is turned so that
+///    its enclosed volume is positive (outward), an open patch keeps the orientation of most of its faces.
+/// Throws InvalidInput if a vertex used by a face has a non-finite coordinate, and TopologyError (with
+/// counts and the first offending element) if the surface is not orientable or still non-manifold
+/// afterwards. On a throw the mesh is left unchanged.
 RepairReport repair(PolygonMesh& mesh);
 
 } // namespace remesh::io
