@@ -47,6 +47,17 @@ private:
     std::clock_t cpu_ = std::clock();
 };
 
+double polygon_area(const remesh::DomainLoop& loop)
+{
+    double area = 0.0;
+    for (std::size_t i = 0; i < loop.points.size(); ++i) {
+        const auto& a = loop.points[i].uv;
+        const auto& b = loop.points[(i + 1) % loop.points.size()].uv;
+        area += 0.5 * (a.x() * b.y() - a.y() * b.x());
+    }
+    return area;
+}
+
 void print_regions(const remesh::ParamResult& result)
 {
     std::printf("  region  faces  loops  points  angle_dist  area_dist  flipped  map\n");
@@ -55,8 +66,9 @@ void print_regions(const remesh::ParamResult& result)
         std::size_t points = 0;
         for (const auto& loop : result.domains[r].loops)
             points += loop.points.size();
-        std::printf("  %6zu %6zu %6zu %7zu  %10.3g %10.3g %8d  %s\n", r, p.faces.size(), result.domains[r].loops.size(),
-                    points, p.angle_distortion, p.area_distortion, p.flipped, p.fallback ? "mean-value" : p.repaired ? "lscm+repair" : "lscm");
+        const char* map = p.fallback ? "mean-value" : p.repaired ? "lscm+repair" : "lscm";
+        std::printf("  %6zu %6zu %6zu %7zu  %10.3g %10.3g %8d  %s%s\n", r, p.faces.size(), result.domains[r].loops.size(),
+                    points, p.angle_distortion, p.area_distortion, p.flipped, map, p.embedding ? "" : " (overlaps)");
     }
 }
 
@@ -83,7 +95,7 @@ void run(const Case& c, bool per_region)
     const remesh::ParamResult serial_result = remesh::parametrize_regions(mesh, seg.face_region, graph, constraints, serial);
     const Lap t_param_serial = watch.lap();
 
-    int flipped = 0, fallbacks = 0, repaired = 0;
+    int flipped = 0, fallbacks = 0, repaired = 0, overlapping = 0, folded_polygons = 0;
     double worst_angle = 0.0, mean_angle = 0.0, worst_area = 0.0;
     bool identical = true;
     for (std::size_t r = 0; r < result.params.size(); ++r) {
@@ -91,6 +103,9 @@ void run(const Case& c, bool per_region)
         flipped += p.flipped;
         fallbacks += p.fallback;
         repaired += p.repaired;
+        overlapping += !p.embedding;
+        for (std::size_t l = 0; l < result.domains[r].loops.size(); ++l)
+            folded_polygons += (l == 0) != (polygon_area(result.domains[r].loops[l]) > 0.0);
         worst_angle = std::max(worst_angle, p.angle_distortion);
         worst_area = std::max(worst_area, p.area_distortion);
         mean_angle += p.angle_distortion / result.params.size();
@@ -106,6 +121,7 @@ void run(const Case& c, bool per_region)
                 "constraints+param %.4f\n",
                 t_read.cpu, t_segment.cpu, t_graph.cpu, t_constraints.cpu, t_param.cpu, t_param_serial.cpu,
                 t_constraints.cpu + t_param.cpu);
+    std::printf("  overlapping maps %d  constraint polygons of the wrong orientation %d\n", overlapping, folded_polygons);
     std::printf("  flipped triangles %d  locally repaired %d  mean-value fallbacks %d  angle distortion mean %.3g max %.3g  area "
                 "distortion max %.3g  thread-independent %s\n",
                 flipped, repaired, fallbacks, mean_angle, worst_angle, worst_area, identical ? "yes" : "NO");

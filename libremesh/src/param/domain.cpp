@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <optional>
@@ -74,13 +75,40 @@ public:
     {
     }
 
+    // The loops in graph order, except that the loop that is outermost in the parameter domain comes first
+    // (for an annulus-like region the map may turn the graph's hole, the shorter loop in 3D, outside).
     RegionDomain build()
     {
         RegionDomain domain;
         domain.region = param_.region;
-        for (const RegionLoop& loop : graph_.regions[param_.region].loops)
-            domain.loops.push_back(build_loop(loop));
+        const auto& loops = graph_.regions[param_.region].loops;
+        std::size_t outer = 0;
+        double outer_area = -std::numeric_limits<double>::infinity();
+        for (std::size_t l = 0; l < loops.size(); ++l) {
+            domain.loops.push_back(build_loop(loops[l]));
+            const double area = vertex_loop_area(loops[l]);
+            if (area > outer_area) {
+                outer_area = area;
+                outer = l;
+            }
+        }
+        if (outer > 0)
+            std::rotate(domain.loops.begin(), domain.loops.begin() + outer, domain.loops.begin() + outer + 1);
         return domain;
+    }
+
+    // Signed area of a graph loop's vertex polygon in the parameter domain.
+    double vertex_loop_area(const RegionLoop& loop) const
+    {
+        double area = 0.0;
+        for (const LoopArc& la : loop.arcs) {
+            const auto& v = graph_.arcs[la.arc].vertices;
+            double along = 0.0; // the arc's share in its own direction; walking it backwards negates it
+            for (std::size_t i = 0; i + 1 < v.size(); ++i)
+                along += 0.5 * cross(vertex_uv(v[i]), vertex_uv(v[i + 1]));
+            area += la.reversed ? -along : along;
+        }
+        return area;
     }
 
 private:
@@ -152,19 +180,17 @@ void check_inputs(const TriMesh& mesh, const std::vector<int>& face_region, cons
 }
 
 #ifdef REMESH_CHECK_INVARIANTS
-void check_invariants(const RegionParam& param, const RegionDomain& domain)
+// The map is flip-free and every constraint point refers to a constraint (the loops' orientation is that of
+// the map, checked by the param stage; the constraint polygons of very thin regions may legitimately fold).
+void check_invariants(const RegionParam& param, const RegionDomain& domain, const Constraints& constraints)
 {
     if (param.flipped != 0)
         throw Error("parametrize_regions: region " + std::to_string(param.region) + " has flipped triangles");
-    for (std::size_t l = 0; l < domain.loops.size(); ++l) {
-        double area = 0.0;
-        const auto& pts = domain.loops[l].points;
-        for (std::size_t i = 0; i < pts.size(); ++i)
-            area += cross(pts[i].uv, pts[(i + 1) % pts.size()].uv);
-        if ((l == 0) != (area > 0.0))
-            throw Error("parametrize_regions: loop " + std::to_string(l) + " of region " + std::to_string(param.region) +
-                        " is wrongly oriented in the parameter domain");
-    }
+    for (const auto& loop : domain.loops)
+        for (const auto& p : loop.points)
+            if (p.sample < 0 || p.sample >= static_cast<int>(constraints.points.size()))
+                throw Error("parametrize_regions: region " + std::to_string(param.region) +
+                            " refers to a missing constraint point");
 }
 #endif
 
@@ -195,7 +221,7 @@ ParamResult parametrize_regions(const TriMesh& mesh, const std::vector<int>& fac
         result.params[r] = param_detail::parametrize_region_mesh(local, options.lscm);
         result.domains[r] = RegionDomainBuilder(graph, constraints, options.domain, result.params[r]).build();
 #ifdef REMESH_CHECK_INVARIANTS
-        check_invariants(result.params[r], result.domains[r]);
+        check_invariants(result.params[r], result.domains[r], constraints);
 #endif
         const std::lock_guard<std::mutex> lock(progress_mutex);
         report_progress(options.progress, "parametrization", double(++done) / num_regions);

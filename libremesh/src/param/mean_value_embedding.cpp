@@ -103,10 +103,21 @@ bool solve_harmonic(const RowMatrix& w, const std::vector<int>& free, int num_fr
     return true;
 }
 
-bool has_flip(const RegionMesh& r, const std::vector<Vec2>& uv)
+// A flipped triangle, or one squashed to almost nothing relative to its 3D area (a repair that pulls a
+// boundary vertex onto the line of its neighbours).
+bool has_flip_or_sliver(const RegionMesh& r, const std::vector<Vec2>& uv)
 {
-    for (const auto& t : r.triangles)
-        if (!(signed_area(uv, t) > 0.0))
+    std::vector<double> area_3d(r.triangles.size());
+    double total_3d = 0.0, total_2d = 0.0;
+    for (std::size_t i = 0; i < r.triangles.size(); ++i) {
+        const auto& t = r.triangles[i];
+        area_3d[i] = 0.5 * (r.points[t[1]] - r.points[t[0]]).cross(r.points[t[2]] - r.points[t[0]]).norm();
+        total_3d += area_3d[i];
+        total_2d += signed_area(uv, t);
+    }
+    const double scale = total_3d > 0.0 ? total_2d / total_3d : 0.0;
+    for (std::size_t i = 0; i < r.triangles.size(); ++i)
+        if (!(signed_area(uv, r.triangles[i]) > 1e-6 * scale * area_3d[i]) || !(signed_area(uv, r.triangles[i]) > 0.0))
             return true;
     return false;
 }
@@ -152,20 +163,26 @@ std::optional<std::vector<Vec2>> solve_mean_value_embedding(const RegionMesh& r)
     return uv;
 }
 
-bool untangle_folds(const RegionMesh& r, std::vector<Vec2>& uv)
+bool untangle(const RegionMesh& r, std::vector<Vec2>& uv)
 {
     const int n = static_cast<int>(r.points.size());
     std::vector<char> boundary(n, 0);
     for (const auto& loop : r.loops)
         for (int v : loop)
             boundary[v] = 1;
+    std::vector<int> valence(n, 0); // triangles at each vertex: a boundary vertex in one triangle stays put
+    for (const auto& t : r.triangles)
+        for (int v : t)
+            ++valence[v];
     const RowMatrix w = mean_value_weights(ClosedDisk{r.points, r.triangles});
     std::vector<char> seeds(n, 0);
     for (const auto& t : r.triangles)
         if (!(signed_area(uv, t) > 0.0))
             for (int v : t)
                 seeds[v] = 1;
-    // Free the vertices within a growing number of rings around the flips: inner vertices only first, then
+    for (int v : boundary_crossings(r, uv))
+        seeds[v] = 1;
+    // Free the vertices within a growing number of rings around the defects: inner vertices only first, then
     // boundary vertices too (a fold along the region's boundary cannot be undone with its boundary fixed).
     for (bool move_boundary : {false, true})
         for (int rings : {1, 2, 4, 8, 16}) {
@@ -180,12 +197,12 @@ bool untangle_folds(const RegionMesh& r, std::vector<Vec2>& uv)
             std::vector<int> free(n, -1);
             int num_free = 0;
             for (int i = 0; i < n; ++i)
-                if (grown[i] && (move_boundary || !boundary[i]))
+                if (grown[i] && (!boundary[i] || (move_boundary && valence[i] > 1)))
                     free[i] = num_free++;
             if (num_free == 0 || num_free == n)
                 continue;
             std::vector<Vec2> trial = uv;
-            if (solve_harmonic(w, free, num_free, trial) && !has_flip(r, trial)) {
+            if (solve_harmonic(w, free, num_free, trial) && !has_flip_or_sliver(r, trial) && is_embedding(r, trial)) {
                 uv = std::move(trial);
                 return true;
             }

@@ -175,42 +175,46 @@ void measure(const RegionMesh& r, RegionParam& param, const LscmOptions& options
 
 RegionParam parametrize_region_mesh(const RegionMesh& r, const LscmOptions& options)
 {
-    RegionParam param;
-    param.region = r.region;
-    param.faces = r.faces;
-    param.vertices = r.vertices;
-    param.triangles = r.triangles;
+    RegionParam lscm;
+    lscm.region = r.region;
+    lscm.faces = r.faces;
+    lscm.vertices = r.vertices;
+    lscm.triangles = r.triangles;
+    RegionParam fallback = lscm;
 
-    const auto pins = far_apart_boundary_pair(r);
-    std::optional<std::vector<Vec2>> uv;
-    if (!options.force_fallback)
-        uv = solve_lscm(r, pins[0], pins[1]);
-    if (uv) {
-        double total = 0.0;
-        for (const auto& t : r.triangles)
-            total += signed_area(*uv, t);
-        if (total < 0.0) // came out clockwise: mirror the whole map
-            for (auto& p : *uv)
-                p.x() = -p.x();
-        param.uv = std::move(*uv);
-        measure(r, param, options);
-        if (param.flipped == 0)
-            return param;
-        if (untangle_folds(r, param.uv)) {
-            param.repaired = true;
-            measure(r, param, options);
-            if (param.flipped == 0)
-                return param;
+    if (!options.force_fallback) {
+        const auto pins = far_apart_boundary_pair(r);
+        if (auto uv = solve_lscm(r, pins[0], pins[1])) {
+            double total = 0.0;
+            for (const auto& t : r.triangles)
+                total += signed_area(*uv, t);
+            if (total < 0.0) // came out clockwise: mirror the whole map
+                for (auto& p : *uv)
+                    p.x() = -p.x();
+            lscm.uv = std::move(*uv);
+            measure(r, lscm, options);
+            if (lscm.flipped == 0 && is_embedding(r, lscm.uv))
+                return lscm;
+            if (untangle(r, lscm.uv)) {
+                lscm.repaired = true;
+                measure(r, lscm, options);
+                return lscm;
+            }
         }
     }
-    param.repaired = false;
-    uv = solve_mean_value_embedding(r);
-    if (!uv)
+    if (auto uv = solve_mean_value_embedding(r)) {
+        fallback.uv = std::move(*uv);
+        fallback.fallback = true;
+        measure(r, fallback, options);
+    }
+    // The mean-value map embeds every disk with holes; a region that is not one (a pinched boundary) may
+    // still flip there, and then a flip-free LSCM (even one overlapping itself) is the lesser evil.
+    const bool have_lscm = !lscm.uv.empty(), have_fallback = !fallback.uv.empty();
+    if (!have_lscm && !have_fallback)
         throw SolverFailure("lscm: region " + std::to_string(r.region) + " could not be mapped to the plane");
-    param.uv = std::move(*uv);
-    param.fallback = true;
-    measure(r, param, options);
-    return param;
+    RegionParam& best = (!have_fallback || (have_lscm && lscm.flipped < fallback.flipped)) ? lscm : fallback;
+    best.embedding = best.flipped == 0 && is_embedding(r, best.uv);
+    return std::move(best);
 }
 
 } // namespace remesh::param_detail

@@ -34,10 +34,21 @@ std::optional<std::vector<Vec2>> solve_lscm(const RegionMesh& region, int pin_a,
 /// A valid (flip-free, counter-clockwise) embedding of any disk with holes; std::nullopt if the solve fails.
 std::optional<std::vector<Vec2>> solve_mean_value_embedding(const RegionMesh& region);
 
-/// Repairs a map with a few flipped triangles (folds of the input, slivers): the inner vertices around the
-/// flips, in growing rings, are re-placed by the mean-value (convex-combination) system with every other vertex
-/// fixed. True if a flip-free map was found (then written to uv); uv is left unchanged otherwise.
-bool untangle_folds(const RegionMesh& region, std::vector<Vec2>& uv);
+/// Repairs a map with a few local defects (flipped triangles from folds of the input or slivers, boundary
+/// edges crossing at a spike): the vertices around the defects, in growing rings, are re-placed by the
+/// mean-value (convex-combination) system with every other vertex fixed. True if that gives a flip-free
+/// embedding (then written to uv); uv is left unchanged otherwise.
+bool untangle(const RegionMesh& region, std::vector<Vec2>& uv);
+
+/// Signed area of a loop of local vertices (positive for counter-clockwise).
+double loop_signed_area(const std::vector<Vec2>& uv, const std::vector<int>& loop);
+
+/// Both end points of every pair of boundary edges that share no vertex and intersect (empty if none).
+std::vector<int> boundary_crossings(const RegionMesh& region, const std::vector<Vec2>& uv);
+
+/// Whether a flip-free map is one-to-one as far as its boundary tells: exactly one counter-clockwise loop
+/// (the outer one, all others clockwise) and no two boundary edges crossing.
+bool is_embedding(const RegionMesh& region, const std::vector<Vec2>& uv);
 
 /// Two boundary vertices far apart (two sweeps of farthest point in 3D over the boundary).
 std::array<int, 2> far_apart_boundary_pair(const RegionMesh& region);
@@ -49,7 +60,8 @@ double signed_area(const std::vector<Vec2>& uv, const std::array<int, 3>& t);
 void measure(const RegionMesh& region, RegionParam& param, const LscmOptions& options);
 
 /// Maps a region: LSCM, mirrored if it came out clockwise; where it flips triangles, first a local repair
-/// (untangle_folds), then the global mean-value embedding as the last resort.
+/// (untangle); where that fails or the map overlaps itself (is_embedding), the global mean-value
+/// embedding as the last resort.
 RegionParam parametrize_region_mesh(const RegionMesh& region, const LscmOptions& options);
 
 } // namespace remesh::param_detail

@@ -23,13 +23,15 @@ struct RegionParam {
     double angle_distortion = 0.0;             ///< area-weighted mean of (sigma1/sigma2 + sigma2/sigma1)/2 - 1 (0 for conformal)
     double area_distortion = 0.0;              ///< area-weighted mean |log(A_2D / A_3D * total_3D / total_2D)|
     int flipped = 0;                           ///< parameter triangles with non-positive signed area (must be 0)
-    bool repaired = false;                     ///< true where LSCM flipped a few triangles (typically folds of the input) and their neighbourhood was re-placed by a local mean-value solve
-    bool fallback = false;                     ///< true where LSCM folded and Floater's mean-value embedding (outer loop on a circle) was used
+    bool repaired = false;                     ///< true where LSCM flipped triangles (folds of the input) or crossed its own boundary (spikes) and the neighbourhood was re-placed by a local mean-value solve
+    bool embedding = true;                     ///< false where no one-to-one map was found: the map kept has the fewest flips but its boundary overlaps itself (seen on pinched regions, which are no disks)
+    bool fallback = false;                     ///< true where LSCM folded or overlapped itself and Floater's mean-value embedding (outer loop on a circle) was used
 };
 
 /// LSCM of one region (`region` in `face_region`), pinning the two boundary vertices farthest apart; mirrored
-/// if it came out clockwise. Where LSCM flips triangles, the inner vertices around them (in growing rings) are
-/// re-placed by a local mean-value solve with the rest fixed (`repaired`); if that fails, the region gets
+/// if it came out clockwise. Where LSCM flips triangles or two boundary edges cross, the vertices around them
+/// (in growing rings) are re-placed by a local mean-value solve with the rest fixed (`repaired`); if that
+/// fails, or the map overlaps itself globally (more than one counter-clockwise boundary loop), the region gets
 /// Floater's mean-value embedding instead (outer loop on a circle, holes closed by virtual fans, `fallback`),
 /// which cannot flip. Throws TopologyError for a region
 /// without boundary and SolverFailure if no map can be solved.
