@@ -3,10 +3,12 @@
 #include "remesh/candidates/candidates.h"
 #include "remesh/core/errors.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 namespace remesh {
 namespace {
@@ -65,7 +67,13 @@ double adaptive_gauss(const Bezier2& b, double a, double c, double whole, double
 /// concentrate the curvature). Smooth in (lambda, mu), unlike an adaptive rule, so its gradient is exact.
 struct GradedRule {
     static constexpr int kSegments = 12;
-    std::array<double, 4 * kSegments> u{}, w{};
+    static constexpr int kNodes = 4 * kSegments;
+    /// Per node: weight, the Bernstein factors of b' and b'' on the control legs, and the derivatives of
+    /// b' and b'' with respect to lambda (along q_a) and mu (along q_b).
+    struct Node {
+        double w, a1, a2, a3, b1, b2, d1l, d2l, d1m, d2m;
+    };
+    std::array<Node, kNodes> nodes{};
     GradedRule()
     {
         static constexpr double breaks[kSegments + 1] = {0.0, 0.01, 0.03, 0.07, 0.15, 0.3, 0.5, 0.7, 0.85, 0.93, 0.97, 0.99, 1.0};
@@ -74,8 +82,9 @@ struct GradedRule {
         for (int s = 0; s < kSegments; ++s) {
             const double h = 0.5 * (breaks[s + 1] - breaks[s]), m = 0.5 * (breaks[s + 1] + breaks[s]);
             for (int k = 0; k < 4; ++k) {
-                u[4 * s + k] = m + h * x[k];
-                w[4 * s + k] = h * wx[k];
+                const double u = m + h * x[k], v = 1.0 - u;
+                nodes[4 * s + k] = {h * wx[k], 3 * v * v, 6 * u * v, 3 * u * u, 6 * v, 6 * u,
+                                    3 * v * (1 - 3 * u), 6 * (3 * u - 2), 3 * u * (2 - 3 * u), 6 * (1 - 3 * u)};
             }
         }
     }
@@ -112,26 +121,24 @@ public:
     /// Energy and its analytic gradient with respect to (lambda, mu).
     EnergyGrad evaluate(const Vec2& x, bool with_gradient = true) const
     {
-        const Bezier2 b = bezier(x);
-        const GradedRule& rule = graded_rule();
+        // Control legs: b' = a1 l1 + a2 l2 + a3 l3, b'' = b1 (l2 - l1) + b2 (l3 - l2).
+        const Vec2 l1 = x[0] * qa_, l3 = -x[1] * qb_, l2 = cb_ - l3 - l1;
+        const Vec2 e1 = l2 - l1, e2 = l3 - l2;
         EnergyGrad out{0.0, Vec2::Zero()};
-        for (std::size_t k = 0; k < rule.u.size(); ++k) {
-            const double u = rule.u[k], v = 1.0 - u;
-            const Vec2 d1 = b.d1(u), d2 = b.d2(u);
+        for (const GradedRule::Node& n : graded_rule().nodes) {
+            const Vec2 d1 = n.a1 * l1 + n.a2 * l2 + n.a3 * l3, d2 = n.b1 * e1 + n.b2 * e2;
             const double c = cross2(d1, d2), s2 = d1.squaredNorm();
             if (s2 <= 1e-300)
                 return {};
             const double inv = 1.0 / (s2 * s2 * std::sqrt(s2));
-            out.e += rule.w[k] * c * c * inv;
+            out.e += n.w * c * c * inv;
             if (!with_gradient)
                 continue;
-            // d b'/d lambda, d b''/d lambda, d b'/d mu, d b''/d mu
-            const Vec2 d1l = 3 * v * (1 - 3 * u) * qa_, d2l = 6 * (3 * u - 2) * qa_;
-            const Vec2 d1m = 3 * u * (2 - 3 * u) * qb_, d2m = 6 * (1 - 3 * u) * qb_;
-            const double cl = cross2(d1l, d2) + cross2(d1, d2l), cm = cross2(d1m, d2) + cross2(d1, d2m);
-            const double k5 = 2.5 * c * c * inv / s2;
-            out.g[0] += rule.w[k] * (2 * c * cl * inv - k5 * 2 * d1.dot(d1l));
-            out.g[1] += rule.w[k] * (2 * c * cm * inv - k5 * 2 * d1.dot(d1m));
+            const double cl = n.d1l * cross2(qa_, d2) + n.d2l * cross2(d1, qa_);
+            const double cm = n.d1m * cross2(qb_, d2) + n.d2m * cross2(d1, qb_);
+            const double k5 = 5.0 * c * c * inv / s2;
+            out.g[0] += n.w * (2 * c * cl * inv - k5 * n.d1l * d1.dot(qa_));
+            out.g[1] += n.w * (2 * c * cm * inv - k5 * n.d1m * d1.dot(qb_));
         }
         return out;
     }
@@ -150,13 +157,12 @@ Vec2 newton_direction(const CubicProblem& p, const Vec2& x, const Vec2& g)
     bool free[2];
     for (int i = 0; i < 2; ++i)
         free[i] = !((x[i] <= p.lo() && g[i] > 0) || (x[i] >= p.hi() && g[i] < 0));
-    const double h = 1e-6;
+    const double h = 1e-7;
     Eigen::Matrix2d hess;
     for (int i = 0; i < 2; ++i) {
-        Vec2 xp = x, xm = x;
-        xp[i] += h;
-        xm[i] -= h;
-        hess.col(i) = (p.evaluate(xp).g - p.evaluate(xm).g) / (2 * h);
+        Vec2 xp = x;
+        xp[i] += x[i] + h <= p.hi() ? h : -h;
+        hess.col(i) = (p.evaluate(xp).g - g) / (xp[i] - x[i]);
     }
     hess = 0.5 * (hess + hess.transpose()).eval();
     Vec2 d = Vec2::Zero();
@@ -177,6 +183,8 @@ Vec2 minimize_from(const CubicProblem& p, Vec2 x)
     EnergyGrad cur = p.evaluate(x);
     for (int it = 0; it < 60 && std::isfinite(cur.e); ++it) {
         Vec2 d = newton_direction(p, x, cur.g);
+        if (std::abs(d.dot(cur.g)) <= 1e-24 + 1e-20 * cur.e)
+            break; // the predicted decrease is below rounding: converged
         if (d.norm() > 1.0)
             d *= 1.0 / d.norm(); // a trust bound: lambda and mu are O(1) in the normalized frame
         bool moved = false;
@@ -188,7 +196,7 @@ Vec2 minimize_from(const CubicProblem& p, Vec2 x)
                 continue;
             const EnergyGrad next = p.evaluate(xn);
             if (next.e <= cur.e + 1e-4 * cur.g.dot(xn - x)) {
-                moved = (xn - x).norm() > 1e-11;
+                moved = (xn - x).norm() > 1e-9 && next.e < cur.e;
                 x = xn;
                 cur = next;
                 break;
@@ -198,6 +206,38 @@ Vec2 minimize_from(const CubicProblem& p, Vec2 x)
             break;
     }
     return x;
+}
+
+/// Starting points of the minimization: the local minima of the energy on a small log-spaced grid of
+/// admissible (lambda, mu), best first, at most two (one per basin found).
+std::vector<Vec2> starting_points(const CubicProblem& p)
+{
+    constexpr int n = 4;
+    static constexpr double seeds[n] = {0.12, 0.3, 0.6, 1.2};
+    double e[n][n];
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const Vec2 x = clamp_box(Vec2(seeds[i], seeds[j]), p.lo(), p.hi());
+            e[i][j] = p.admissible(x) ? p.energy(x) : kInf;
+        }
+    std::vector<std::pair<double, Vec2>> minima;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            bool local = std::isfinite(e[i][j]);
+            for (int di = -1; di <= 1 && local; ++di)
+                for (int dj = -1; dj <= 1 && local; ++dj) {
+                    const int a = i + di, b = j + dj;
+                    if ((di || dj) && a >= 0 && b >= 0 && a < n && b < n && e[a][b] < e[i][j])
+                        local = false;
+                }
+            if (local)
+                minima.emplace_back(e[i][j], clamp_box(Vec2(seeds[i], seeds[j]), p.lo(), p.hi()));
+        }
+    std::sort(minima.begin(), minima.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Vec2> out;
+    for (std::size_t k = 0; k < minima.size() && k < 2; ++k)
+        out.push_back(minima[k].second);
+    return out;
 }
 
 /// Total absolute turning of the tangent, integral of |kappa| ds (radians).
@@ -263,28 +303,12 @@ bool min_bending_cubic(const Vec2& c_a, const Vec2& q_a, const Vec2& c_b, const 
     const CubicProblem problem(q_a.normalized(), (c_b - c_a) / dist, q_b.normalized(), options.min_tangent_scale,
                                options.max_tangent_scale);
 
-    // Starting points: the best admissible nodes of a small log-spaced grid, refined by projected Newton.
-    static constexpr double seeds[5] = {0.1, 0.2, 1.0 / 3.0, 0.6, 1.2};
-    Vec2 best[2] = {Vec2::Zero(), Vec2::Zero()};
-    double best_e[2] = {kInf, kInf};
-    for (double sx : seeds)
-        for (double sy : seeds) {
-            const Vec2 x = clamp_box(Vec2(sx, sy), problem.lo(), problem.hi());
-            if (!problem.admissible(x))
-                continue;
-            const double e = problem.energy(x);
-            if (e < best_e[0]) {
-                best[1] = best[0], best_e[1] = best_e[0];
-                best[0] = x, best_e[0] = e;
-            } else if (e < best_e[1]) {
-                best[1] = x, best_e[1] = e;
-            }
-        }
-    if (!std::isfinite(best_e[0]))
+    const std::vector<Vec2> starts = starting_points(problem);
+    if (starts.empty())
         return false;
-    Vec2 x = minimize_from(problem, best[0]);
-    if (std::isfinite(best_e[1])) {
-        const Vec2 y = minimize_from(problem, best[1]);
+    Vec2 x = minimize_from(problem, starts[0]);
+    for (std::size_t k = 1; k < starts.size(); ++k) {
+        const Vec2 y = minimize_from(problem, starts[k]);
         if (problem.energy(y) < problem.energy(x))
             x = y;
     }
