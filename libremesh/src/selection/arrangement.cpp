@@ -103,10 +103,17 @@ void CurveGeometry::flatten(const CandidateSet& candidates)
         ports_[c] = {curve.port_a, curve.port_b};
         auto& pts = polylines_[c];
         pts.resize(segments_ + 1);
-        for (int k = 0; k <= segments_; ++k)
-            pts[k] = curve.bezier.eval(static_cast<double>(k) / segments_);
-        pts.front() = boundary_uv_[port_vertex_[curve.port_a]];
-        pts.back() = boundary_uv_[port_vertex_[curve.port_b]];
+        const Vec2 a = boundary_uv_[port_vertex_[curve.port_a]], b = boundary_uv_[port_vertex_[curve.port_b]];
+        // A cubic with a collinear control polygon is the segment, whatever its parametrization (the
+        // bending energy does not fix lambda and mu there, and they may make the parameter run back and forth).
+        const bool straight = std::abs(cross2(curve.bezier.p[1] - a, b - a)) <= 1e-9 * (b - a).squaredNorm() &&
+                              std::abs(cross2(curve.bezier.p[2] - a, b - a)) <= 1e-9 * (b - a).squaredNorm();
+        for (int k = 0; k <= segments_; ++k) {
+            const double t = static_cast<double>(k) / segments_;
+            pts[k] = straight ? Vec2((1 - t) * a + t * b) : Vec2(curve.bezier.eval(t));
+        }
+        pts.front() = a;
+        pts.back() = b;
         boxes_[c] = Box2(pts.front());
         for (const Vec2& p : pts)
             boxes_[c].extend(p);
@@ -123,6 +130,11 @@ bool CurveGeometry::check_usable(int c) const
     for (int i = 0; i < segments_; ++i)
         if (!((pts[i + 1] - pts[i]).norm() > 0.0))
             return false;
+    for (int i = 0; i + 1 < segments_; ++i) { // a turn of more than 120 degrees between segments: a cusp
+        const Vec2 u = pts[i + 1] - pts[i], v = pts[i + 2] - pts[i + 1];
+        if (u.dot(v) < -0.5 * u.norm() * v.norm())
+            return false;
+    }
     double t = 0, u = 0;
     for (int i = 0; i < segments_; ++i) // self-crossings of non-adjacent segments
         for (int j = i + 2; j < segments_; ++j)
