@@ -37,6 +37,10 @@ struct Constraints {
     std::vector<ArcConstraint> arcs;    ///< parallel to SegmentationGraph::arcs
 };
 
+/// Fits every arc (equation 1) and samples it: r inner points equidistant in the arc length of C, r + 1 the
+/// piece count whose spacing is closest to delta * bbox_diagonal, at least one inner point unless the cubic is
+/// shorter than half the spacing. Anchors get one point each (shared by every arc at them), then every inner
+/// sample one point. Throws InvalidInput for delta <= 0 or arcs with fewer than two (valid) vertices.
 Constraints compute_constraints(const TriMesh& mesh, const SegmentationGraph& graph, const ConstraintOptions& options = {});
 
 } // namespace remesh
