@@ -7,7 +7,9 @@
 #include "remesh/segment/vsa.h"
 #include "remesh/selection/selection.h"
 
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -68,7 +70,7 @@ int count_quads(const RegionMesh2D& mesh, const SelectionOptions& options)
 }
 
 struct Totals {
-    double seconds = 0;
+    double seconds = 0, cpu = 0, max_mismatch = 0;
     long long evaluated = 0, cached = 0;
     int accepted = 0;
 };
@@ -77,18 +79,29 @@ void print_row(const char* name, const RegionDomain& domain, const CandidateSet&
                Totals& totals)
 {
     const auto t0 = Clock::now();
-    const SelectionResult r = select_curves(domain, candidates, options);
+    const std::clock_t c0 = std::clock();
+    CurveSelector selector(domain, candidates, options);
+    selector.run_phase1();
+    selector.run_phase2();
+    if (options.phase3)
+        selector.run_phase3();
+    const SelectionResult r = selector.result();
     const double s = seconds_since(t0);
+    const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
     totals.seconds += s;
+    totals.cpu += cpu;
+    // The incrementally kept energy against the energy from scratch.
+    const double scratch = evaluate_selection(domain, candidates, r.selected, options).energy;
+    totals.max_mismatch = std::max(totals.max_mismatch, std::abs(selector.energy() - scratch) / std::max(1.0, std::abs(scratch)));
     totals.evaluated += r.stats.moves_evaluated;
     totals.cached += r.stats.moves_cached;
     totals.accepted += r.stats.moves_accepted;
     int points = 0;
     for (const auto& l : domain.loops)
         points += static_cast<int>(l.points.size());
-    std::printf("%-14s pts %4d cand %6d (usable %6d)  %8.4f s  [I %.4f II %.4f III %.4f]  moves eval %7lld cached %7lld acc %4d"
+    std::printf("%-14s pts %4d cand %6d (usable %6d)  %8.4f s (cpu %8.4f)  [I %.4f II %.4f III %.4f]  moves eval %7lld cached %7lld acc %4d"
                 "  E %.4g -> %.4g -> %.4g  faces %4zu quads %4d%s\n",
-                name, points, r.stats.candidates, r.stats.usable_candidates, s, r.stats.phase1_s, r.stats.phase2_s, r.stats.phase3_s,
+                name, points, r.stats.candidates, r.stats.usable_candidates, s, cpu, r.stats.phase1_s, r.stats.phase2_s, r.stats.phase3_s,
                 r.stats.moves_evaluated, r.stats.moves_cached, r.stats.moves_accepted, r.stats.energy_phase1, r.stats.energy_phase2,
                 r.stats.energy_final, r.mesh.faces.size(), count_quads(r.mesh, options), r.stats.budget_exhausted ? "  BUDGET" : "");
 }
@@ -108,8 +121,9 @@ void synthetic(const SelectionOptions& options)
         const std::string name = "disk " + std::to_string(n);
         print_row(name.c_str(), d, c, options, totals);
     }
-    std::printf("synthetic total selection %.3f s, moves evaluated %lld, cached %lld, accepted %d\n\n", totals.seconds,
-                totals.evaluated, totals.cached, totals.accepted);
+    std::printf("synthetic total selection %.3f s (cpu %.3f s), moves evaluated %lld, cached %lld, accepted %d, "
+                "max |incremental - scratch| / max(1, E) = %.2e\n\n",
+                totals.seconds, totals.cpu, totals.evaluated, totals.cached, totals.accepted, totals.max_mismatch);
 }
 
 void real(const std::string& file, int regions, double delta, const SelectionOptions& options)
@@ -129,8 +143,10 @@ void real(const std::string& file, int regions, double delta, const SelectionOpt
         const std::string name = file.substr(0, file.find('.')) + " r" + std::to_string(r);
         print_row(name.c_str(), param.domains[r], c, options, totals);
     }
-    std::printf("%s: %zu regions, total selection %.3f s (single thread), moves evaluated %lld, cached %lld, accepted %d\n\n",
-                file.c_str(), param.domains.size(), totals.seconds, totals.evaluated, totals.cached, totals.accepted);
+    std::printf("%s: %zu regions, total selection %.3f s (cpu %.3f s, single thread), moves evaluated %lld, cached %lld, "
+                "accepted %d, max |incremental - scratch| / max(1, E) = %.2e\n\n",
+                file.c_str(), param.domains.size(), totals.seconds, totals.cpu, totals.evaluated, totals.cached, totals.accepted,
+                totals.max_mismatch);
 }
 
 } // namespace

@@ -60,6 +60,22 @@ TEST(Selection, EmptySelectionIsTheWholeDomain)
     EXPECT_NEAR(r.energy, 12 * SelectionOptions{}.energy.w_t, 1e-9);
 }
 
+TEST(Selection, UnconnectedHoleIsSplicedIntoItsFace)
+{
+    DomainLoop outer = polygon_loop({{0, 0}, {3, 0}, {3, 3}, {0, 3}}, {2, 2, 2, 2});
+    DomainLoop hole = polygon_loop({{1, 1}, {1, 2}, {2, 2}, {2, 1}}, {0, 0, 0, 0});
+    const RegionDomain d = make_domain({outer, hole});
+    const SelectionResult r = evaluate_selection(d, tangent_cubics(d), {});
+    ASSERT_EQ(r.mesh.faces.size(), 1u);
+    EXPECT_EQ(r.mesh.faces[0].size(), 12u + 4u + 2u); // both cycles, joined through a doubled edge
+    EXPECT_NEAR(mesh_area(r.mesh), 8.0, 1e-12);
+    std::vector<Vec2> outline;
+    for (const auto& p : d.loops[0].points)
+        outline.push_back(p.uv);
+    const SelectionOptions o;
+    EXPECT_NEAR(r.energy, element_energy(std::span<const Vec2>(outline)).energy + o.topology_penalty, 1e-9);
+}
+
 TEST(Selection, GridSelectionFromScratch)
 {
     const int n = 3;
