@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <random>
 
 namespace remesh {
 namespace {
@@ -140,6 +142,44 @@ TEST(Candidates, ConcaveCornerHasTwoPortsAndCurvesStayInTheL)
             const bool in_l = p.x() > 0 && p.y() > 0 && p.x() < 2 && p.y() < 2 && !(p.x() > 1 && p.y() > 1);
             EXPECT_TRUE(in_l) << p.transpose();
         }
+}
+
+/// Even-odd point in polygon, written independently of the library.
+bool in_polygon(const DomainLoop& loop, const Vec2& q)
+{
+    bool in = false;
+    const auto& p = loop.points;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec2& a = p[i].uv;
+        const Vec2& b = p[(i + 1) % p.size()].uv;
+        if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) / (b.y() - a.y()) * (b.x() - a.x()))
+            in = !in;
+    }
+    return in;
+}
+
+TEST(Candidates, IrregularStarShapedDomainKeepsOnlyInteriorCurves)
+{
+    // A wobbly star-shaped loop: radius 1 + 0.35 sin(5 phi) with a seeded jitter; concave and convex parts.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-0.02, 0.02);
+    RegionDomain d;
+    d.loops.emplace_back();
+    const int m = 48;
+    for (int i = 0; i < m; ++i) {
+        const double phi = 2 * std::numbers::pi * i / m;
+        const double r = 1.0 + 0.35 * std::sin(5 * phi) + jitter(rng);
+        BoundaryPoint p;
+        p.uv = Vec2(r * std::cos(phi), r * std::sin(phi));
+        d.loops[0].points.push_back(p);
+    }
+    test::set_tangents(d);
+    const CandidateSet set = compute_candidates(d);
+    EXPECT_GT(set.discarded_crossing, 0);
+    ASSERT_GT(set.curves.size(), 100u);
+    for (const CandidateCurve& c : set.curves)
+        for (const Vec2& p : samples(c))
+            ASSERT_TRUE(in_polygon(d.loops[0], p)) << c.port_a << " " << c.port_b << " at " << p.transpose();
 }
 
 TEST(Candidates, PointsWithoutTangentsGiveNoCurves)

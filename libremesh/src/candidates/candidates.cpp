@@ -110,8 +110,8 @@ private:
     template <class F>
     void for_cells(const Vec2& p, const Vec2& q, F&& f) const
     {
-        const auto ix = [&](double x) { return std::clamp(int((x - origin_.x()) / cell_), 0, nx_ - 1); };
-        const auto iy = [&](double y) { return std::clamp(int((y - origin_.y()) / cell_), 0, ny_ - 1); };
+        const auto ix = [&](double x) { return int(std::clamp((x - origin_.x()) / cell_, 0.0, double(nx_ - 1))); };
+        const auto iy = [&](double y) { return int(std::clamp((y - origin_.y()) / cell_, 0.0, double(ny_ - 1))); };
         const int x0 = ix(std::min(p.x(), q.x())), x1 = ix(std::max(p.x(), q.x()));
         const int y0 = iy(std::min(p.y(), q.y())), y1 = iy(std::max(p.y(), q.y()));
         for (int y = y0; y <= y1; ++y)

@@ -30,8 +30,9 @@ struct RegionLifter::Impl {
     double cell = 1.0;
     int nx = 1, ny = 1;
 
-    int cell_x(double x) const { return std::clamp(int(std::floor((x - origin.x()) / cell)), 0, nx - 1); }
-    int cell_y(double y) const { return std::clamp(int(std::floor((y - origin.y()) / cell)), 0, ny - 1); }
+    // Clamped in floating point first: a far-away query must not overflow the int conversion.
+    int cell_x(double x) const { return int(std::clamp(std::floor((x - origin.x()) / cell), 0.0, double(nx - 1))); }
+    int cell_y(double y) const { return int(std::clamp(std::floor((y - origin.y()) / cell), 0.0, double(ny - 1))); }
 
     /// Barycentric coordinates of q in triangle t (they extrapolate outside it).
     Vec3 barycentric(int t, const Vec2& q) const
