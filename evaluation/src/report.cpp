@@ -1,6 +1,7 @@
 // evaluate(): the report of a remeshing result against its input (Table 1 columns, element quality, distances, features).
 #include "remesh/evaluation/report.h"
 
+#include "remesh/core/errors.h"
 #include "remesh/evaluation/quad_quality.h"
 
 #include <algorithm>
@@ -155,6 +156,8 @@ std::vector<NamedField> face_fields(const FaceMetrics& m)
 Report evaluate(const PolygonMesh& result, const PolygonMesh* reference, const ReportOptions& options)
 {
     check_polygon_mesh(result, "report: result");
+    if (reference && options.samples == 0)
+        throw InvalidInput("report: samples must be positive");
     if (reference)
         check_polygon_mesh(*reference, "report: reference");
     Report r;

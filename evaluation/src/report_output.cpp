@@ -216,7 +216,17 @@ std::string reference_table(const Report& r)
 
 std::string to_json(const Report& r, bool per_element)
 {
-    Json j{{"topology", topology_json(r.topology)}, {"quality", quality_json(r.quality)}};
+    Json j;
+    j["table1"] = Json{{"input_faces", r.has_reference ? Json(r.reference_faces) : Json(nullptr)},
+                       {"input_vertices", r.has_reference ? Json(r.reference_vertices) : Json(nullptr)},
+                       {"output_faces", r.topology.faces},
+                       {"output_vertices", r.topology.vertices},
+                       {"regular_faces_percent", r.topology.regular_faces_percent},
+                       {"regular_vertices_percent", r.topology.regular_vertices_percent},
+                       {"max_face_valence", r.topology.max_face_valence},
+                       {"max_vertex_valence", r.topology.max_vertex_valence}};
+    j["topology"] = topology_json(r.topology);
+    j["quality"] = quality_json(r.quality);
     j["energy_options"] = Json{{"w_tri", r.energy_options.w_tri},
                                {"w_pent", r.energy_options.w_pent},
                                {"w_t", r.energy_options.w_t},

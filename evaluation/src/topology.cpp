@@ -57,6 +57,18 @@ double corner_angle(const PolygonMesh& mesh, const std::vector<int>& f, std::siz
 
 double percent(std::size_t part, std::size_t whole) { return whole ? 100.0 * part / whole : 0.0; }
 
+/// The valence histogram sums to the vertex count and the valences to twice the edge count.
+[[maybe_unused]] void check_invariants(const TopologyStats& s)
+{
+    std::size_t count = 0, degrees = 0;
+    for (const auto& [valence, n] : s.vertex_valences) {
+        count += n;
+        degrees += static_cast<std::size_t>(valence) * n;
+    }
+    if (count != s.vertices || degrees != 2 * s.edges)
+        throw Error("topology_stats: valence histogram inconsistent with the vertex and edge counts");
+}
+
 } // namespace
 
 void check_polygon_mesh(const PolygonMesh& mesh, const char* what)
@@ -156,6 +168,9 @@ TopologyStats topology_stats(const PolygonMesh& mesh)
     s.regular_vertices_percent = percent(regular, s.vertices);
     s.boundary_regular_vertices_percent = percent(boundary_regular, s.vertices);
     s.euler_characteristic = static_cast<long>(s.vertices) - static_cast<long>(s.edges) + static_cast<long>(s.faces);
+#ifdef REMESH_CHECK_INVARIANTS
+    check_invariants(s);
+#endif
     return s;
 }
 
