@@ -1,11 +1,13 @@
 // Variational Shape Approximation with the L2,1 metric, incremental seeding and tentative teleporting (paper Section 3).
 #include "remesh/segment/vsa.h"
 
+#include "bucket_queue.h"
 #include "face_data.h"
 #include "remesh/core/errors.h"
 #include "remesh/segment/topology.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -23,13 +25,27 @@ constexpr int kMaxSplitPasses = 16;
 constexpr int kInsertDivisor = 4; ///< a seeding round adds one seed per region to the worst quarter of the regions
 
 struct QueueEntry {
-    float cost;
     int face;
     int region;
 };
 
-// Min-heap order on the cost (the order among equal costs is fixed by the push sequence, so deterministic).
-inline bool costlier(const QueueEntry& a, const QueueEntry& b) { return a.cost > b.cost; }
+/// What the flooding reads of a face, packed into half a cache line.
+struct FloodFace {
+    float normal[3];
+    float area;
+    std::array<int, 3> adjacent;
+    float pending; ///< lowest cost at which the face is queued in the current flood
+};
+
+std::vector<FloodFace> pack_flood_faces(const FaceData& faces)
+{
+    std::vector<FloodFace> packed(faces.size());
+    for (int f = 0; f < faces.size(); ++f) {
+        const Vec3& n = faces.normal[f];
+        packed[f] = {{float(n.x()), float(n.y()), float(n.z())}, float(faces.area[f]), faces.adjacent[f], 0.0f};
+    }
+    return packed;
+}
 
 struct Snapshot {
     std::vector<int> labels;
@@ -56,7 +72,7 @@ void check_options(const TriMesh& mesh, const VsaOptions& options)
 class VsaSegmenter::Impl {
 public:
     Impl(const TriMesh& mesh, const VsaOptions& options)
-        : mesh_(mesh), options_(options), faces_(segment_detail::compute_face_data(mesh))
+        : mesh_(mesh), options_(options), faces_(segment_detail::compute_face_data(mesh)), flood_(pack_flood_faces(faces_))
     {
         check_options(mesh, options);
     }
@@ -76,6 +92,11 @@ public:
 private:
     int target_regions() const { return std::max(options_.regions, faces_.num_components); }
     bool target_reached() const;
+    void unlabel(int f)
+    {
+        labels_[f] = -1;
+        flood_[f].pending = std::numeric_limits<float>::infinity();
+    }
     double distortion(int f, int r) const { return faces_.area[f] * (faces_.normal[f] - proxies_[r]).squaredNorm(); }
 
     void fit_proxies();
@@ -88,6 +109,15 @@ private:
     void finish_step();
     void insert_round();
     std::pair<int, int> merge_candidate(int rank) const;
+    struct ActiveSet {
+        std::vector<char> regions; ///< flags over the region indices
+        std::vector<int> faces;    ///< the faces of those regions (they keep to this set)
+        double frozen_energy = 0.0; ///< energy of all other faces
+    };
+    std::vector<char> neighbourhood(const std::vector<int>& centres) const;
+    ActiveSet make_active(std::vector<char> regions) const;
+    void local_lloyd_step(const ActiveSet& active);
+    void local_relax(const ActiveSet& active, int max_steps);
     Snapshot snapshot() const { return {labels_, proxies_, energy_}; }
     void restore(const Snapshot& s);
     bool acceptable(int region, const RegionTopology& topology, const std::vector<Vec3>& sums,
@@ -97,6 +127,7 @@ private:
     const TriMesh& mesh_;
     VsaOptions options_;
     FaceData faces_;
+    std::vector<FloodFace> flood_;
     std::vector<int> labels_;
     std::vector<Vec3> proxies_;
     int regions_ = 0;
@@ -104,8 +135,7 @@ private:
     bool converged_ = false;
     int iterations_ = 0, teleports_tried_ = 0, teleports_kept_ = 0, regions_split_ = 0;
     int rejected_in_a_row_ = 0;
-    std::vector<QueueEntry> heap_; // scratch of grow()
-    std::vector<float> pending_;   // scratch of grow(): the lowest queued cost of every face
+    segment_detail::BucketQueue<QueueEntry> queue_; // scratch of grow()
 };
 
 // --- proxies and energies -------------------------------------------------------------------------
@@ -181,23 +211,26 @@ int VsaSegmenter::Impl::worst_face(int region, int excluded) const
     return worst;
 }
 
-// Priority-queue flooding: faces labeled -1 are distributed among the seeds (face, region); every
-// region grows from its seed through edges, so each stays connected. Other labels are left alone.
+// Priority-queue flooding: faces labeled -1 (by unlabel) are distributed among the seeds (face, region);
+// every region grows from its seed through edges, so each stays connected. Other labels are left alone.
 void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
 {
-    auto& heap = heap_;
-    heap.clear();
-    // A face is queued again only at a lower cost than its best queued one (higher entries would be stale).
-    pending_.assign(faces_.size(), std::numeric_limits<float>::infinity());
+    std::vector<std::array<float, 3>> proxy(regions_);
+    for (int r = 0; r < regions_; ++r)
+        proxy[r] = {float(proxies_[r].x()), float(proxies_[r].y()), float(proxies_[r].z())};
+    // area * |n - N|^2 = area * (2 - 2 n.N) for unit normals; a face is queued again only at a lower cost
+    // than its best queued one (a higher entry would be stale when popped).
     auto push_neighbours = [&](int f, int r) {
-        for (int g : faces_.adjacent[f]) {
+        const auto& n = proxy[r];
+        for (int g : flood_[f].adjacent) {
             if (g < 0 || labels_[g] >= 0)
                 continue;
-            const auto cost = static_cast<float>(distortion(g, r));
-            if (cost < pending_[g]) {
-                pending_[g] = cost;
-                heap.push_back({cost, g, r});
-                std::push_heap(heap.begin(), heap.end(), costlier);
+            FloodFace& face = flood_[g];
+            const float dot = face.normal[0] * n[0] + face.normal[1] * n[1] + face.normal[2] * n[2];
+            const float cost = face.area * std::max(0.0f, 2.0f - 2.0f * dot);
+            if (cost < face.pending) {
+                face.pending = cost;
+                queue_.push(cost, {g, r});
             }
         }
     };
@@ -205,10 +238,8 @@ void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
         labels_[f] = r;
     for (const auto& [f, r] : seeds)
         push_neighbours(f, r);
-    while (!heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end(), costlier);
-        const QueueEntry top = heap.back();
-        heap.pop_back();
+    while (!queue_.empty()) {
+        const QueueEntry top = queue_.pop();
         if (labels_[top.face] >= 0)
             continue;
         labels_[top.face] = top.region;
@@ -223,7 +254,8 @@ void VsaSegmenter::Impl::flood_from_best_faces(std::vector<std::pair<int, int>> 
     for (int r = 0; r < static_cast<int>(best.size()); ++r)
         if (best[r] >= 0)
             extra_seeds.emplace_back(best[r], r);
-    labels_.assign(faces_.size(), -1);
+    for (int f = 0; f < faces_.size(); ++f)
+        unlabel(f);
     grow(extra_seeds);
 }
 
@@ -314,7 +346,9 @@ void VsaSegmenter::Impl::seed()
     std::vector<std::vector<int>> members(faces_.num_components);
     for (int f = 0; f < faces_.size(); ++f)
         members[faces_.component[f]].push_back(f);
-    labels_.assign(faces_.size(), -1);
+    labels_.assign(faces_.size(), 0);
+    for (int f = 0; f < faces_.size(); ++f)
+        unlabel(f);
     proxies_.clear();
     std::vector<std::pair<int, int>> seeds;
     for (const auto& m : members) {
@@ -361,6 +395,73 @@ std::pair<int, int> VsaSegmenter::Impl::merge_candidate(int rank) const
     return pairs[rank];
 }
 
+// The regions in `centres` and their neighbours, as flags over the region indices.
+std::vector<char> VsaSegmenter::Impl::neighbourhood(const std::vector<int>& centres) const
+{
+    std::vector<char> active(regions_, 0);
+    for (int r : centres)
+        active[r] = 1;
+    for (int f = 0; f < faces_.size(); ++f)
+        for (int g : faces_.adjacent[f])
+            if (g >= 0 && labels_[f] != labels_[g] && std::count(centres.begin(), centres.end(), labels_[f]))
+                active[labels_[g]] = 1;
+    return active;
+}
+
+// The faces of the active regions and the (fixed) energy of all the others.
+VsaSegmenter::Impl::ActiveSet VsaSegmenter::Impl::make_active(std::vector<char> regions) const
+{
+    ActiveSet a;
+    a.regions = std::move(regions);
+    for (int f = 0; f < faces_.size(); ++f) {
+        if (a.regions[labels_[f]])
+            a.faces.push_back(f);
+        else
+            a.frozen_energy += distortion(f, labels_[f]);
+    }
+    return a;
+}
+
+// A Lloyd step on the faces of the active regions only: their proxies are refit, their faces re-flooded
+// among themselves from their best faces; the other regions keep their faces and proxies.
+void VsaSegmenter::Impl::local_lloyd_step(const ActiveSet& a)
+{
+    auto refit = [&] {
+        std::vector<Vec3> sums(regions_, Vec3::Zero());
+        for (int f : a.faces)
+            sums[labels_[f]] += faces_.area[f] * faces_.normal[f];
+        for (int r = 0; r < regions_; ++r)
+            if (a.regions[r] && sums[r].norm() > 0.0)
+                proxies_[r] = sums[r].normalized();
+    };
+    refit();
+    std::vector<int> best(regions_, -1);
+    std::vector<double> cost(regions_, 0.0);
+    for (int f : a.faces) {
+        const int r = labels_[f];
+        const double d = distortion(f, r);
+        if (best[r] < 0 || d < cost[r]) {
+            best[r] = f;
+            cost[r] = d;
+        }
+    }
+    std::vector<std::pair<int, int>> seeds;
+    for (int r = 0; r < regions_; ++r)
+        if (best[r] >= 0)
+            seeds.emplace_back(best[r], r);
+    for (int f : a.faces)
+        unlabel(f);
+    grow(seeds);
+    refit();
+    energy_ = a.frozen_energy;
+    for (int f : a.faces)
+        energy_ += distortion(f, labels_[f]);
+    ++iterations_;
+}
+
+// The paper's tentative teleport: merge the adjacent pair of least merge cost, put the freed region at
+// the worst face of the worst region, relax locally teleport_relax_steps times; keep it only if the
+// global energy went down (then relax on to a local minimum), otherwise roll back to the saved labeling.
 bool VsaSegmenter::Impl::try_teleport()
 {
     if (regions_ == 0)
@@ -385,23 +486,41 @@ bool VsaSegmenter::Impl::try_teleport()
         return false;
     }
     ++teleports_tried_;
+    // Active: the merged region, the split one and their neighbours (the new region lies inside the latter).
+    auto regions = neighbourhood({kept, worst});
+    regions[removed] = 1;
+    const ActiveSet active = make_active(std::move(regions));
+    for (int g = 0; g < faces_.size(); ++g)
+        if (labels_[g] == worst)
+            unlabel(g);
     proxies_[removed] = faces_.normal[f];
-    flood_from_best_faces({{f, removed}});
-    finish_step();
+    grow({{f, removed}, {best[worst], worst}});
     for (int k = 0; k < options_.teleport_relax_steps; ++k)
-        lloyd_step();
+        local_lloyd_step(active);
     if (energy_ < before.energy * (1.0 - kRelativeDecrease)) {
         ++teleports_kept_;
         rejected_in_a_row_ = 0;
-        relax(options_.max_iterations);
+        local_relax(active, options_.max_iterations);
         return true;
     }
-    const bool was_converged = converged_;
     restore(before);
     ++rejected_in_a_row_;
-    if (!was_converged)
-        relax(options_.max_iterations);
     return false;
+}
+
+// Local Lloyd steps until the energy stops decreasing; keeps the best state.
+void VsaSegmenter::Impl::local_relax(const ActiveSet& active, int max_steps)
+{
+    Snapshot best = snapshot();
+    for (int step = 0; step < max_steps; ++step) {
+        local_lloyd_step(active);
+        if (!(energy_ < best.energy * (1.0 - kRelativeDecrease)))
+            break;
+        best = snapshot();
+    }
+    if (energy_ > best.energy)
+        restore(best);
+    converged_ = false; // only locally: a global relax() may still improve
 }
 
 // --- splitting regions that are not disks ---------------------------------------------------------
@@ -425,9 +544,9 @@ void VsaSegmenter::Impl::split_region(int region, int best)
     int other = worst_face(region, best);
     if (other < 0)
         return;
-    for (int& r : labels_)
-        if (r == region)
-            r = -1;
+    for (int f = 0; f < faces_.size(); ++f)
+        if (labels_[f] == region)
+            unlabel(f);
     proxies_[region] = faces_.normal[best];
     proxies_.push_back(faces_.normal[other]);
     grow({{best, region}, {other, regions_}});
@@ -503,8 +622,10 @@ Segmentation segment_vsa(const TriMesh& mesh, const VsaOptions& options)
     const int teleports = options.max_teleports < 0 ? vsa.num_regions() / 2 : options.max_teleports;
     for (int k = 0; k < teleports; ++k) {
         vsa.try_teleport();
-        report_progress(options.progress, "segmentation", 0.5 + 0.5 * (k + 1) / teleports);
+        report_progress(options.progress, "segmentation", 0.5 + 0.45 * (k + 1) / teleports);
     }
+    if (teleports > 0)
+        vsa.relax(options.max_iterations); // the teleports relaxed locally; settle globally
     if (options.split_non_disks)
         vsa.split_non_disks();
     report_progress(options.progress, "segmentation", 1.0);
