@@ -153,15 +153,23 @@ void real(const std::string& file, int regions, double delta, const SelectionOpt
 
 int main(int argc, char** argv)
 {
-    // Arguments: "synthetic", "fandisk", "rockerarm" (default: all).
+    // Arguments: "synthetic", "fandisk", "rockerarm" (default: all); "full3" runs phase III until saturation
+    // (the paper's rule) instead of stopping after phase3_patience additions without gain; "no3" skips it.
     SelectionOptions options;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "full3") == 0)
+            options.phase3_patience = 0;
+        if (std::strcmp(argv[i], "no3") == 0)
+            options.phase3 = false;
+    }
     auto wanted = [&](const char* what) {
-        if (argc < 2)
-            return true;
-        for (int i = 1; i < argc; ++i)
+        bool any = false;
+        for (int i = 1; i < argc; ++i) {
             if (std::strcmp(argv[i], what) == 0)
                 return true;
-        return false;
+            any = any || (std::strcmp(argv[i], "full3") != 0 && std::strcmp(argv[i], "no3") != 0);
+        }
+        return !any;
     };
     if (wanted("synthetic"))
         synthetic(options);

@@ -142,10 +142,11 @@ public:
     void phase3()
     {
         const auto t0 = Clock::now();
-        const double p2 = stats_.phase2_s;
+        const double p2 = stats_.phase2_s, e2 = stats_.energy_phase2;
         std::vector<int> best_selection = selected();
         double best_energy = energy();
         remove_small_angle_curves();
+        int without_gain = 0;
         for (int round = 0; round < geometry_.port_count() && !out_of_time(); ++round) {
             if (!add_least_energy_curve())
                 break;
@@ -153,11 +154,14 @@ public:
             if (energy() < best_energy - 1e-10 * std::max(1.0, std::abs(best_energy))) {
                 best_energy = energy();
                 best_selection = selected();
-            }
+                without_gain = 0;
+            } else if (options_.phase3_patience > 0 && ++without_gain >= options_.phase3_patience)
+                break;
         }
         if (selected() != best_selection)
             config_.reset(best_selection);
         stats_.phase2_s = p2; // the phase II runs inside phase III count as phase III
+        stats_.energy_phase2 = e2;
         stats_.phase3_s += seconds_since(t0);
         report_progress(options_.progress, "selection", 1.0);
     }

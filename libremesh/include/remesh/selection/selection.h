@@ -29,6 +29,7 @@ struct SelectionOptions {
     ElementEnergyOptions energy;      ///< w_tri, w_pent, w_t and the T-joint tolerance
     double small_angle = std::numbers::pi / 4; ///< phase III removes curves with an intersection angle below this
     bool phase3 = true;               ///< run the escape phase III
+    int phase3_patience = 3;          ///< phase III stops after this many additions in a row without a new best (0 = until saturated, as in the paper)
     std::uint64_t seed = 1;           ///< seed for any randomized tie-breaking or search
     double time_budget_s = 60.0;      ///< wall-time budget for one region; the best configuration so far is returned when it runs out
     int max_moves = 1000000;          ///< cap on accepted moves
