@@ -1,0 +1,118 @@
+// Tests of the stitching of per-region planar meshes into one conforming mesh (paper Section 7).
+#include "remesh/compose/stitch.h"
+
+#include "remesh/core/errors.h"
+
+#include <gtest/gtest.h>
+
+using namespace remesh;
+
+namespace {
+
+/// Two unit squares side by side in z = 0 sharing the edge x = 1, which carries an inner sample at y = 0.5.
+/// The left region is one pentagon (the sample is a T-joint), the right region two quads split at y = 0.5.
+struct TwoRegions {
+    Constraints constraints;
+    RegionDomain left, right;
+    RegionMesh2D left_mesh, right_mesh;
+
+    TwoRegions()
+    {
+        // Constraint points: 0 (0,0) 1 (1,0) 2 (1,0.5) 3 (1,1) 4 (0,1) 5 (2,0) 6 (2,0.5) 7 (2,1).
+        const std::vector<Vec2> p = {{0, 0}, {1, 0}, {1, 0.5}, {1, 1}, {0, 1}, {2, 0}, {2, 0.5}, {2, 1}};
+        for (const Vec2& q : p)
+            constraints.points.emplace_back(q.x(), q.y(), 0.0);
+        ArcConstraint shared;
+        shared.samples = {1, 2, 3};
+        constraints.arcs.push_back(shared);
+        left = domain(0, {0, 1, 2, 3, 4}, p);
+        right = domain(1, {1, 5, 6, 7, 3, 2}, p);
+        left_mesh = boundary_mesh(left);
+        left_mesh.faces = {{0, 1, 2, 3, 4}};
+        right_mesh = boundary_mesh(right);
+        right_mesh.faces = {{0, 1, 2, 5}, {5, 2, 3, 4}};
+    }
+
+    static RegionDomain domain(int region, const std::vector<int>& ids, const std::vector<Vec2>& p)
+    {
+        RegionDomain d;
+        d.region = region;
+        d.loops.resize(1);
+        for (int id : ids) {
+            BoundaryPoint b;
+            b.uv = p[id];
+            b.sample = id;
+            d.loops[0].points.push_back(b);
+        }
+        return d;
+    }
+
+    static RegionMesh2D boundary_mesh(const RegionDomain& d)
+    {
+        RegionMesh2D m;
+        for (std::size_t i = 0; i < d.loops[0].points.size(); ++i)
+            m.points.push_back({d.loops[0].points[i].uv, 0, static_cast<int>(i)});
+        return m;
+    }
+
+    std::vector<LiftedRegion> lifted() const
+    {
+        std::vector<LiftedRegion> out(2);
+        out[0] = {&left, &left_mesh, {}};
+        out[1] = {&right, &right_mesh, {}};
+        return out;
+    }
+};
+
+} // namespace
+
+TEST(Stitch, SharedSamplesBecomeOneVertex)
+{
+    TwoRegions t;
+    const PolygonMesh m = stitch_regions(t.constraints, SegmentationGraph{}, t.lifted());
+    EXPECT_EQ(m.faces.size(), 3u);
+    EXPECT_EQ(m.points.size(), 8u); // every constraint point once
+    EXPECT_EQ(count_non_manifold_edges(m), 0);
+    // The outline of the 2 x 1 rectangle: 2 + 2 (bottom, top) + 2 (right side: two edges) + 1 (left) = 7... count directly.
+    EXPECT_EQ(count_boundary_edges(m), 7);
+    // The T-joint sample (1, 0.5) is a vertex of all three faces.
+    int uses = 0;
+    for (const auto& f : m.faces)
+        for (int v : f)
+            uses += m.points[v].isApprox(Vec3(1, 0.5, 0));
+    EXPECT_EQ(uses, 3);
+    ASSERT_EQ(m.face_region.size(), 3u);
+    EXPECT_EQ(m.face_region[0], 0);
+    EXPECT_EQ(m.face_region[1], 1);
+}
+
+TEST(Stitch, FeatureArcGivesFeatureEdges)
+{
+    TwoRegions t;
+    StitchOptions opt;
+    opt.feature_arc = {true};
+    const PolygonMesh m = stitch_regions(t.constraints, SegmentationGraph{}, t.lifted(), opt);
+    ASSERT_EQ(m.feature_edges.size(), 2u);
+    for (const auto& e : m.feature_edges) {
+        EXPECT_DOUBLE_EQ(m.points[e[0]].x(), 1.0);
+        EXPECT_DOUBLE_EQ(m.points[e[1]].x(), 1.0);
+    }
+}
+
+TEST(Stitch, InconsistentOrientationIsRefused)
+{
+    TwoRegions t;
+    // Reverse the right region's faces: the shared edges are then used twice in the same direction.
+    for (auto& f : t.right_mesh.faces)
+        std::reverse(f.begin(), f.end());
+    EXPECT_THROW(stitch_regions(t.constraints, SegmentationGraph{}, t.lifted()), TopologyError);
+}
+
+TEST(Stitch, EdgeCounts)
+{
+    PolygonMesh m;
+    m.points = {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+    m.faces = {{0, 1, 2}, {0, 2, 3}, {0, 2, 1}};
+    // Edge 0-2 is in three faces; 0->1->2 and 0->2->1 use edges in both directions.
+    EXPECT_GT(count_non_manifold_edges(m), 0);
+}

@@ -1,0 +1,179 @@
+// End-to-end tests of the pipeline and the quadmesh tool on small real meshes: invariants of the output (paper Section 7).
+#include "remesh/compose/pipeline.h"
+#include "remesh/compose/stitch.h"
+#include "remesh/evaluation/projector.h"
+#include "remesh/io/io.h"
+
+#include "test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using namespace remesh;
+
+namespace {
+
+std::string read_file(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+struct Sample {
+    PolygonMesh input;
+    TriMesh mesh;
+    explicit Sample(const std::string& path) : input(io::read_mesh(path)), mesh(build_trimesh(input)) {}
+};
+
+/// The paper's Fan model at its Table 1 settings (30 regions, delta 5%).
+const Sample& fandisk()
+{
+    static const Sample s(test::sample_path("fandisk.obj"));
+    return s;
+}
+
+RemeshOptions small_options()
+{
+    RemeshOptions o;
+    o.regions = 30;
+    o.delta = 0.05;
+    return o;
+}
+
+std::filesystem::path temp_path(const std::string& name)
+{
+    return std::filesystem::temp_directory_path() / ("quadmesh_e2e_" + std::to_string(::getpid()) + "_" + name);
+}
+
+} // namespace
+
+TEST(EndToEnd, ClosedInputGivesClosedManifoldMesh)
+{
+    const RemeshResult res = remesh::remesh(fandisk().mesh, small_options());
+    const PolygonMesh& out = res.mesh;
+    ASSERT_FALSE(out.empty());
+    EXPECT_EQ(count_non_manifold_edges(out), 0);
+    EXPECT_EQ(count_boundary_edges(out), 0);
+    for (const auto& f : out.faces) {
+        ASSERT_GE(f.size(), 3u);
+        std::set<int> distinct(f.begin(), f.end());
+        EXPECT_EQ(distinct.size(), f.size());
+    }
+    ASSERT_EQ(out.face_region.size(), out.faces.size());
+}
+
+TEST(EndToEnd, OutputIsCloseToInputAndNotFlipped)
+{
+    const Sample& s = fandisk();
+    const RemeshResult res = remesh::remesh(s.mesh, small_options());
+    const eval::SurfaceProjector projector(s.input);
+    const double diag = bounding_box_diagonal(s.input.points);
+    for (const Vec3& p : res.mesh.points)
+        EXPECT_LT(projector.distance(p), 0.02 * diag);
+    // Orientation: the Newell normal of each output face points the way of the input's normals.
+    const TriMesh& m = s.mesh;
+    int disagreeing = 0;
+    for (const auto& f : res.mesh.faces) {
+        Vec3 n = Vec3::Zero(), c = Vec3::Zero();
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const Vec3& a = res.mesh.points[f[i]];
+            const Vec3& b = res.mesh.points[f[(i + 1) % f.size()]];
+            n += a.cross(b);
+            c += a;
+        }
+        c /= static_cast<double>(f.size());
+        // The corners lie on (or very near) the input: average the input's normals where they land.
+        Vec3 ref = Vec3::Zero();
+        for (int v : f)
+            ref += to_eigen(m.calc_face_normal(m.face_handle(projector.project(res.mesh.points[v]).face)));
+        // Corners on a sharp edge may land on the far side of it, so a face counts as flipped only if it also
+        // disagrees with the input's normal at the closest point to its centroid.
+        const auto hit = projector.project(c);
+        const Vec3 at_centroid = to_eigen(m.calc_face_normal(m.face_handle(hit.face)));
+        if (n.dot(ref) < 0.0 && n.dot(at_centroid) < 0.0) {
+            ++disagreeing;
+            ADD_FAILURE() << "face at " << c.transpose() << " normal " << n.normalized().transpose() << " input normal "
+                          << ref.transpose() << " at distance " << hit.distance / diag << " diag";
+        }
+    }
+    EXPECT_EQ(disagreeing, 0);
+}
+
+TEST(EndToEnd, BoundarySamplesAreSharedByBothRegions)
+{
+    const RemeshResult res = remesh::remesh(fandisk().mesh, small_options());
+    // Every inner sample of an arc between two regions is a vertex of faces of both regions.
+    std::vector<std::set<int>> regions_at(res.mesh.points.size());
+    for (std::size_t f = 0; f < res.mesh.faces.size(); ++f)
+        for (int v : res.mesh.faces[f])
+            regions_at[v].insert(res.mesh.face_region[f]);
+    for (std::size_t a = 0; a < res.graph.arcs.size(); ++a) {
+        const Arc& arc = res.graph.arcs[a];
+        for (int sample : res.constraints.arcs[a].samples) {
+            // Constraint points keep their ids in the output up to the removal of unused points: find by position.
+            const Vec3& p = res.constraints.points[sample];
+            int found = -1;
+            for (std::size_t v = 0; v < res.mesh.points.size() && found < 0; ++v)
+                if (res.mesh.points[v] == p)
+                    found = static_cast<int>(v);
+            ASSERT_GE(found, 0) << "arc " << a << " sample " << sample << " is not an output vertex";
+            EXPECT_TRUE(regions_at[found].count(arc.left_region));
+            if (arc.right_region >= 0)
+                EXPECT_TRUE(regions_at[found].count(arc.right_region));
+        }
+    }
+}
+
+TEST(EndToEnd, DeterministicForSeedAndThreadCount)
+{
+    RemeshOptions o = small_options();
+    o.threads = 1;
+    const PolygonMesh a = remesh::remesh(fandisk().mesh, o).mesh;
+    o.threads = 2;
+    const PolygonMesh b = remesh::remesh(fandisk().mesh, o).mesh;
+    const PolygonMesh c = remesh::remesh(fandisk().mesh, o).mesh;
+    const auto pa = temp_path("a.obj"), pb = temp_path("b.obj"), pc = temp_path("c.obj");
+    io::write_mesh(a, pa);
+    io::write_mesh(b, pb);
+    io::write_mesh(c, pc);
+    EXPECT_EQ(read_file(pa), read_file(pb));
+    EXPECT_EQ(read_file(pb), read_file(pc));
+    std::filesystem::remove(pa);
+    std::filesystem::remove(pb);
+    std::filesystem::remove(pc);
+}
+
+TEST(Tool, NonManifoldInputExitsOneAndWritesNothing)
+{
+    const auto out = temp_path("nonmanifold.obj");
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path("bad_thingi37989_nonmanifold.obj") +
+                            " -o " + out.string() + " --quiet 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 1);
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Tool, RemeshWritesStatsJson)
+{
+    const auto out = temp_path("chassis.obj"), stats = temp_path("chassis.json");
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::sample_path("chassis_upright.obj") + " -o " +
+                            out.string() + " --regions 20 --delta 8% --quiet --stats " + stats.string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const PolygonMesh m = io::read_mesh(out.string());
+    const std::string json = read_file(stats.string());
+    EXPECT_NE(json.find("\"output_faces\": " + std::to_string(m.faces.size())), std::string::npos);
+    for (const char* key : {"segmentation_s", "constraints_s", "parametrization_s", "candidates_s", "selection_s", "compose_s",
+                            "total_s", "peak_memory_mb"})
+        EXPECT_NE(json.find(key), std::string::npos) << key;
+    std::filesystem::remove(out);
+    std::filesystem::remove(stats);
+}
