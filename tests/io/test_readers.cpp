@@ -142,6 +142,8 @@ TEST(PlyReader, AsciiWithExtraPropertiesAndVertexIndexName)
     EXPECT_EQ(m.feature_edges[0], (std::array<int, 2>{0, 2}));
 }
 
+namespace {
+
 /// A binary PLY of the unit square with double coordinates, an extra short property, an extra element,
 /// and a ushort-counted int index list, in the given byte order.
 std::string binary_square_ply(bool big_endian)
@@ -169,6 +171,8 @@ std::string binary_square_ply(bool big_endian)
     }
     return s;
 }
+
+} // namespace
 
 TEST(PlyReader, BinaryBothByteOrders)
 {
@@ -203,6 +207,8 @@ TEST(PlyReader, Errors)
                      .empty());
 }
 
+namespace {
+
 /// A binary STL of the unit square as two facets (the shared vertices appear twice each).
 std::string binary_square_stl(std::uint32_t announced = 2)
 {
@@ -218,6 +224,8 @@ std::string binary_square_stl(std::uint32_t announced = 2)
     }
     return s;
 }
+
+} // namespace
 
 TEST(StlReader, BinaryIsWeldedByExactCoordinates)
 {
@@ -298,4 +306,47 @@ TEST(ObjReader, NormalsAreKeptWhenEveryCornerNamesItsVertexNormal)
     EXPECT_EQ(per_vertex.normals[1], Vec3(0, 1, 0));
     EXPECT_TRUE(parse(vertices + "f 1//2 2//1 3//3\n", "obj").normals.empty());
     EXPECT_TRUE(parse(vertices + "f 1 2 3\n", "obj").normals.empty());
+}
+
+TEST(ReadMesh, TruncatedAndMutatedFilesThrowOnlyIoError)
+{
+    // Valid small files of every readable format, then every truncation and many single-byte mutations:
+    // each parse returns a mesh or throws IoError (any other exception fails the test).
+    const std::string ply_ascii = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                  "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+                                  "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n";
+    const std::pair<std::string, const char*> files[] = {
+        {"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2/2/2 3/3/3\nf -4 -2 -1\nl 1 2\n", "obj"},
+        {"OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n", "off"},
+        {ply_ascii, "ply"},
+        {binary_square_ply(false), "ply"},
+        {binary_square_ply(true), "ply"},
+        {binary_square_stl(), "stl"},
+        {"solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+         "endsolid s\n",
+         "stl"},
+    };
+    std::uint64_t state = 99;
+    auto next = [&] {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return state >> 33;
+    };
+    const char interesting[] = {'0', '9', '-', ' ', '\n', '/', '#', '\0', '\xff', 'e', '.', 'n'};
+    for (const auto& [text, ext] : files) {
+        ASSERT_NO_THROW(parse(text, ext)) << ext;
+        std::vector<std::string> variants;
+        for (std::size_t n = 0; n < text.size(); ++n)
+            variants.push_back(text.substr(0, n));
+        for (int k = 0; k < 300; ++k) {
+            std::string s = text;
+            s[next() % s.size()] = k % 2 ? interesting[next() % sizeof interesting] : static_cast<char>(next());
+            variants.push_back(s);
+        }
+        for (const std::string& s : variants) {
+            try {
+                parse(s, ext);
+            } catch (const IoError&) {
+            }
+        }
+    }
 }
