@@ -135,6 +135,11 @@ int run_remesh(const RemeshArgs& args)
         opt.segmentation = read_labels(args.segmentation_file);
 
     const auto t0 = std::chrono::steady_clock::now();
+    if (args.faces > 0) {
+        // An output face covers about delta^2 of the surface: start from there.
+        const double diag = remesh::bounding_box_diagonal(in.mesh);
+        opt.delta = std::clamp(std::sqrt(remesh::surface_area(in.mesh) / args.faces) / diag, 1e-4, 0.5);
+    }
     remesh::RemeshResult res = remesh::remesh(in.mesh, opt);
     if (args.faces > 0) {
         // Output size scales with 1 / delta^2: correct delta until the face count is within 10%.

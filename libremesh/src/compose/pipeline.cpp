@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -110,6 +111,23 @@ std::string region_context(int r, const std::exception& e) { return "region " + 
 
 } // namespace
 
+double surface_area(const TriMesh& mesh)
+{
+    double area = 0.0;
+    for (auto f : mesh.faces())
+        area += mesh.calc_face_area(f);
+    return area;
+}
+
+int region_cap(const TriMesh& mesh, double delta)
+{
+    const double spacing = delta * bounding_box_diagonal(mesh);
+    if (!(spacing > 0.0))
+        return 1;
+    const double expected_faces = surface_area(mesh) / (spacing * spacing);
+    return std::max(1, static_cast<int>(std::lround(expected_faces / 16.0)));
+}
+
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
 {
     check_options(input, options);
@@ -129,10 +147,24 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             VsaOptions vsa = options.vsa;
             vsa.regions = options.regions;
             vsa.seed = options.seed;
-            if (vsa.regions == 0 && !(vsa.tolerance > 0.0))
-                vsa.tolerance = 0.05;
             vsa.progress = options.progress;
-            res.segmentation = segment_vsa(input, vsa);
+            if (vsa.regions == 0) {
+                // The count follows the surface's structure (an L2,1 tolerance), kept between a quarter of the
+                // cap and the cap: a region should carry at least about 16 output faces at this delta (or its
+                // samples leave no room for curves), and not so many that it is far from flat (organic shapes).
+                if (!(vsa.tolerance > 0.0))
+                    vsa.tolerance = 0.05;
+                res.segmentation = segment_vsa(input, vsa);
+                const int cap = region_cap(input, options.delta);
+                const int floor = std::max(1, cap / 4);
+                if (res.segmentation.num_regions > cap || res.segmentation.num_regions < floor) {
+                    vsa.regions = std::clamp(res.segmentation.num_regions, floor, cap);
+                    vsa.tolerance = 0.0;
+                    res.segmentation = segment_vsa(input, vsa);
+                }
+            } else {
+                res.segmentation = segment_vsa(input, vsa);
+            }
         }
         res.times.segmentation_s = seconds_since(t0);
 
