@@ -52,6 +52,27 @@ void compact(PolygonMesh& m)
     m.feature_edges = std::move(features);
 }
 
+/// "regions a, b, c (directed edge u -> v)" for the first edge used twice in one direction or by 3+ faces.
+std::string first_bad_edge(const PolygonMesh& m)
+{
+    std::unordered_map<std::uint64_t, std::vector<int>> directed, undirected;
+    for (std::size_t f = 0; f < m.faces.size(); ++f)
+        for (std::size_t i = 0; i < m.faces[f].size(); ++i) {
+            const int a = m.faces[f][i], b = m.faces[f][(i + 1) % m.faces[f].size()];
+            directed[edge_key(a, b)].push_back(static_cast<int>(f));
+            undirected[edge_key(std::min(a, b), std::max(a, b))].push_back(static_cast<int>(f));
+        }
+    for (const auto* map : {&directed, &undirected})
+        for (const auto& [key, faces] : *map)
+            if (faces.size() > (map == &directed ? 1u : 2u)) {
+                std::string text = "regions";
+                for (int f : faces)
+                    text += " " + std::to_string(m.face_region.empty() ? -1 : m.face_region[f]);
+                return text + " (vertices " + std::to_string(key >> 32) + ", " + std::to_string(key & 0xffffffffu) + ")";
+            }
+    return "no edge";
+}
+
 } // namespace
 
 int count_non_manifold_edges(const PolygonMesh& mesh)
@@ -156,7 +177,8 @@ PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGra
     (void)graph;
     compact(out);
     if (const int bad = count_non_manifold_edges(out); bad > 0)
-        throw TopologyError("stitched mesh has " + std::to_string(bad) + " non-manifold or inconsistently oriented edges");
+        throw TopologyError("stitched mesh has " + std::to_string(bad) +
+                            " non-manifold or inconsistently oriented edges; the first is used by " + first_bad_edge(out));
     return out;
 }
 
