@@ -549,8 +549,8 @@ void VsaSegmenter::Impl::split_region(int region, int best)
             unlabel(f);
     proxies_[region] = faces_.normal[best];
     proxies_.push_back(faces_.normal[other]);
-    grow({{best, region}, {other, regions_}});
-    ++regions_;
+    ++regions_; // before flooding: grow() reads the proxy of every region, the new one included
+    grow({{best, region}, {other, regions_ - 1}});
     ++regions_split_;
     for (int& r : labels_)
         if (r < 0)
