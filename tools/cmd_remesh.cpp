@@ -5,6 +5,7 @@
 
 #include "remesh/compose/pipeline.h"
 #include "remesh/core/errors.h"
+#include "remesh/evaluation/topology.h"
 #include "remesh/io/io.h"
 
 #include <nlohmann/json.hpp>
@@ -15,7 +16,6 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <sstream>
 
 namespace quadmesh {
@@ -79,37 +79,17 @@ double peak_memory_mb()
     return usage.ru_maxrss / 1024.0;
 }
 
-/// The Table 1 columns of a polygon mesh, computed directly from its faces.
+/// The Table 1 columns of the result, counted by the evaluation module exactly as `quadmesh report` does.
 nlohmann::json table1_row(const remesh::PolygonMesh& m, int regions)
 {
-    std::vector<int> valence(m.points.size(), 0);
-    std::map<std::pair<int, int>, int> edges;
-    int quads = 0, max_face = 0;
-    for (const auto& f : m.faces) {
-        quads += f.size() == 4;
-        max_face = std::max<int>(max_face, static_cast<int>(f.size()));
-        for (std::size_t i = 0; i < f.size(); ++i) {
-            const int a = f[i], b = f[(i + 1) % f.size()];
-            edges[{std::min(a, b), std::max(a, b)}]++;
-        }
-    }
-    for (const auto& [e, n] : edges) {
-        ++valence[e.first];
-        ++valence[e.second];
-    }
-    int regular_v = 0, max_v = 0;
-    for (int v : valence) {
-        regular_v += v == 4;
-        max_v = std::max(max_v, v);
-    }
-    const double nf = static_cast<double>(m.faces.size()), nv = static_cast<double>(m.points.size());
+    const remesh::eval::TopologyStats t = remesh::eval::topology_stats(m);
     return {{"regions", regions},
-            {"output_faces", m.faces.size()},
-            {"output_vertices", m.points.size()},
-            {"regular_faces_pct", nf > 0 ? 100.0 * quads / nf : 0.0},
-            {"regular_vertices_pct", nv > 0 ? 100.0 * regular_v / nv : 0.0},
-            {"max_face_valence", max_face},
-            {"max_vertex_valence", max_v}};
+            {"output_faces", t.faces},
+            {"output_vertices", t.vertices},
+            {"regular_faces_pct", t.regular_faces_percent},
+            {"regular_vertices_pct", t.regular_vertices_percent},
+            {"max_face_valence", t.max_face_valence},
+            {"max_vertex_valence", t.max_vertex_valence}};
 }
 
 int run_remesh(const RemeshArgs& args)

@@ -4,10 +4,25 @@
 #include "remesh/core/mesh.h"
 
 #include <cstdint>
+#include <functional>
 #include <numeric>
 #include <vector>
 
 namespace remesh::io::detail {
+
+/// An exact position key for finding duplicate vertices; build it as {x + 0.0, y + 0.0, z + 0.0} so that
+/// -0 and +0 are the same key.
+struct PositionKey {
+    double x, y, z;
+    bool operator==(const PositionKey&) const = default;
+};
+struct PositionHash {
+    std::size_t operator()(const PositionKey& k) const
+    {
+        const std::hash<double> h;
+        return h(k.x) ^ (h(k.y) * 0x9e3779b97f4a7c15ULL) ^ (h(k.z) * 0xc2b2ae3d27d4eb4fULL);
+    }
+};
 
 /// Disjoint sets over 0..n-1 with path halving and union by size.
 class UnionFind {

@@ -11,18 +11,9 @@ namespace remesh::io {
 namespace {
 
 using detail::EdgeUse;
+using detail::PositionHash;
+using detail::PositionKey;
 
-struct PositionKey {
-    double x, y, z;
-    bool operator==(const PositionKey&) const = default;
-};
-struct PositionHash {
-    std::size_t operator()(const PositionKey& k) const
-    {
-        const std::hash<double> h;
-        return h(k.x) ^ (h(k.y) * 0x9e3779b97f4a7c15ULL) ^ (h(k.z) * 0xc2b2ae3d27d4eb4fULL);
-    }
-};
 
 class Repairer {
 public:

@@ -10,22 +10,12 @@ namespace remesh::io {
 namespace {
 
 using detail::EdgeUse;
+using detail::PositionHash;
+using detail::PositionKey;
 
 std::string vertex_name(int v) { return "vertex " + std::to_string(v); }
 std::string edge_name(int a, int b) { return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
 
-/// A position key in which +0 and -0 are equal (exact comparison of coordinates).
-struct PositionKey {
-    double x, y, z;
-    bool operator==(const PositionKey&) const = default;
-};
-struct PositionHash {
-    std::size_t operator()(const PositionKey& k) const
-    {
-        const std::hash<double> h;
-        return h(k.x) ^ (h(k.y) * 0x9e3779b97f4a7c15ULL) ^ (h(k.z) * 0xc2b2ae3d27d4eb4fULL);
-    }
-};
 
 class Validator {
 public:
