@@ -30,27 +30,6 @@ struct RemeshArgs {
     bool quiet = false;
 };
 
-/// "0.05" or "5%" -> 0.05.
-double parse_fraction(const std::string& text)
-{
-    std::string t = text;
-    bool percent = false;
-    if (!t.empty() && t.back() == '%') {
-        percent = true;
-        t.pop_back();
-    }
-    std::size_t used = 0;
-    double v = 0;
-    try {
-        v = std::stod(t, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used == 0 || used != t.size())
-        throw remesh::InvalidInput("--delta takes a fraction (0.05) or a percentage (5%), got '" + text + "'");
-    return percent ? v / 100.0 : v;
-}
-
 std::vector<int> read_labels(const std::string& path)
 {
     std::ifstream in(path);
@@ -102,7 +81,7 @@ int run_remesh(const RemeshArgs& args)
     ProgressBar bar(!args.quiet);
     remesh::RemeshOptions opt;
     opt.regions = args.regions;
-    opt.delta = parse_fraction(args.delta);
+    opt.delta = parse_fraction(args.delta, "--delta");
     opt.w_tri = args.w_tri;
     opt.w_pent = args.w_pent;
     opt.w_t = args.w_t;

@@ -54,11 +54,7 @@ int run_segment(const SegmentArgs& args)
         // Section 4 debug view: the segmentation graph, constraints and LSCM domains of every region.
         const remesh::SegmentationGraph graph = remesh::build_segmentation_graph(in.mesh, s.face_region, s.num_regions);
         remesh::ConstraintOptions copt;
-        std::string d = args.delta;
-        const bool percent = !d.empty() && d.back() == '%';
-        if (percent)
-            d.pop_back();
-        copt.delta = std::stod(d) / (percent ? 100.0 : 1.0);
+        copt.delta = parse_fraction(args.delta, "--delta");
         const remesh::Constraints constraints = remesh::compute_constraints(in.mesh, graph, copt);
         const remesh::ParamResult param = remesh::parametrize_regions(in.mesh, s.face_region, graph, constraints);
         write_param_svgs(args.param_svg_dir, param);

@@ -7,6 +7,27 @@
 
 namespace quadmesh {
 
+/// "0.05" or "5%" -> 0.05.
+double parse_fraction(const std::string& text, const std::string& option)
+{
+    std::string t = text;
+    bool percent = false;
+    if (!t.empty() && t.back() == '%') {
+        percent = true;
+        t.pop_back();
+    }
+    std::size_t used = 0;
+    double v = 0;
+    try {
+        v = std::stod(t, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != t.size())
+        throw remesh::InvalidInput(option + " takes a fraction (0.05) or a percentage (5%), got '" + text + "'");
+    return percent ? v / 100.0 : v;
+}
+
 LoadedInput load_input(const std::string& path)
 {
     LoadedInput in;

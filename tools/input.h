@@ -14,6 +14,9 @@ struct LoadedInput {
     std::vector<std::string> repairs;  ///< one line per repair that was made
 };
 
+/// "0.05" or "5%" -> 0.05; throws InvalidInput naming `option` for anything else.
+double parse_fraction(const std::string& text, const std::string& option);
+
 /// Reads and checks a surface. Throws IoError for an unreadable file, InvalidInput for non-finite
 /// coordinates or an empty mesh, TopologyError (with counts and the first offending element) for a
 /// non-manifold or non-orientable surface.

@@ -1,4 +1,5 @@
 // STL reader (ascii and binary): facets welded into shared vertices by exact coordinates.
+#include "io/mesh_topology.h"
 #include "io/readers.h"
 #include "io/text_scanner.h"
 
@@ -14,7 +15,7 @@ class Welder {
 public:
     int vertex(PolygonMesh& mesh, const Vec3& p)
     {
-        const Key key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
+        const detail::PositionKey key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
         const auto [it, inserted] = index_.emplace(key, static_cast<int>(mesh.points.size()));
         if (inserted)
             mesh.points.push_back(p);
@@ -22,18 +23,7 @@ public:
     }
 
 private:
-    struct Key {
-        double x, y, z;
-        bool operator==(const Key&) const = default;
-    };
-    struct Hash {
-        std::size_t operator()(const Key& k) const
-        {
-            const std::hash<double> h;
-            return h(k.x) ^ (h(k.y) * 0x9e3779b97f4a7c15ULL) ^ (h(k.z) * 0xc2b2ae3d27d4eb4fULL);
-        }
-    };
-    std::unordered_map<Key, int, Hash> index_;
+    std::unordered_map<detail::PositionKey, int, detail::PositionHash> index_;
 };
 
 constexpr std::size_t kBinaryHeader = 84;
