@@ -99,6 +99,30 @@ TEST(Stitch, FeatureArcGivesFeatureEdges)
     }
 }
 
+TEST(Stitch, TwoRegionsCuttingOffTheSameSampleCancel)
+{
+    // Both regions cut off the shared sample 2 = (1, 0.5) by a chord 1 - 3: the two triangles (1, 2, 3) and
+    // (3, 2, 1) would close up into a pillow on the chord. Stitching drops both; the quad and the pentagon
+    // beside the chord share it in opposite directions.
+    TwoRegions t;
+    t.left_mesh.faces = {{1, 2, 3}, {0, 1, 3, 4}};          // local ids = global ids 0..4
+    t.right_mesh.faces = {{4, 5, 0}, {0, 1, 2, 3, 4}};       // local: 0=1 1=5 2=6 3=7 4=3 5=2
+    StitchOptions opt;
+    opt.feature_arc = {true};
+    const PolygonMesh m = stitch_regions(t.constraints, SegmentationGraph{}, t.lifted(), opt);
+    EXPECT_EQ(count_non_manifold_edges(m), 0);
+    ASSERT_EQ(m.faces.size(), 2u);
+    EXPECT_EQ(m.faces[0].size() + m.faces[1].size(), 9u);
+    EXPECT_EQ(m.points.size(), 7u); // the cut-off sample is gone
+    for (const Vec3& p : m.points)
+        EXPECT_FALSE(p.isApprox(Vec3(1, 0.5, 0)));
+    // The feature chain 1 - 2 - 3 of the shared arc is rejoined as the chord.
+    ASSERT_EQ(m.feature_edges.size(), 1u);
+    EXPECT_DOUBLE_EQ(m.points[m.feature_edges[0][0]].x(), 1.0);
+    EXPECT_DOUBLE_EQ(m.points[m.feature_edges[0][1]].x(), 1.0);
+    EXPECT_EQ(count_boundary_edges(m), 7); // the outline: 0-1, 1-5, 5-6, 6-7, 7-3, 3-4, 4-0
+}
+
 TEST(Stitch, InconsistentOrientationIsRefused)
 {
     TwoRegions t;

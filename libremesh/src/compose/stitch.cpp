@@ -31,11 +31,79 @@ std::vector<int> without_repeats(const std::vector<int>& face)
     return out;
 }
 
+/// Removes every pair of faces that have the same vertices in opposite cyclic order. Two adjacent regions
+/// can each cut off the same shared boundary sample with a chord between its two neighbours; the two
+/// triangles then close up into a pillow glued onto the surface along the chord. Dropping both leaves the
+/// two faces beside the chord sharing it in opposite directions, and the cut-off sample unused. A feature
+/// chain through a dropped sample is rejoined across it.
+void cancel_pillows(PolygonMesh& m)
+{
+    std::unordered_map<std::uint64_t, std::vector<int>> by_edge; // lowest directed edge of the face's cycle
+    auto canonical = [&](const std::vector<int>& f) {
+        // The face's cycle starting at its smallest vertex, read forwards.
+        const auto it = std::min_element(f.begin(), f.end());
+        std::vector<int> c(it, f.end());
+        c.insert(c.end(), f.begin(), it);
+        return c;
+    };
+    std::vector<std::vector<int>> cycles(m.faces.size());
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        cycles[f] = canonical(m.faces[f]);
+        by_edge[edge_key(cycles[f][0], cycles[f][1])].push_back(static_cast<int>(f));
+    }
+    std::vector<bool> removed(m.faces.size(), false);
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (removed[f])
+            continue;
+        std::vector<int> reversed(cycles[f].rbegin(), cycles[f].rend());
+        reversed = canonical(reversed);
+        const auto it = by_edge.find(edge_key(reversed[0], reversed[1]));
+        if (it == by_edge.end())
+            continue;
+        for (int g : it->second)
+            if (!removed[g] && g != static_cast<int>(f) && cycles[g] == reversed) {
+                removed[f] = removed[g] = true;
+                break;
+            }
+    }
+    if (std::find(removed.begin(), removed.end(), true) == removed.end())
+        return;
+    std::vector<bool> used(m.points.size(), false);
+    std::vector<std::vector<int>> faces;
+    std::vector<int> regions;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (removed[f])
+            continue;
+        for (int v : m.faces[f])
+            used[v] = true;
+        faces.push_back(std::move(m.faces[f]));
+        if (!m.face_region.empty())
+            regions.push_back(m.face_region[f]);
+    }
+    m.faces = std::move(faces);
+    m.face_region = std::move(regions);
+    // Rejoin feature chains a - v - b through an unused v as a - b.
+    std::unordered_map<int, std::vector<int>> around_unused;
+    std::vector<std::array<int, 2>> features;
+    for (const auto& e : m.feature_edges) {
+        if (used[e[0]] && used[e[1]])
+            features.push_back(e);
+        for (int k = 0; k < 2; ++k)
+            if (!used[e[k]] && used[e[1 - k]])
+                around_unused[e[k]].push_back(e[1 - k]);
+    }
+    for (const auto& [v, ends] : around_unused)
+        if (ends.size() == 2 && ends[0] != ends[1])
+            features.push_back({ends[0], ends[1]});
+    m.feature_edges = std::move(features);
+}
+
 /// Drops vertices no face refers to, renumbering faces and feature edges.
 void compact(PolygonMesh& m)
 {
     std::vector<int> remap(m.points.size(), -1);
     std::vector<Vec3> points;
+    points.reserve(m.points.size());
     for (auto& f : m.faces)
         for (int& v : f) {
             if (remap[v] < 0) {
@@ -175,6 +243,7 @@ PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGra
                 out.feature_edges.push_back({ids[i], ids[i + 1]});
     }
     (void)graph;
+    cancel_pillows(out);
     compact(out);
     if (const int bad = count_non_manifold_edges(out); bad > 0)
         throw TopologyError("stitched mesh has " + std::to_string(bad) +

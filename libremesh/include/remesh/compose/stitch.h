@@ -25,7 +25,8 @@ struct StitchOptions {
 /// Assembles all regions into one polygon mesh in which every constraint point (anchors and shared arc
 /// samples) is one vertex. T-joints are conforming by construction: a boundary point that no curve leaves
 /// is a vertex of the face beside it, in both adjacent regions. Faces that collapse (fewer than three
-/// distinct vertices) are dropped. Throws TopologyError if the result is not an oriented 2-manifold.
+/// distinct vertices) are dropped, and so are pairs of faces with the same vertices in opposite order (two
+/// regions that cut off the same shared sample by a chord). Throws TopologyError if the result is not an oriented 2-manifold.
 PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGraph& graph,
                            const std::vector<LiftedRegion>& regions, const StitchOptions& options = {});
 
