@@ -11,6 +11,7 @@ option(REMESH_BUILD_TOOLS "Build the quadmesh command-line tool" ${REMESH_TOP_LE
 option(REMESH_BUILD_TESTS "Build the GoogleTest suite" ${REMESH_TOP_LEVEL})
 option(REMESH_BUILD_BENCH "Build the Google Benchmark programs" ${REMESH_TOP_LEVEL})
 option(REMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(REMESH_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments every library)" OFF)
 option(REMESH_CHECK_INVARIANTS "Every stage checks its output invariants (on by default in Debug builds)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -30,11 +31,20 @@ if(REMESH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(REMESH_BUILD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    -Wno-unknown-warning-option)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(RemeshDependencies)
 
 add_subdirectory(libremesh)
 add_subdirectory(evaluation)
+if(REMESH_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(REMESH_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()

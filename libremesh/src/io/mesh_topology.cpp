@@ -77,18 +77,21 @@ MeshTopology build_topology(const PolygonMesh& mesh)
 UnionFind build_fans(const PolygonMesh& mesh, const MeshTopology& t)
 {
     UnionFind fans(static_cast<std::size_t>(t.corner_offset.back()));
-    // The corner of face f at vertex v (faces are usable, so v occurs once).
-    auto corner_at = [&](int f, int v) {
-        const auto& face = mesh.faces[f];
-        const auto k = std::find(face.begin(), face.end(), v) - face.begin();
-        return t.corner_offset[f] + static_cast<int>(k);
+    // The corner at vertex v of the face of use u, where v is one end of u's edge: u's own corner or the next
+    // one of its face (constant time, so a face with many vertices costs no more than its edges).
+    auto corner_at = [&](const EdgeUse& u, int v) {
+        if (u.from == v)
+            return u.corner;
+        const int begin = t.corner_offset[u.face];
+        const int n = static_cast<int>(mesh.faces[u.face].size());
+        return begin + (u.corner - begin + 1) % n;
     };
     for (int e = 0; e < t.num_edges(); ++e) {
         const EdgeUse& a = t.use(e, 0);
         for (int k = 1; k < t.edge_size(e); ++k) {
             const EdgeUse& b = t.use(e, k);
-            fans.unite(corner_at(a.face, a.from), corner_at(b.face, a.from));
-            fans.unite(corner_at(a.face, a.to), corner_at(b.face, a.to));
+            fans.unite(corner_at(a, a.from), corner_at(b, a.from));
+            fans.unite(corner_at(a, a.to), corner_at(b, a.to));
         }
     }
     return fans;
