@@ -123,6 +123,33 @@ TEST(Stitch, TwoRegionsCuttingOffTheSameSampleCancel)
     EXPECT_EQ(count_boundary_edges(m), 7); // the outline: 0-1, 1-5, 5-6, 6-7, 7-3, 3-4, 4-0
 }
 
+TEST(Stitch, ShortEdgesCollapse)
+{
+    // Move the shared sample 2 next to sample 3: the edge 2 - 3 (length 0.001) collapses, the left pentagon
+    // becomes a quad, the right upper quad a triangle, and the two samples meet halfway.
+    TwoRegions t;
+    t.constraints.points[2] = Vec3(1, 0.999, 0);
+    StitchOptions opt;
+    opt.collapse_length = 0.01;
+    const PolygonMesh m = stitch_regions(t.constraints, SegmentationGraph{}, t.lifted(), opt);
+    EXPECT_EQ(count_non_manifold_edges(m), 0);
+    EXPECT_EQ(m.points.size(), 7u);
+    std::vector<std::size_t> sizes;
+    for (const auto& f : m.faces)
+        sizes.push_back(f.size());
+    std::sort(sizes.begin(), sizes.end());
+    EXPECT_EQ(sizes, (std::vector<std::size_t>{3, 4, 4}));
+    int near_top = 0;
+    for (const Vec3& p : m.points)
+        if ((p - Vec3(1, 1, 0)).norm() < 0.01) {
+            ++near_top;
+            EXPECT_NEAR(p.y(), 0.9995, 1e-12);
+        }
+    EXPECT_EQ(near_top, 1);
+    // Without the option nothing collapses.
+    EXPECT_EQ(stitch_regions(t.constraints, SegmentationGraph{}, t.lifted()).points.size(), 8u);
+}
+
 TEST(Stitch, InconsistentOrientationIsRefused)
 {
     TwoRegions t;

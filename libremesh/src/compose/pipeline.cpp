@@ -249,6 +249,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         }
         StitchOptions stitch;
         stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
+        stitch.collapse_length = options.collapse_fraction * options.delta * bounding_box_diagonal(input);
         res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
         res.times.compose_s = seconds_since(t0);
     });

@@ -98,6 +98,133 @@ void cancel_pillows(PolygonMesh& m)
     m.feature_edges = std::move(features);
 }
 
+/// Whether a face cycle has no repeated vertex and at least three vertices.
+bool simple_cycle(const std::vector<int>& f)
+{
+    if (f.size() < 3)
+        return false;
+    std::vector<int> sorted(f);
+    std::sort(sorted.begin(), sorted.end());
+    return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
+}
+
+/// Collapses edges shorter than `length`, shortest first. Vertex `keep_below` and above are free vertices
+/// (crossings); below it are constraint samples, whose position wins over a free vertex's. A collapse is
+/// undone unless every face around it stays a simple polygon (or vanishes as a triangle on the edge) and
+/// the mesh stays an oriented manifold around it.
+void collapse_short_edges(PolygonMesh& m, double length, int keep_below)
+{
+    if (!(length > 0.0))
+        return;
+    std::vector<std::array<int, 2>> edges;
+    for (const auto& f : m.faces)
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const int a = f[i], b = f[(i + 1) % f.size()];
+            if (a < b && (m.points[a] - m.points[b]).norm() < length)
+                edges.push_back({a, b});
+        }
+    if (edges.empty())
+        return;
+    std::sort(edges.begin(), edges.end(), [&](const auto& x, const auto& y) {
+        return (m.points[x[0]] - m.points[x[1]]).squaredNorm() < (m.points[y[0]] - m.points[y[1]]).squaredNorm();
+    });
+    std::vector<std::vector<int>> vertex_faces(m.points.size());
+    for (std::size_t f = 0; f < m.faces.size(); ++f)
+        for (int v : m.faces[f])
+            vertex_faces[v].push_back(static_cast<int>(f));
+    std::vector<bool> dead(m.faces.size(), false);
+    std::vector<int> merged_into(m.points.size(), -1);
+    for (const auto& [a0, b0] : edges) {
+        if (merged_into[a0] >= 0 || merged_into[b0] >= 0)
+            continue;
+        // Keep a constraint sample over a free vertex; two of a kind meet halfway.
+        int keep = a0, gone = b0;
+        if (a0 >= keep_below && b0 < keep_below)
+            std::swap(keep, gone);
+        if ((m.points[keep] - m.points[gone]).norm() >= length)
+            continue;
+        std::vector<int> around = vertex_faces[keep];
+        around.insert(around.end(), vertex_faces[gone].begin(), vertex_faces[gone].end());
+        std::sort(around.begin(), around.end());
+        around.erase(std::unique(around.begin(), around.end()), around.end());
+        around.erase(std::remove_if(around.begin(), around.end(), [&](int f) { return dead[f]; }), around.end());
+        std::vector<std::vector<int>> updated;
+        std::vector<bool> vanishes;
+        bool ok = true;
+        for (int f : around) {
+            std::vector<int> c = m.faces[f];
+            for (int& v : c)
+                if (v == gone)
+                    v = keep;
+            c = without_repeats(c);
+            const bool on_edge = c.size() + 1 == m.faces[f].size();
+            vanishes.push_back(c.size() < 3 && on_edge);
+            if (!vanishes.back() && !simple_cycle(c))
+                ok = false;
+            updated.push_back(std::move(c));
+        }
+        if (ok) { // the faces around must still be an oriented manifold among themselves and with their neighbours
+            std::unordered_map<std::uint64_t, int> directed, undirected;
+            std::vector<int> neighbourhood;
+            for (int f : around)
+                for (int v : m.faces[f])
+                    for (int g : vertex_faces[v])
+                        if (!dead[g])
+                            neighbourhood.push_back(g);
+            std::sort(neighbourhood.begin(), neighbourhood.end());
+            neighbourhood.erase(std::unique(neighbourhood.begin(), neighbourhood.end()), neighbourhood.end());
+            for (int g : neighbourhood) {
+                const auto it = std::lower_bound(around.begin(), around.end(), g);
+                const bool changed = it != around.end() && *it == g;
+                const std::vector<int>& c = changed ? updated[it - around.begin()] : m.faces[g];
+                if (changed && vanishes[it - around.begin()])
+                    continue;
+                for (std::size_t i = 0; i < c.size(); ++i) {
+                    const int a = c[i], b = c[(i + 1) % c.size()];
+                    ok = ok && ++directed[edge_key(a, b)] == 1 && ++undirected[edge_key(std::min(a, b), std::max(a, b))] <= 2;
+                }
+            }
+        }
+        if (!ok)
+            continue;
+        if (a0 >= keep_below ? b0 >= keep_below : b0 < keep_below)
+            m.points[keep] = 0.5 * (m.points[keep] + m.points[gone]);
+        merged_into[gone] = keep;
+        for (std::size_t k = 0; k < around.size(); ++k) {
+            const int f = around[k];
+            if (vanishes[k]) {
+                dead[f] = true;
+                continue;
+            }
+            m.faces[f] = std::move(updated[k]);
+            for (int v : m.faces[f])
+                if (v == keep && std::find(vertex_faces[keep].begin(), vertex_faces[keep].end(), f) == vertex_faces[keep].end())
+                    vertex_faces[keep].push_back(f);
+        }
+        vertex_faces[gone].clear();
+    }
+    std::vector<std::vector<int>> faces;
+    std::vector<int> regions;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (dead[f])
+            continue;
+        faces.push_back(std::move(m.faces[f]));
+        if (!m.face_region.empty())
+            regions.push_back(m.face_region[f]);
+    }
+    m.faces = std::move(faces);
+    m.face_region = std::move(regions);
+    std::vector<std::array<int, 2>> features;
+    for (auto e : m.feature_edges) {
+        for (int& v : e)
+            while (merged_into[v] >= 0)
+                v = merged_into[v];
+        if (e[0] != e[1])
+            features.push_back(e);
+    }
+    m.feature_edges = std::move(features);
+}
+
 /// Drops vertices no face refers to, renumbering faces and feature edges.
 void compact(PolygonMesh& m)
 {
@@ -244,6 +371,7 @@ PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGra
     }
     (void)graph;
     cancel_pillows(out);
+    collapse_short_edges(out, options.collapse_length, static_cast<int>(constraints.points.size()));
     compact(out);
     if (const int bad = count_non_manifold_edges(out); bad > 0)
         throw TopologyError("stitched mesh has " + std::to_string(bad) +

@@ -114,7 +114,7 @@ private:
         return true;
     }
 
-    /// Positive signed area and no two non-adjacent edges meeting.
+    /// Positive signed area, no two non-adjacent edges meeting, and a quad convex.
     bool face_valid(int f) const
     {
         const auto& face = mesh_.faces[f];
@@ -125,6 +125,10 @@ private:
             area += cross2(p(k), p(k + 1));
         if (!(area > 0))
             return false;
+        if (n == 4) // a quad must stay convex: a reflex corner is an inverted element for FEM (scaled Jacobian <= 0)
+            for (int k = 0; k < 4; ++k)
+                if (!(cross2(p(k + 1) - p(k), p(k + 2) - p(k + 1)) > 0))
+                    return false;
         for (int i = 0; i < n; ++i)
             for (int j = i + 2; j < n; ++j)
                 if (!(i == 0 && j == n - 1) && segments_meet(p(i), p(i + 1), p(j), p(j + 1)))

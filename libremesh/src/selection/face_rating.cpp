@@ -50,7 +50,10 @@ public:
         for (int i = 1; i < n; ++i)
             if (angles[i] > angles[r])
                 r = i;
-        if (n > 3 && signed_area(pts) > 0.0 && angles[r] > kPi + options_.energy.t_joint_tolerance) {
+        // A corner near pi of a larger face may be a T-joint; a quad has none, and one with a reflex corner is
+        // not convex (its scaled Jacobian is negative there), so it is split like any concave face.
+        const double reflex = n == 4 ? kPi : kPi + options_.energy.t_joint_tolerance;
+        if (n > 3 && signed_area(pts) > 0.0 && angles[r] > reflex) {
             std::vector<int> a, b;
             if (best_split(poly, pts, angles, r, a, b))
                 return rate(a) + rate(b);
@@ -121,9 +124,14 @@ private:
                 if (k == r)
                     break;
             }
+            // A true diagonal of a simple counter-clockwise polygon leaves two counter-clockwise parts; one
+            // that spans a pocket outside the polygon (possible where the chords of curved sides cut corners)
+            // leaves a clockwise part and is no split.
+            const std::vector<Vec2> pa = positions(a), pb = positions(b);
+            if (!(signed_area(pa) > 0.0) || !(signed_area(pb) > 0.0))
+                continue;
             double score = 0.0;
             if (n <= kLookaheadValence) {
-                const std::vector<Vec2> pa = positions(a), pb = positions(b);
                 score = element_energy(std::span<const Vec2>(pa), options_.energy).energy +
                         element_energy(std::span<const Vec2>(pb), options_.energy).energy;
             } else { // the diagonal closest to the bisector of the reflex corner

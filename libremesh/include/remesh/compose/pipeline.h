@@ -26,6 +26,7 @@ struct RemeshOptions {
     int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)
     double selection_time_budget_s = 60.0; ///< wall-time budget of the selection of one region
     double feature_angle_deg = 40.0;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
+    double collapse_fraction = 0.1;   ///< output edges shorter than this times the sample spacing are collapsed (anchors a mesh edge apart)
     std::optional<std::vector<int>> segmentation; ///< use this face labeling instead of running VSA
     VsaOptions vsa;                   ///< further segmentation options (regions and seed are taken from above)
     ProgressCallback progress;        ///< stage name and fraction

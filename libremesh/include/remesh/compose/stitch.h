@@ -20,13 +20,18 @@ struct LiftedRegion {
 
 struct StitchOptions {
     std::vector<bool> feature_arc; ///< per arc of the graph: its samples' boundary edges are feature edges
+    /// Edges shorter than this (absolute length) are collapsed where that keeps the mesh manifold: anchors a
+    /// mesh edge apart, or a crossing next to a boundary point, would otherwise leave faces with a corner
+    /// that is no corner. 0 keeps every edge.
+    double collapse_length = 0.0;
 };
 
 /// Assembles all regions into one polygon mesh in which every constraint point (anchors and shared arc
 /// samples) is one vertex. T-joints are conforming by construction: a boundary point that no curve leaves
 /// is a vertex of the face beside it, in both adjacent regions. Faces that collapse (fewer than three
 /// distinct vertices) are dropped, and so are pairs of faces with the same vertices in opposite order (two
-/// regions that cut off the same shared sample by a chord). Throws TopologyError if the result is not an oriented 2-manifold.
+/// regions that cut off the same shared sample by a chord), and edges shorter than collapse_length are
+/// collapsed. Throws TopologyError if the result is not an oriented 2-manifold.
 PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGraph& graph,
                            const std::vector<LiftedRegion>& regions, const StitchOptions& options = {});
 
