@@ -253,14 +253,7 @@ std::string worst_table(const Report& r, const std::vector<int>& worst)
 /// The result's edges as float32 x, y, z pairs (for the line overlay of the interactive view).
 std::string edge_positions(const PolygonMesh& mesh)
 {
-    std::vector<std::pair<int, int>> edges;
-    for (const std::vector<int>& face : mesh.faces)
-        for (std::size_t k = 0; k < face.size(); ++k) {
-            const int a = face[k], b = face[(k + 1) % face.size()];
-            edges.emplace_back(std::min(a, b), std::max(a, b));
-        }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    const std::vector<std::array<int, 2>> edges = mesh_edges(mesh);
     std::string bytes;
     bytes.reserve(edges.size() * 24);
     for (const auto& [a, b] : edges)

@@ -256,6 +256,19 @@ View fit_view(const std::vector<Vec3>& points, const Vec3& direction, const Vec3
     return v;
 }
 
+std::vector<std::array<int, 2>> mesh_edges(const PolygonMesh& mesh)
+{
+    std::vector<std::array<int, 2>> edges;
+    for (const std::vector<int>& face : mesh.faces)
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int a = face[k], b = face[(k + 1) % face.size()];
+            edges.push_back({std::min(a, b), std::max(a, b)});
+        }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    return edges;
+}
+
 Image render_mesh(const PolygonMesh& mesh, const View& view, const MeshStyle& style)
 {
     if (!style.face_colors.empty() && style.face_colors.size() != mesh.faces.size())
@@ -293,18 +306,9 @@ Image render_mesh(const PolygonMesh& mesh, const View& view, const MeshStyle& st
     // Lines are kept where they are at most a small depth behind the surface: their own faces.
     const double diagonal = bounding_box_diagonal(mesh.points);
     const double bias = 0.003 * diagonal + 1.5 * std::max(style.edge_width, style.line_width) / view.scale;
-    if (style.polygon_edges) {
-        std::vector<std::pair<int, int>> edges;
-        for (const std::vector<int>& face : mesh.faces)
-            for (std::size_t k = 0; k < face.size(); ++k) {
-                const int a = face[k], b = face[(k + 1) % face.size()];
-                edges.emplace_back(std::min(a, b), std::max(a, b));
-            }
-        std::sort(edges.begin(), edges.end());
-        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-        for (const auto& [a, b] : edges)
+    if (style.polygon_edges)
+        for (const auto& [a, b] : mesh_edges(mesh))
             raster.draw_line(screen[a], screen[b], style.edge_color, style.edge_width * s, bias);
-    }
     for (const auto& [a, b] : style.lines) {
         check(a);
         check(b);

@@ -310,3 +310,24 @@ TEST(Base64, Rfc4648Vectors)
     EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
     EXPECT_EQ(base64(std::string("\xff\xfe\x00", 3)), "//4A");
 }
+
+TEST(MeshEdges, EachEdgeOnceSatisfyingEuler)
+{
+    const std::pair<PolygonMesh, long> cases[] = {
+        {test::make_cube(3, 1.0, true), 2}, {test::make_cube(4, 2.0), 2}, {test::make_torus(8, 6), 0}};
+    for (const auto& [m, expected_euler] : cases) {
+        const std::vector<std::array<int, 2>> edges = mesh_edges(m);
+        std::set<std::array<int, 2>> unique(edges.begin(), edges.end());
+        EXPECT_EQ(unique.size(), edges.size());
+        for (const auto& [a, b] : edges)
+            EXPECT_LT(a, b);
+        // Closed surfaces: every edge has two face sides, and V - E + F is 2 (sphere) or 0 (torus).
+        std::size_t sides = 0;
+        for (const auto& f : m.faces)
+            sides += f.size();
+        EXPECT_EQ(sides, 2 * edges.size());
+        const long euler = static_cast<long>(m.points.size()) - static_cast<long>(edges.size()) +
+                           static_cast<long>(m.faces.size());
+        EXPECT_EQ(euler, expected_euler);
+    }
+}

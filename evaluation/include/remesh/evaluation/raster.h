@@ -83,6 +83,9 @@ struct MeshStyle {
     double ambient = 0.35;                    ///< shade = color * (ambient + (1 - ambient) * |n . light|)
 };
 
+/// The undirected edges of the faces (consecutive vertices), each once as (smaller, larger) index, sorted.
+std::vector<std::array<int, 2>> mesh_edges(const PolygonMesh& mesh);
+
 /// Flat-shaded picture of a polygon mesh (polygons fan-triangulated from their first vertex, both sides lit by a
 /// light near the eye). Throws InvalidInput for face_colors of the wrong length or indices out of range.
 Image render_mesh(const PolygonMesh& mesh, const View& view, const MeshStyle& style = {});
