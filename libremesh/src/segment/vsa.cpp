@@ -1,57 +1,16 @@
-// Variational Shape Approximation with the L2,1 metric, incremental seeding and tentative teleporting (paper Section 3).
-#include "remesh/segment/vsa.h"
+// Variational Shape Approximation with the L2,1 metric: proxies, flooding, Lloyd iterations and incremental seeding (paper Section 3).
+#include "vsa_impl.h"
 
-#include "bucket_queue.h"
-#include "face_data.h"
 #include "remesh/core/errors.h"
-#include "remesh/segment/topology.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <limits>
-#include <random>
 #include <string>
-#include <utility>
+#include <random>
 
 namespace remesh {
 
-using segment_detail::FaceData;
-
 namespace {
-
-constexpr double kRelativeDecrease = 1e-6; ///< a Lloyd step must lower the energy by this fraction to count as progress
-constexpr int kMaxSplitPasses = 16;
-constexpr int kInsertDivisor = 4; ///< a seeding round adds one seed per region to the worst quarter of the regions
-
-struct QueueEntry {
-    int face;
-    int region;
-};
-
-/// What the flooding reads of a face, packed into half a cache line.
-struct FloodFace {
-    float normal[3];
-    float area;
-    std::array<int, 3> adjacent;
-    float pending; ///< lowest cost at which the face is queued in the current flood
-};
-
-std::vector<FloodFace> pack_flood_faces(const FaceData& faces)
-{
-    std::vector<FloodFace> packed(faces.size());
-    for (int f = 0; f < faces.size(); ++f) {
-        const Vec3& n = faces.normal[f];
-        packed[f] = {{float(n.x()), float(n.y()), float(n.z())}, float(faces.area[f]), faces.adjacent[f], 0.0f};
-    }
-    return packed;
-}
-
-struct Snapshot {
-    std::vector<int> labels;
-    std::vector<Vec3> proxies;
-    double energy = 0.0;
-};
 
 void check_options(const TriMesh& mesh, const VsaOptions& options)
 {
@@ -69,74 +28,11 @@ void check_options(const TriMesh& mesh, const VsaOptions& options)
 
 } // namespace
 
-class VsaSegmenter::Impl {
-public:
-    Impl(const TriMesh& mesh, const VsaOptions& options)
-        : mesh_(mesh), options_(options), faces_(segment_detail::compute_face_data(mesh)), flood_(pack_flood_faces(faces_))
-    {
-        check_options(mesh, options);
-    }
-
-    void seed();
-    double lloyd_step();
-    int relax(int max_steps);
-    bool try_teleport();
-    int split_non_disks();
-
-    const std::vector<int>& labels() const { return labels_; }
-    int num_regions() const { return regions_; }
-    double energy() const { return energy_; }
-    const std::vector<Vec3>& proxies() const { return proxies_; }
-    Segmentation result() const;
-
-private:
-    int target_regions() const { return std::max(options_.regions, faces_.num_components); }
-    bool target_reached() const;
-    void unlabel(int f)
-    {
-        labels_[f] = -1;
-        flood_[f].pending = std::numeric_limits<float>::infinity();
-    }
-    double distortion(int f, int r) const { return faces_.area[f] * (faces_.normal[f] - proxies_[r]).squaredNorm(); }
-
-    void fit_proxies();
-    double compute_energy() const;
-    std::vector<double> region_errors() const;
-    std::vector<int> best_faces() const;
-    int worst_face(int region, int excluded) const;
-    void grow(const std::vector<std::pair<int, int>>& seeds);
-    void flood_from_best_faces(std::vector<std::pair<int, int>> extra_seeds);
-    void finish_step();
-    void insert_round();
-    std::pair<int, int> merge_candidate(int rank) const;
-    struct ActiveSet {
-        std::vector<char> regions; ///< flags over the region indices
-        std::vector<int> faces;    ///< the faces of those regions (they keep to this set)
-        double frozen_energy = 0.0; ///< energy of all other faces
-    };
-    std::vector<char> neighbourhood(const std::vector<int>& centres) const;
-    ActiveSet make_active(std::vector<char> regions) const;
-    void local_lloyd_step(const ActiveSet& active);
-    void local_relax(const ActiveSet& active, int max_steps);
-    Snapshot snapshot() const { return {labels_, proxies_, energy_}; }
-    void restore(const Snapshot& s);
-    bool acceptable(int region, const RegionTopology& topology, const std::vector<Vec3>& sums,
-                    const std::vector<double>& areas) const;
-    void split_region(int region, int best);
-
-    const TriMesh& mesh_;
-    VsaOptions options_;
-    FaceData faces_;
-    std::vector<FloodFace> flood_;
-    std::vector<int> labels_;
-    std::vector<Vec3> proxies_;
-    int regions_ = 0;
-    double energy_ = 0.0;
-    bool converged_ = false;
-    int iterations_ = 0, teleports_tried_ = 0, teleports_kept_ = 0, regions_split_ = 0;
-    int rejected_in_a_row_ = 0;
-    segment_detail::BucketQueue<QueueEntry> queue_; // scratch of grow()
-};
+VsaSegmenter::Impl::Impl(const TriMesh& mesh, const VsaOptions& options)
+    : mesh_(mesh), options_(options), faces_(segment_detail::compute_face_data(mesh)), flood_(pack_flood_faces(faces_))
+{
+    check_options(mesh, options);
+}
 
 // --- proxies and energies -------------------------------------------------------------------------
 
@@ -370,217 +266,6 @@ void VsaSegmenter::Impl::seed()
         report_progress(options_.progress, "segmentation", 0.5 * std::min(done, 1.0));
     }
     relax(options_.max_iterations);
-}
-
-// --- tentative teleporting ------------------------------------------------------------------------
-
-// The adjacent region pair (kept, removed) of the `rank`-th smallest merge cost; (-1, -1) if none.
-// With fitted proxies a region's energy is 2 (A - |sum a n|), so merging i and j costs 2 (|s_i| + |s_j| - |s_i + s_j|).
-std::pair<int, int> VsaSegmenter::Impl::merge_candidate(int rank) const
-{
-    const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
-    std::vector<std::pair<int, int>> pairs;
-    for (int f = 0; f < faces_.size(); ++f)
-        for (int g : faces_.adjacent[f])
-            if (g >= 0 && labels_[f] < labels_[g])
-                pairs.emplace_back(labels_[f], labels_[g]);
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-    if (rank >= static_cast<int>(pairs.size()))
-        return {-1, -1};
-    auto cost = [&](const std::pair<int, int>& p) {
-        return sums[p.first].norm() + sums[p.second].norm() - (sums[p.first] + sums[p.second]).norm();
-    };
-    std::stable_sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) { return cost(a) < cost(b); });
-    return pairs[rank];
-}
-
-// The regions in `centres` and their neighbours, as flags over the region indices.
-std::vector<char> VsaSegmenter::Impl::neighbourhood(const std::vector<int>& centres) const
-{
-    std::vector<char> active(regions_, 0);
-    for (int r : centres)
-        active[r] = 1;
-    for (int f = 0; f < faces_.size(); ++f)
-        for (int g : faces_.adjacent[f])
-            if (g >= 0 && labels_[f] != labels_[g] && std::count(centres.begin(), centres.end(), labels_[f]))
-                active[labels_[g]] = 1;
-    return active;
-}
-
-// The faces of the active regions and the (fixed) energy of all the others.
-VsaSegmenter::Impl::ActiveSet VsaSegmenter::Impl::make_active(std::vector<char> regions) const
-{
-    ActiveSet a;
-    a.regions = std::move(regions);
-    for (int f = 0; f < faces_.size(); ++f) {
-        if (a.regions[labels_[f]])
-            a.faces.push_back(f);
-        else
-            a.frozen_energy += distortion(f, labels_[f]);
-    }
-    return a;
-}
-
-// A Lloyd step on the faces of the active regions only: their proxies are refit, their faces re-flooded
-// among themselves from their best faces; the other regions keep their faces and proxies.
-void VsaSegmenter::Impl::local_lloyd_step(const ActiveSet& a)
-{
-    auto refit = [&] {
-        std::vector<Vec3> sums(regions_, Vec3::Zero());
-        for (int f : a.faces)
-            sums[labels_[f]] += faces_.area[f] * faces_.normal[f];
-        for (int r = 0; r < regions_; ++r)
-            if (a.regions[r] && sums[r].norm() > 0.0)
-                proxies_[r] = sums[r].normalized();
-    };
-    refit();
-    std::vector<int> best(regions_, -1);
-    std::vector<double> cost(regions_, 0.0);
-    for (int f : a.faces) {
-        const int r = labels_[f];
-        const double d = distortion(f, r);
-        if (best[r] < 0 || d < cost[r]) {
-            best[r] = f;
-            cost[r] = d;
-        }
-    }
-    std::vector<std::pair<int, int>> seeds;
-    for (int r = 0; r < regions_; ++r)
-        if (best[r] >= 0)
-            seeds.emplace_back(best[r], r);
-    for (int f : a.faces)
-        unlabel(f);
-    grow(seeds);
-    refit();
-    energy_ = a.frozen_energy;
-    for (int f : a.faces)
-        energy_ += distortion(f, labels_[f]);
-    ++iterations_;
-}
-
-// The paper's tentative teleport: merge the adjacent pair of least merge cost, put the freed region at
-// the worst face of the worst region, relax locally teleport_relax_steps times; keep it only if the
-// global energy went down (then relax on to a local minimum), otherwise roll back to the saved labeling.
-bool VsaSegmenter::Impl::try_teleport()
-{
-    if (regions_ == 0)
-        seed();
-    const auto [kept, removed] = merge_candidate(rejected_in_a_row_);
-    if (kept < 0)
-        return false;
-    const Snapshot before = snapshot();
-    for (int& r : labels_)
-        if (r == removed)
-            r = kept;
-    fit_proxies();
-    const auto errors = region_errors();
-    const auto best = best_faces();
-    int worst = -1;
-    for (int r = 0; r < regions_; ++r)
-        if (r != removed && (worst < 0 || errors[r] > errors[worst]))
-            worst = r;
-    const int f = worst >= 0 ? worst_face(worst, best[worst]) : -1;
-    if (f < 0) {
-        restore(before);
-        return false;
-    }
-    ++teleports_tried_;
-    // Active: the merged region, the split one and their neighbours (the new region lies inside the latter).
-    auto regions = neighbourhood({kept, worst});
-    regions[removed] = 1;
-    const ActiveSet active = make_active(std::move(regions));
-    for (int g = 0; g < faces_.size(); ++g)
-        if (labels_[g] == worst)
-            unlabel(g);
-    proxies_[removed] = faces_.normal[f];
-    grow({{f, removed}, {best[worst], worst}});
-    for (int k = 0; k < options_.teleport_relax_steps; ++k)
-        local_lloyd_step(active);
-    if (energy_ < before.energy * (1.0 - kRelativeDecrease)) {
-        ++teleports_kept_;
-        rejected_in_a_row_ = 0;
-        local_relax(active, options_.max_iterations);
-        return true;
-    }
-    restore(before);
-    ++rejected_in_a_row_;
-    return false;
-}
-
-// Local Lloyd steps until the energy stops decreasing; keeps the best state.
-void VsaSegmenter::Impl::local_relax(const ActiveSet& active, int max_steps)
-{
-    Snapshot best = snapshot();
-    for (int step = 0; step < max_steps; ++step) {
-        local_lloyd_step(active);
-        if (!(energy_ < best.energy * (1.0 - kRelativeDecrease)))
-            break;
-        best = snapshot();
-    }
-    if (energy_ > best.energy)
-        restore(best);
-    converged_ = false; // only locally: a global relax() may still improve
-}
-
-// --- splitting regions that are not disks ---------------------------------------------------------
-
-// A region is kept if it is a disk; with holes only if it is nearly a height field over its proxy plane:
-// its projected area |sum a n| must be at least hole_min_flatness times its area. A flat face with holes
-// (projected area = area) is kept, an annulus wrapping around a cylinder (projected area about 0) is cut,
-// and so is every closed region and every region with a handle.
-bool VsaSegmenter::Impl::acceptable(int region, const RegionTopology& topology, const std::vector<Vec3>& sums,
-                                    const std::vector<double>& areas) const
-{
-    if (!topology.is_disk_with_holes())
-        return false;
-    return topology.boundary_loops == 1 || sums[region].norm() >= options_.hole_min_flatness * areas[region];
-}
-
-// Splits a region by flooding it from two seeds: its best-fitting face and its worst one (the farthest
-// face from the first where all distortions are equal), each with its own normal as proxy.
-void VsaSegmenter::Impl::split_region(int region, int best)
-{
-    int other = worst_face(region, best);
-    if (other < 0)
-        return;
-    for (int f = 0; f < faces_.size(); ++f)
-        if (labels_[f] == region)
-            unlabel(f);
-    proxies_[region] = faces_.normal[best];
-    proxies_.push_back(faces_.normal[other]);
-    ++regions_; // before flooding: grow() reads the proxy of every region, the new one included
-    grow({{best, region}, {other, regions_ - 1}});
-    ++regions_split_;
-    for (int& r : labels_)
-        if (r < 0)
-            r = region; // unreachable for a connected region
-}
-
-int VsaSegmenter::Impl::split_non_disks()
-{
-    if (regions_ == 0)
-        seed();
-    const int before = regions_split_;
-    for (int pass = 0; pass < kMaxSplitPasses; ++pass) {
-        const auto topology = region_topology(mesh_, labels_, regions_);
-        const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
-        std::vector<double> areas(regions_, 0.0);
-        for (int f = 0; f < faces_.size(); ++f)
-            areas[labels_[f]] += faces_.area[f];
-        const auto best = best_faces();
-        std::vector<int> bad;
-        for (int r = 0; r < regions_; ++r)
-            if (!acceptable(r, topology[r], sums, areas))
-                bad.push_back(r);
-        if (bad.empty())
-            break;
-        for (int r : bad)
-            split_region(r, best[r]);
-        fit_proxies();
-        energy_ = compute_energy();
-    }
-    return regions_split_ - before;
 }
 
 Segmentation VsaSegmenter::Impl::result() const

@@ -1,0 +1,126 @@
+// The state of a VSA segmentation shared by its three parts: Lloyd iterations and seeding (vsa.cpp), tentative teleporting (vsa_teleport.cpp), splitting of non-disk regions (vsa_split.cpp) (paper Section 3).
+#pragma once
+
+#include "bucket_queue.h"
+#include "face_data.h"
+#include "remesh/segment/topology.h"
+#include "remesh/segment/vsa.h"
+
+#include <array>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace remesh {
+
+namespace segment_detail {
+
+inline constexpr double kRelativeDecrease = 1e-6; ///< a Lloyd step must lower the energy by this fraction to count as progress
+inline constexpr int kMaxSplitPasses = 16;
+inline constexpr int kInsertDivisor = 4; ///< a seeding round adds one seed per region to the worst quarter of the regions
+
+struct QueueEntry {
+    int face;
+    int region;
+};
+
+/// What the flooding reads of a face, packed into half a cache line.
+struct FloodFace {
+    float normal[3];
+    float area;
+    std::array<int, 3> adjacent;
+    float pending; ///< lowest cost at which the face is queued in the current flood
+};
+
+inline std::vector<FloodFace> pack_flood_faces(const FaceData& faces)
+{
+    std::vector<FloodFace> packed(faces.size());
+    for (int f = 0; f < faces.size(); ++f) {
+        const Vec3& n = faces.normal[f];
+        packed[f] = {{float(n.x()), float(n.y()), float(n.z())}, float(faces.area[f]), faces.adjacent[f], 0.0f};
+    }
+    return packed;
+}
+
+struct Snapshot {
+    std::vector<int> labels;
+    std::vector<Vec3> proxies;
+    double energy = 0.0;
+};
+
+} // namespace segment_detail
+
+using segment_detail::FaceData;
+using segment_detail::FloodFace;
+using segment_detail::QueueEntry;
+using segment_detail::Snapshot;
+using segment_detail::kInsertDivisor;
+using segment_detail::kMaxSplitPasses;
+using segment_detail::kRelativeDecrease;
+
+class VsaSegmenter::Impl {
+public:
+    Impl(const TriMesh& mesh, const VsaOptions& options);
+
+    void seed();
+    double lloyd_step();
+    int relax(int max_steps);
+    bool try_teleport();
+    int split_non_disks();
+
+    const std::vector<int>& labels() const { return labels_; }
+    int num_regions() const { return regions_; }
+    double energy() const { return energy_; }
+    const std::vector<Vec3>& proxies() const { return proxies_; }
+    Segmentation result() const;
+
+private:
+    int target_regions() const { return std::max(options_.regions, faces_.num_components); }
+    bool target_reached() const;
+    void unlabel(int f)
+    {
+        labels_[f] = -1;
+        flood_[f].pending = std::numeric_limits<float>::infinity();
+    }
+    double distortion(int f, int r) const { return faces_.area[f] * (faces_.normal[f] - proxies_[r]).squaredNorm(); }
+
+    void fit_proxies();
+    double compute_energy() const;
+    std::vector<double> region_errors() const;
+    std::vector<int> best_faces() const;
+    int worst_face(int region, int excluded) const;
+    void grow(const std::vector<std::pair<int, int>>& seeds);
+    void flood_from_best_faces(std::vector<std::pair<int, int>> extra_seeds);
+    void finish_step();
+    void insert_round();
+    std::pair<int, int> merge_candidate(int rank) const;
+    struct ActiveSet {
+        std::vector<char> regions; ///< flags over the region indices
+        std::vector<int> faces;    ///< the faces of those regions (they keep to this set)
+        double frozen_energy = 0.0; ///< energy of all other faces
+    };
+    std::vector<char> neighbourhood(const std::vector<int>& centres) const;
+    ActiveSet make_active(std::vector<char> regions) const;
+    void local_lloyd_step(const ActiveSet& active);
+    void local_relax(const ActiveSet& active, int max_steps);
+    Snapshot snapshot() const { return {labels_, proxies_, energy_}; }
+    void restore(const Snapshot& s);
+    bool acceptable(int region, const RegionTopology& topology, const std::vector<Vec3>& sums,
+                    const std::vector<double>& areas) const;
+    void split_region(int region, int best);
+
+    const TriMesh& mesh_;
+    VsaOptions options_;
+    FaceData faces_;
+    std::vector<FloodFace> flood_;
+    std::vector<int> labels_;
+    std::vector<Vec3> proxies_;
+    int regions_ = 0;
+    double energy_ = 0.0;
+    bool converged_ = false;
+    int iterations_ = 0, teleports_tried_ = 0, teleports_kept_ = 0, regions_split_ = 0;
+    int rejected_in_a_row_ = 0;
+    segment_detail::BucketQueue<QueueEntry> queue_; // scratch of grow()
+};
+
+} // namespace remesh

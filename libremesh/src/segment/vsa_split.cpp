@@ -1,0 +1,72 @@
+// Splitting of VSA regions that are not topological disks (closed, or with a handle) so that each can be mapped to the plane (paper Section 3).
+#include "vsa_impl.h"
+
+#include "remesh/core/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace remesh {
+
+// --- splitting regions that are not disks ---------------------------------------------------------
+
+// A region is kept if it is a disk; with holes only if it is nearly a height field over its proxy plane:
+// its projected area |sum a n| must be at least hole_min_flatness times its area. A flat face with holes
+// (projected area = area) is kept, an annulus wrapping around a cylinder (projected area about 0) is cut,
+// and so is every closed region and every region with a handle.
+bool VsaSegmenter::Impl::acceptable(int region, const RegionTopology& topology, const std::vector<Vec3>& sums,
+                                    const std::vector<double>& areas) const
+{
+    if (!topology.is_disk_with_holes())
+        return false;
+    return topology.boundary_loops == 1 || sums[region].norm() >= options_.hole_min_flatness * areas[region];
+}
+
+// Splits a region by flooding it from two seeds: its best-fitting face and its worst one (the farthest
+// face from the first where all distortions are equal), each with its own normal as proxy.
+void VsaSegmenter::Impl::split_region(int region, int best)
+{
+    int other = worst_face(region, best);
+    if (other < 0)
+        return;
+    for (int f = 0; f < faces_.size(); ++f)
+        if (labels_[f] == region)
+            unlabel(f);
+    proxies_[region] = faces_.normal[best];
+    proxies_.push_back(faces_.normal[other]);
+    ++regions_; // before flooding: grow() reads the proxy of every region, the new one included
+    grow({{best, region}, {other, regions_ - 1}});
+    ++regions_split_;
+    for (int& r : labels_)
+        if (r < 0)
+            r = region; // unreachable for a connected region
+}
+
+int VsaSegmenter::Impl::split_non_disks()
+{
+    if (regions_ == 0)
+        seed();
+    const int before = regions_split_;
+    for (int pass = 0; pass < kMaxSplitPasses; ++pass) {
+        const auto topology = region_topology(mesh_, labels_, regions_);
+        const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
+        std::vector<double> areas(regions_, 0.0);
+        for (int f = 0; f < faces_.size(); ++f)
+            areas[labels_[f]] += faces_.area[f];
+        const auto best = best_faces();
+        std::vector<int> bad;
+        for (int r = 0; r < regions_; ++r)
+            if (!acceptable(r, topology[r], sums, areas))
+                bad.push_back(r);
+        if (bad.empty())
+            break;
+        for (int r : bad)
+            split_region(r, best[r]);
+        fit_proxies();
+        energy_ = compute_energy();
+    }
+    return regions_split_ - before;
+}
+
+} // namespace remesh
