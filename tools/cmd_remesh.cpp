@@ -1,4 +1,5 @@
 // quadmesh remesh: the main job, a triangle mesh in and a conforming quad-dominant mesh out (paper Sections 3-7).
+#include "cage_steps.h"
 #include "commands.h"
 #include "input.h"
 #include "progress_bar.h"
@@ -28,7 +29,30 @@ struct RemeshArgs {
     double w_tri = 40, w_pent = 40, w_t = 100, psi = 100, budget = 60;
     std::uint64_t seed = 1;
     bool quiet = false;
+    int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
+    std::string cage_file;       ///< --cage FILE: with --subdiv, the control cage
+    bool no_creases = false, fit = false;
 };
+
+/// Writes the result, or with --subdiv K its level-K limit surface (creases from the feature edges and the
+/// input's sharp lines unless --no-creases, fitted to the input with --fit) and the cage to --cage.
+void write_result(const remesh::PolygonMesh& mesh, const LoadedInput& in, const RemeshArgs& args, ProgressBar& bar)
+{
+    if (args.subdiv <= 0) {
+        remesh::io::write_mesh(mesh, args.output);
+        return;
+    }
+    CageSteps steps;
+    steps.levels = args.subdiv;
+    steps.limit = true;
+    steps.creases = !args.no_creases;
+    steps.fit = args.fit;
+    steps.quiet = args.quiet;
+    const remesh::PolygonMesh cage = prepare_cage(mesh, &in.polygons, args.input, steps, bar);
+    if (!args.cage_file.empty())
+        remesh::io::write_mesh(cage, args.cage_file);
+    refine_and_write(cage, steps, args.output, bar);
+}
 
 std::vector<int> read_labels(const std::string& path)
 {
@@ -73,6 +97,8 @@ nlohmann::json table1_row(const remesh::PolygonMesh& m, int regions)
 
 int run_remesh(const RemeshArgs& args)
 {
+    if (args.subdiv <= 0 && (!args.cage_file.empty() || args.fit || args.no_creases))
+        throw remesh::InvalidInput("--cage, --fit and --no-creases need --subdiv K");
     LoadedInput in = load_input(args.input);
     if (!args.quiet)
         for (const auto& r : in.repairs)
@@ -114,7 +140,7 @@ int run_remesh(const RemeshArgs& args)
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bar.finish();
 
-    remesh::io::write_mesh(res.mesh, args.output);
+    write_result(res.mesh, in, args, bar);
 
     nlohmann::json row = table1_row(res.mesh, res.segmentation.num_regions);
     row["time_s"] = total;
@@ -159,6 +185,13 @@ Command register_remesh(CLI::App& parent)
     app->add_option("--selection-budget", args->budget, "time budget of the curve selection per region, seconds");
     app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
     app->add_option("--stats", args->stats_file, "write the Table 1 row and stage times as JSON");
+    app->add_option("--subdiv", args->subdiv,
+                    "K: write the level-K Catmull-Clark limit surface of the result (with limit normals) to OUTPUT "
+                    "instead of the result; feature edges and the input's sharp lines become creases")
+        ->check(CLI::Range(1, 10));
+    app->add_option("--cage", args->cage_file, "with --subdiv: write the control cage (the result) here, with its feature edges");
+    app->add_flag("--fit", args->fit, "with --subdiv: fit the cage so that its limit surface approximates INPUT");
+    app->add_flag("--no-creases", args->no_creases, "with --subdiv: a smooth limit surface, no creases");
     app->add_flag("--quiet", args->quiet, "print nothing but errors");
     cmd.app = app;
     cmd.run = [args] { return run_remesh(*args); };

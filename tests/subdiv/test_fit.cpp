@@ -119,6 +119,90 @@ TEST(FitCage, HistoryAndProgress)
     EXPECT_GE(calls, 5);
 }
 
+/// The closest point on the surface of the cube [0, 1]^3.
+Vec3 closest_on_unit_cube(const Vec3& p)
+{
+    const Vec3 c = p.cwiseMax(0.0).cwiseMin(1.0);
+    if (c != p)
+        return c; // outside: the clamped point is on the surface
+    int axis = 0;
+    double best = 2.0, side = 0.0;
+    for (int k = 0; k < 3; ++k)
+        for (double s : {0.0, 1.0})
+            if (std::abs(p[k] - s) < best) {
+                best = std::abs(p[k] - s);
+                axis = k;
+                side = s;
+            }
+    Vec3 q = p;
+    q[axis] = side;
+    return q;
+}
+
+/// The largest distance of the cube's corners to the level-4 limit points of a cage (a dense proxy of the surface).
+double corner_distance(const PolygonMesh& cage)
+{
+    SubdivOptions o;
+    o.levels = 4;
+    o.limit = true;
+    const SubdivResult r = subdivide(cage, o);
+    double worst = 0.0;
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 c(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+        double d = 1e300;
+        for (const Vec3& p : r.mesh.points)
+            d = std::min(d, (p - c).norm());
+        worst = std::max(worst, d);
+    }
+    return worst;
+}
+
+TEST(FitCage, ZeroInputWeightIsTheOneSidedFit)
+{
+    const PolygonMesh cage = test::quad_sphere_cage(2);
+    const std::vector<Vec3> samples = test::make_sphere(10).points;
+    FitOptions o;
+    o.input_weight = 0.0;
+    const FitResult one = fit_cage(cage, sphere(1.0)), two = fit_cage(cage, sphere(1.0), samples, o);
+    EXPECT_EQ(one.iterations, two.iterations);
+    for (std::size_t v = 0; v < cage.num_vertices(); ++v)
+        EXPECT_NEAR((one.cage.points[v] - two.cage.points[v]).norm(), 0.0, 1e-12);
+}
+
+TEST(FitCage, InputSamplesPullTheSmoothSurfaceIntoTheCubesCorners)
+{
+    // A smooth (uncreased) cage of the unit cube rounds the corners; the corners of the input, which no
+    // limit sample projects onto, are reached only when the input's points pull the surface.
+    const PolygonMesh cage = test::make_cube(2, 1.0, true);
+    const std::vector<Vec3> samples = test::make_cube(8, 1.0).points;
+    const FitResult one = fit_cage(cage, closest_on_unit_cube);
+    const FitResult two = fit_cage(cage, closest_on_unit_cube, samples);
+    const double unfitted = corner_distance(cage), one_sided = corner_distance(one.cage),
+                 two_sided = corner_distance(two.cage);
+    EXPECT_LT(one_sided, unfitted);
+    EXPECT_LT(two_sided, 0.8 * one_sided) << "unfitted " << unfitted << ", one-sided " << one_sided;
+    EXPECT_GT(two.before.input_max, 0.0);
+    EXPECT_LT(two.after.input_max, two.before.input_max);
+}
+
+TEST(FitCage, ReturnsTheBestIterate)
+{
+    const PolygonMesh cage = test::make_cube(2, 1.0, true);
+    const std::vector<Vec3> samples = test::make_cube(6, 1.0).points;
+    for (const double k : {0.0, 1.0}) {
+        FitOptions o;
+        o.max_weighting = k;
+        o.iterations = 8;
+        const FitResult fit = fit_cage(cage, closest_on_unit_cube, samples, o);
+        auto score = [&](const FitError& e) { return k > 0 ? std::max(e.max, e.input_max) : e.mean + e.input_mean; };
+        double best = score(fit.before);
+        for (const FitError& e : fit.history)
+            best = std::min(best, score(e));
+        EXPECT_EQ(score(fit.after), best) << "max_weighting " << k;
+        EXPECT_LT(score(fit.after), score(fit.before)) << "max_weighting " << k;
+    }
+}
+
 TEST(FitCage, BadInputsThrow)
 {
     const PolygonMesh cage = test::quad_sphere_cage(2);
@@ -135,6 +219,14 @@ TEST(FitCage, BadInputsThrow)
     EXPECT_THROW(fit_cage(PolygonMesh{}, sphere(1.0)), InvalidInput);
     const auto nan = [](const Vec3&) { return Vec3(std::nan(""), 0, 0); };
     EXPECT_THROW(fit_cage(cage, nan), InvalidInput);
+    o = {};
+    o.input_weight = -1;
+    EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
+    o = {};
+    o.max_weighting = -1;
+    EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
+    const std::vector<Vec3> bad_samples = {Vec3(0, 0, std::nan(""))};
+    EXPECT_THROW(fit_cage(cage, sphere(1.0), bad_samples), InvalidInput);
 }
 
 } // namespace

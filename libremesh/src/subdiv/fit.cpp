@@ -1,7 +1,8 @@
-// Cage fitting: control points solved by sparse least squares so that the Catmull-Clark limit samples reach their closest input points.
+// Cage fitting: control points solved by sparse least squares so that the Catmull-Clark limit surface and the input come close both ways.
 #include "remesh/subdiv/fit.h"
 
 #include "remesh/core/errors.h"
+#include "subdiv/point_grid.h"
 #include "subdiv/stencils.h"
 
 #include <Eigen/SparseCholesky>
@@ -32,6 +33,10 @@ void check_options(const FitOptions& options, const ClosestPointFunction& closes
         throw InvalidInput("fit lambda must be finite and >= 0, got " + std::to_string(options.lambda));
     if (!(options.tolerance >= 0.0))
         throw InvalidInput("fit tolerance must be >= 0, got " + std::to_string(options.tolerance));
+    if (!(options.max_weighting >= 0.0) || !std::isfinite(options.max_weighting))
+        throw InvalidInput("fit max_weighting must be finite and >= 0, got " + std::to_string(options.max_weighting));
+    if (!(options.input_weight >= 0.0) || !std::isfinite(options.input_weight))
+        throw InvalidInput("fit input_weight must be finite and >= 0, got " + std::to_string(options.input_weight));
 }
 
 /// The umbrella Laplacian of the cage's edge graph: (L P)_v = P_v - mean of P over v's neighbours.
@@ -65,10 +70,12 @@ Points to_matrix(const std::vector<Vec3>& points)
     return m;
 }
 
-/// The closest input points of the samples, and the mean and max sample distance to them.
-FitError project_samples(const Points& samples, const ClosestPointFunction& closest, Points& targets)
+/// The closest input points of the samples, their distances, and their mean and max.
+FitError project_samples(const Points& samples, const ClosestPointFunction& closest, Points& targets,
+                         Eigen::VectorXd& distances)
 {
     targets.resize(samples.rows(), 3);
+    distances.resize(samples.rows());
     FitError error;
     for (Eigen::Index i = 0; i < samples.rows(); ++i) {
         const Vec3 s = samples.row(i).transpose();
@@ -76,36 +83,126 @@ FitError project_samples(const Points& samples, const ClosestPointFunction& clos
         if (!t.allFinite())
             throw InvalidInput("the closest-point function returned a non-finite point for sample " + std::to_string(i));
         targets.row(i) = t.transpose();
-        const double d = (t - s).norm();
-        error.mean += d;
-        error.max = std::max(error.max, d);
+        distances[i] = (t - s).norm();
+        error.mean += distances[i];
+        error.max = std::max(error.max, distances[i]);
     }
     if (samples.rows() > 0)
         error.mean /= static_cast<double>(samples.rows());
     return error;
 }
 
-/// The least-squares problem min |A P - T|^2 + w |L (P - P_cage)|^2, its normal matrix factored once.
+/// The unit normals of the quads of the sample mesh around each sample (CSR: first[i] .. first[i + 1]).
+struct IncidentNormals {
+    std::vector<int> first;
+    std::vector<Vec3> normals;
+};
+
+IncidentNormals incident_normals(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& faces)
+{
+    IncidentNormals r;
+    r.first.assign(points.size() + 1, 0);
+    for (const auto& f : faces)
+        for (int v : f)
+            ++r.first[v + 1];
+    for (std::size_t i = 0; i < points.size(); ++i)
+        r.first[i + 1] += r.first[i];
+    r.normals.assign(r.first.back(), Vec3::Zero());
+    std::vector<int> filled(r.first.begin(), r.first.end() - 1);
+    for (const auto& f : faces) {
+        // The quad's normal: the cross product of its diagonals.
+        const Vec3 n = (points[f[2]] - points[f[0]]).cross(points[f[3]] - points[f[1]]);
+        const double l = n.norm();
+        for (int v : f)
+            r.normals[filled[v]++] = l > 0.0 ? Vec3(n / l) : Vec3::Zero();
+    }
+    return r;
+}
+
+/// The input side: for every input sample its nearest limit sample and, as its target, its foot on the
+/// normal line of that sample through the plane of the sample's quad that passes closest to it (so the
+/// pull moves the limit surface across, not along, itself, and a crease sample is judged by the side the
+/// input point lies on). The distance of an input sample is the one to that plane. Fills the input-side errors.
+void pull_targets(const Points& samples, const std::vector<std::array<int, 4>>& faces, std::span<const Vec3> input,
+                  std::vector<int>& nearest, Points& targets, Eigen::VectorXd& distances, FitError& error)
+{
+    const auto n = static_cast<Eigen::Index>(input.size());
+    nearest.assign(input.size(), -1);
+    targets.resize(n, 3);
+    distances.resize(n);
+    if (input.empty() || samples.rows() == 0)
+        return;
+    std::vector<Vec3> points(static_cast<std::size_t>(samples.rows()));
+    Vec3 lo = samples.row(0).transpose(), hi = lo;
+    for (Eigen::Index i = 0; i < samples.rows(); ++i) {
+        points[i] = samples.row(i).transpose();
+        lo = lo.cwiseMin(points[i]);
+        hi = hi.cwiseMax(points[i]);
+    }
+    const IncidentNormals around = incident_normals(points, faces);
+    // Points on a surface in a box of diagonal d are about d * sqrt(2 / n) apart: cells of twice that.
+    const double diag = (hi - lo).norm();
+    const double cell = diag > 0 ? 2.0 * diag * std::sqrt(2.0 / static_cast<double>(points.size())) : 1.0;
+    const subdiv_detail::PointGrid grid(points, cell);
+    for (Eigen::Index q = 0; q < n; ++q) {
+        const Vec3& p = input[static_cast<std::size_t>(q)];
+        const int i = grid.nearest(p);
+        nearest[static_cast<std::size_t>(q)] = i;
+        const Vec3 offset = p - points[i];
+        Vec3 step = offset; // without a quad normal: the point itself
+        for (int k = around.first[i]; k < around.first[i + 1]; ++k) {
+            const Vec3& normal = around.normals[k];
+            if (normal.squaredNorm() > 0.0 && (k == around.first[i] || std::abs(normal.dot(offset)) < step.norm()))
+                step = normal * normal.dot(offset);
+        }
+        targets.row(q) = (points[i] + step).transpose();
+        distances[q] = step.norm();
+        error.input_mean += distances[q];
+        error.input_max = std::max(error.input_max, distances[q]);
+    }
+    error.input_mean /= static_cast<double>(input.size());
+}
+
+/// Weights that grow with the distance, towards a smaller maximum: 1 + (distance / mean)^exponent
+/// (recomputed from the current distances each time, so they do not run away); 1 without reweighting.
+void reweight(Eigen::VectorXd& weights, const Eigen::VectorXd& distances, double exponent)
+{
+    weights = Eigen::VectorXd::Ones(distances.size());
+    if (exponent <= 0.0 || distances.size() == 0)
+        return;
+    const double mean = distances.mean();
+    if (!(mean > 0.0))
+        return;
+    for (Eigen::Index i = 0; i < weights.size(); ++i)
+        weights[i] += std::pow(distances[i] / mean, exponent);
+}
+
+/// The weighted least-squares problem min sum_i w_i |A_i P - T_i|^2 + f |L (P - P_cage)|^2.
 class CageFitter {
 public:
     CageFitter(Matrix stencils, const Matrix& laplacian, const Points& cage_points, double lambda)
-        : a_(std::move(stencils)), at_(a_.transpose())
+        : a_(std::move(stencils)), at_(a_.transpose()), ltl_(Matrix(laplacian.transpose()) * laplacian)
     {
         // Scale the fairness weight by the sample count per control point so lambda does not depend on it.
-        const double w = lambda * static_cast<double>(a_.rows()) / static_cast<double>(a_.cols());
-        const Matrix ltl = Matrix(laplacian.transpose()) * laplacian;
-        const Matrix normal = Matrix(at_ * a_) + w * ltl;
-        fairness_rhs_ = w * (ltl * cage_points);
-        solver_.compute(normal);
-        if (solver_.info() != Eigen::Success)
-            throw SolverFailure("cage fitting: the least-squares normal equations could not be factored");
+        fairness_ = lambda * static_cast<double>(a_.rows()) / static_cast<double>(a_.cols());
+        fairness_rhs_ = fairness_ * (ltl_ * cage_points);
     }
 
     Points samples(const Points& controls) const { return a_ * controls; }
+    Eigen::Index num_samples() const { return a_.rows(); }
 
-    Points solve(const Points& targets) const
+    /// The control points for per-sample weights (> 0) and targets.
+    Points solve(const Eigen::VectorXd& weights, const Points& targets)
     {
-        const Points rhs = at_ * targets + fairness_rhs_;
+        const Matrix normal = Matrix(at_ * weights.asDiagonal() * a_) + fairness_ * ltl_;
+        if (!analyzed_) {
+            solver_.analyzePattern(normal);
+            analyzed_ = true;
+        }
+        solver_.factorize(normal);
+        if (solver_.info() != Eigen::Success)
+            throw SolverFailure("cage fitting: the least-squares normal equations could not be factored");
+        const Points rhs = at_ * (weights.asDiagonal() * targets) + fairness_rhs_;
         Points p = solver_.solve(rhs);
         if (solver_.info() != Eigen::Success || !p.allFinite())
             throw SolverFailure("cage fitting: the least-squares solve failed");
@@ -113,42 +210,110 @@ public:
     }
 
 private:
-    Matrix a_, at_;
+    Matrix a_, at_, ltl_;
+    double fairness_ = 0.0;
     Points fairness_rhs_;
     Eigen::SimplicialLDLT<Matrix> solver_;
+    bool analyzed_ = false;
 };
+
+/// The data of one fit: the samples on both sides, their weights, and the next solve's weights and targets.
+class FitState {
+public:
+    FitState(const CageFitter& fitter, std::vector<std::array<int, 4>> faces, const ClosestPointFunction& closest,
+             std::span<const Vec3> input, const FitOptions& options)
+        : fitter_(fitter), faces_(std::move(faces)), closest_(closest), input_(input), options_(options)
+    {
+    }
+
+    /// The errors of the samples of `controls`; prepares the weights and targets of the next solve.
+    FitError measure(const Points& controls)
+    {
+        const Points samples = fitter_.samples(controls);
+        Eigen::VectorXd limit_distance, input_distance;
+        std::vector<int> nearest;
+        Points pulled;
+        FitError error = project_samples(samples, closest_, targets_, limit_distance);
+        if (!input_.empty())
+            pull_targets(samples, faces_, input_, nearest, pulled, input_distance, error);
+        reweight(limit_weight_, limit_distance, options_.max_weighting);
+        reweight(input_weight_, input_distance, options_.max_weighting);
+        weights_ = limit_weight_;
+        targets_ = (targets_.array().colwise() * weights_.array()).matrix();
+        // The input samples' total weight is input_weight times the limit samples' count.
+        const double w = input_.empty() ? 0.0
+                                        : options_.input_weight * static_cast<double>(samples.rows()) /
+                                              static_cast<double>(input_.size());
+        for (std::size_t q = 0; q < input_.size(); ++q) {
+            const double wq = w * input_weight_[static_cast<Eigen::Index>(q)];
+            weights_[nearest[q]] += wq;
+            targets_.row(nearest[q]) += wq * pulled.row(static_cast<Eigen::Index>(q));
+        }
+        targets_ = (targets_.array().colwise() / weights_.array()).matrix();
+        return error;
+    }
+
+    const Eigen::VectorXd& weights() const { return weights_; }
+    const Points& targets() const { return targets_; }
+
+private:
+    const CageFitter& fitter_;
+    std::vector<std::array<int, 4>> faces_;
+    const ClosestPointFunction& closest_;
+    std::span<const Vec3> input_;
+    const FitOptions& options_;
+    Eigen::VectorXd limit_weight_, input_weight_, weights_;
+    Points targets_;
+};
+
+/// What the fit minimizes: the sum of the two mean distances, or with reweighting the larger maximum.
+double score(const FitError& e, const FitOptions& o)
+{
+    return o.max_weighting > 0.0 ? std::max(e.max, e.input_max) : e.mean + e.input_mean;
+}
 
 } // namespace
 
 FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_point_on_input, const FitOptions& options)
 {
+    return fit_cage(cage, closest_point_on_input, std::span<const Vec3>{}, options);
+}
+
+FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_point_on_input,
+                   std::span<const Vec3> input_samples, const FitOptions& options)
+{
     check_options(options, closest_point_on_input);
     validate_cage(cage);
+    for (std::size_t i = 0; i < input_samples.size(); ++i)
+        if (!input_samples[i].allFinite())
+            throw InvalidInput("cage fitting: input sample " + std::to_string(i) + " is not finite");
     report_progress(options.progress, kStage, 0.0);
 
     const Points cage_points = to_matrix(cage.points);
-    const CageFitter fitter(subdiv_detail::limit_stencil_matrix(cage, options.sharp, options.sample_levels),
-                            umbrella_laplacian(cage), cage_points, options.lambda);
+    std::vector<std::array<int, 4>> sample_faces;
+    CageFitter fitter(subdiv_detail::limit_stencil_matrix(cage, options.sharp, options.sample_levels, &sample_faces),
+                      umbrella_laplacian(cage), cage_points, options.lambda);
     FitResult result;
-    Points targets, best = cage_points;
-    const Points first_samples = fitter.samples(cage_points);
-    result.samples = static_cast<int>(first_samples.rows());
-    result.before = result.after = project_samples(first_samples, closest_point_on_input, targets);
+    result.samples = static_cast<int>(fitter.num_samples());
+    FitState state(fitter, std::move(sample_faces), closest_point_on_input, input_samples, options);
+    Points best = cage_points;
+    result.before = result.after = state.measure(cage_points);
 
-    FitError previous = result.before;
-    for (int it = 0; it < options.iterations; ++it) {
-        const Points controls = fitter.solve(targets);
-        const FitError error = project_samples(fitter.samples(controls), closest_point_on_input, targets);
+    // Stop when two iterations in a row improve the best score by less than the tolerance (with
+    // reweighting the score is a maximum, which does not fall every iteration).
+    int stalled = 0;
+    for (int it = 0; it < options.iterations && stalled < 2; ++it) {
+        const Points controls = fitter.solve(state.weights(), state.targets());
+        const FitError error = state.measure(controls);
         result.history.push_back(error);
         result.iterations = it + 1;
-        if (error.mean < result.after.mean) {
+        const double best_score = score(result.after, options), current = score(error, options);
+        stalled = current < best_score * (1.0 - options.tolerance) ? 0 : stalled + 1;
+        if (current < best_score) {
             result.after = error;
             best = controls;
         }
         report_progress(options.progress, kStage, static_cast<double>(it + 1) / options.iterations);
-        if (previous.mean - error.mean <= options.tolerance * previous.mean)
-            break;
-        previous = error;
     }
 
     result.cage = cage;
@@ -157,6 +322,25 @@ FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_
     result.cage.normals.clear(); // the cage's normals no longer match its moved points
     report_progress(options.progress, kStage, 1.0);
     return result;
+}
+
+std::vector<Vec3> surface_points(const PolygonMesh& mesh)
+{
+    std::vector<Vec3> points = mesh.points;
+    points.reserve(mesh.points.size() + mesh.faces.size());
+    const int n = static_cast<int>(mesh.points.size());
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        Vec3 c = Vec3::Zero();
+        for (int v : mesh.faces[f]) {
+            if (v < 0 || v >= n)
+                throw InvalidInput("surface points: face " + std::to_string(f) + " uses vertex index " +
+                                   std::to_string(v) + ", out of range [0, " + std::to_string(n) + ")");
+            c += mesh.points[v];
+        }
+        if (!mesh.faces[f].empty())
+            points.push_back(c / static_cast<double>(mesh.faces[f].size()));
+    }
+    return points;
 }
 
 } // namespace remesh

@@ -35,7 +35,8 @@ std::vector<Stencil> refined_stencils(const Far::TopologyRefiner& refiner, int n
 
 } // namespace
 
-Eigen::SparseMatrix<double> limit_stencil_matrix(const PolygonMesh& cage, const CreaseOptions& sharp, int levels)
+Eigen::SparseMatrix<double> limit_stencil_matrix(const PolygonMesh& cage, const CreaseOptions& sharp, int levels,
+                                                 std::vector<std::array<int, 4>>* faces)
 {
     const int n = static_cast<int>(cage.num_vertices());
     std::vector<Stencil> limit;
@@ -48,6 +49,14 @@ Eigen::SparseMatrix<double> limit_stencil_matrix(const PolygonMesh& cage, const 
         Stencil* dst = limit.data();
         PrimvarRefiner(*refiner).Limit(src, dst);
         diagnostics.throw_if_error("to compute limit stencils");
+        if (faces) {
+            const Far::TopologyLevel& last = refiner->GetLevel(refiner->GetMaxLevel());
+            faces->resize(last.GetNumFaces());
+            for (int f = 0; f < last.GetNumFaces(); ++f) {
+                const Far::ConstIndexArray v = last.GetFaceVertices(f);
+                (*faces)[f] = {v[0], v[1], v[2], v[3]};
+            }
+        }
     }
     std::vector<Eigen::Triplet<double>> entries;
     for (std::size_t row = 0; row < limit.size(); ++row) {

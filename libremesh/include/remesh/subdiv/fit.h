@@ -6,6 +6,7 @@
 #include "remesh/subdiv/subdiv.h"
 
 #include <functional>
+#include <span>
 #include <vector>
 
 namespace remesh {
@@ -15,18 +16,24 @@ namespace remesh {
 using ClosestPointFunction = std::function<Vec3(const Vec3&)>;
 
 struct FitOptions {
-    int sample_levels = 2;        ///< the limit points of the level-k refined vertices are the samples (16 per quad at k = 2), in [0, 5]
-    int iterations = 5;           ///< project / solve rounds (the least-squares matrix is factored once)
+    int sample_levels = 2;        ///< the limit points of the level-k refined vertices are the samples (16 per quad at k = 2), in [1, 5]
+    int iterations = 5;           ///< at most this many project / solve rounds (the sparsity pattern is analyzed once)
     double lambda = 0.05;         ///< weight of the fairness term |L (P - P_cage)|^2 (umbrella Laplacian of the control-point displacement), >= 0
-    double tolerance = 1e-4;      ///< stop when the mean distance improves by less than this fraction
+    double tolerance = 1e-4;      ///< stop when two iterations in a row improve the best score (see fit_cage) by less than this fraction
+    double input_weight = 1.0;    ///< weight of the input-to-limit term (input samples pulling their nearest limit sample) against the limit-to-input term, >= 0
+    double max_weighting = 0.0;   ///< reweighting towards a smaller maximum distance: each sample's weight is 1 + (its last distance / the mean)^this; 0 = plain least squares
     CreaseOptions sharp;          ///< creases, corners and boundary rule of the surface being fitted
     ProgressCallback progress;    ///< called with stage "cage fitting"
 };
 
-/// Mean and maximum distance of the limit samples to their closest points.
+/// Mean and maximum distance of the limit samples to their closest points, and (when input samples
+/// were given) of the input samples to the plane, through their nearest limit sample, of the quad around it
+/// that passes closest (see fit_cage).
 struct FitError {
     double mean = 0.0;
     double max = 0.0;
+    double input_mean = 0.0;
+    double input_max = 0.0;
 };
 
 struct FitResult {
@@ -41,9 +48,22 @@ struct FitResult {
 /// Moves the control vertices of `cage` so that its Catmull-Clark limit surface approximates the surface
 /// behind `closest_point_on_input`: samples the limit surface (as fixed linear combinations of the control
 /// points), projects the samples with the callback, and solves the sparse linear least-squares problem
-/// with a small fairness term; then re-projects and solves again. Throws what validate_cage() throws,
+/// with a small fairness term; then re-projects and solves again (one-sided: limit to input). Throws what validate_cage() throws,
 /// InvalidInput for bad options or an empty callback, SolverFailure if the normal equations are singular.
 FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_point_on_input,
                    const FitOptions& options = {});
+
+/// The same, with points sampled on the input surface (its vertices, say) for the other direction of the
+/// symmetric distance: each pulls its nearest limit sample towards it (weight options.input_weight in
+/// total against the limit samples) along that sample's normal, so that ridges and tight fillets of the
+/// input, which no limit sample projects onto, are reached too. The returned cage is the iterate with the
+/// smallest sum of the two mean distances (with max_weighting, the smallest of the two maxima). Also
+/// throws InvalidInput for a non-finite input sample.
+FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_point_on_input,
+                   std::span<const Vec3> input_samples, const FitOptions& options = {});
+
+/// Points on a polygon mesh for the input side of fit_cage(): its vertices, then its face centroids.
+/// Throws InvalidInput for an index out of range.
+std::vector<Vec3> surface_points(const PolygonMesh& mesh);
 
 } // namespace remesh

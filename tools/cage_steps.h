@@ -1,0 +1,37 @@
+// The control-cage steps shared by `quadmesh subdiv` and `quadmesh remesh --subdiv`: creases from the input, fitting, refinement.
+#pragma once
+
+#include "progress_bar.h"
+
+#include "remesh/core/mesh.h"
+#include "remesh/subdiv/subdiv.h"
+
+#include <string>
+
+namespace quadmesh {
+
+struct CageSteps {
+    int levels = 2;                ///< K: refinement levels
+    bool limit = false;            ///< refined vertices on the limit surface, with limit normals
+    bool creases = false;          ///< feature edges become creases (plus, when the input is known, cage edges along its sharp lines)
+    double feature_angle = 40.0;   ///< dihedral angle of the input above which a line is sharp (degrees)
+    bool fit = false;              ///< fit the cage to the input first
+    int fit_levels = 2;            ///< fitting samples: limit points of this level
+    int fit_iterations = 5;        ///< fitting: project / solve rounds
+    double fit_lambda = 0.05;      ///< fitting: fairness weight
+    double fit_input_weight = 1.0; ///< fitting: weight of the input's points (0 = one-sided)
+    double fit_max_weighting = 0.0;///< fitting: reweighting exponent towards a smaller maximum (0 = least squares)
+    bool quiet = false;            ///< print nothing but errors
+};
+
+/// The cage to refine: with `creases` and an input, the cage edges along the input's sharp lines join its
+/// feature edges; with `fit`, the control points are fitted to the input (which must then be given).
+/// Prints one line per step unless quiet.
+remesh::PolygonMesh prepare_cage(remesh::PolygonMesh cage, const remesh::PolygonMesh* input,
+                                 const std::string& input_name, const CageSteps& steps, ProgressBar& bar);
+
+/// Refines the cage, writes the refined mesh (with limit normals when `limit`) and prints its summary unless quiet.
+remesh::SubdivResult refine_and_write(const remesh::PolygonMesh& cage, const CageSteps& steps,
+                                      const std::string& output, ProgressBar& bar);
+
+} // namespace quadmesh
