@@ -105,13 +105,14 @@ std::string glb_bytes(const remesh::PolygonMesh& result)
                                       ("quadmesh-report-" + std::to_string(::getpid()) + ".glb");
     remesh::io::write_mesh(result, tmp.string());
     std::string bytes;
+    std::error_code ignored;
     try {
         bytes = read_file(tmp);
     } catch (...) {
-        std::filesystem::remove(tmp);
+        std::filesystem::remove(tmp, ignored);
         throw;
     }
-    std::filesystem::remove(tmp);
+    std::filesystem::remove(tmp, ignored);
     return bytes;
 }
 
@@ -148,10 +149,25 @@ void write_html(const ReportArgs& args, const remesh::PolygonMesh& result, const
     }
     const std::string page = remesh::eval::html_report(report, result, input, options);
     bar.finish();
-    std::ofstream out(args.html_file, std::ios::binary);
-    out << page;
-    if (!out)
-        throw remesh::IoError("cannot write " + args.html_file);
+    // Written beside the target and renamed, so a failure never leaves a partial page.
+    const std::string tmp = args.html_file + ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out << page;
+        out.close();
+        if (!out) {
+            std::error_code ignored;
+            std::filesystem::remove(tmp, ignored);
+            throw remesh::IoError("cannot write " + args.html_file);
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, args.html_file, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw remesh::IoError("cannot write " + args.html_file + ": " + ec.message());
+    }
 }
 
 int run_report(const ReportArgs& args)
