@@ -4,6 +4,7 @@
 #include "progress_bar.h"
 
 #include "remesh/core/mesh.h"
+#include "remesh/subdiv/fit.h"
 #include "remesh/subdiv/subdiv.h"
 
 #include <string>
@@ -16,11 +17,11 @@ struct CageSteps {
     bool creases = false;          ///< feature edges become creases (plus, when the input is known, cage edges along its sharp lines)
     double feature_angle = 40.0;   ///< dihedral angle of the input above which a line is sharp (degrees)
     bool fit = false;              ///< fit the cage to the input first
-    int fit_levels = 2;            ///< fitting samples: limit points of this level
-    int fit_iterations = 5;        ///< fitting: project / solve rounds
-    double fit_lambda = 0.05;      ///< fitting: fairness weight
-    double fit_input_weight = 1.0; ///< fitting: weight of the input's points (0 = one-sided)
-    double fit_max_weighting = 0.0;///< fitting: reweighting exponent towards a smaller maximum (0 = least squares)
+    int fit_levels = remesh::FitOptions{}.sample_levels; ///< fitting samples: limit points of this level
+    int fit_iterations = remesh::FitOptions{}.iterations; ///< fitting: at most this many project / solve rounds
+    double fit_lambda = remesh::FitOptions{}.lambda; ///< fitting: fairness weight
+    double fit_input_weight = remesh::FitOptions{}.input_weight; ///< fitting: weight of the input points (0 = one-sided)
+    double fit_max_weighting = remesh::FitOptions{}.max_weighting; ///< fitting: reweighting exponent towards a smaller maximum (0 = least squares)
     bool quiet = false;            ///< print nothing but errors
 };
 

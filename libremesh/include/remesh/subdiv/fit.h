@@ -17,11 +17,11 @@ using ClosestPointFunction = std::function<Vec3(const Vec3&)>;
 
 struct FitOptions {
     int sample_levels = 2;        ///< the limit points of the level-k refined vertices are the samples (16 per quad at k = 2), in [1, 5]
-    int iterations = 5;           ///< at most this many project / solve rounds (the sparsity pattern is analyzed once)
+    int iterations = 10;          ///< at most this many project / solve rounds (the sparsity pattern is analyzed once)
     double lambda = 0.05;         ///< weight of the fairness term |L (P - P_cage)|^2 (umbrella Laplacian of the control-point displacement), >= 0
     double tolerance = 1e-4;      ///< stop when two iterations in a row improve the best score (see fit_cage) by less than this fraction
     double input_weight = 1.0;    ///< weight of the input-to-limit term (input samples pulling their nearest limit sample) against the limit-to-input term, >= 0
-    double max_weighting = 0.0;   ///< reweighting towards a smaller maximum distance: each sample's weight is 1 + (its last distance / the mean)^this; 0 = plain least squares
+    double max_weighting = 1.0;   ///< reweighting towards a smaller maximum distance: each sample's weight is 1 + (its last distance / the mean)^this; 0 = plain least squares
     CreaseOptions sharp;          ///< creases, corners and boundary rule of the surface being fitted
     ProgressCallback progress;    ///< called with stage "cage fitting"
 };
