@@ -1,6 +1,7 @@
-// Benchmark of the subdiv stage: level-3 refinement with limit evaluation of a ~2,000-face cage, and fitting of a ~500-face cage.
+// Benchmark of the subdiv stage: level-3 refinement with limit evaluation of a ~2,000-face cage, and fitting of a ~500-face cage (the fandisk's with CAGE INPUT).
 #include "remesh/evaluation/projector.h"
 #include "remesh/io/io.h"
+#include "remesh/subdiv/creases.h"
 #include "remesh/subdiv/fit.h"
 #include "remesh/subdiv/subdiv.h"
 
@@ -13,6 +14,7 @@
 #include <map>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -105,14 +107,17 @@ void bench_refinement(const char* name, const PolygonMesh& cage, bool creases)
                 cage.num_faces(), faces, t);
 }
 
-void bench_fit(const char* name, const PolygonMesh& cage, const remesh::ClosestPointFunction& closest)
+/// Times fit_cage with the default options; two-sided when input points are given (as `quadmesh subdiv --fit` runs it).
+void bench_fit(const char* name, const PolygonMesh& cage, const remesh::ClosestPointFunction& closest,
+               const std::vector<Vec3>& input_points = {})
 {
     remesh::FitResult result;
-    const double t = best_time(1, [&] { result = remesh::fit_cage(cage, closest); });
-    std::printf("fit    %-22s %5zu faces, %6d samples, %d iterations: mean %.2e -> %.2e, max %.2e -> %.2e: %.3f s "
-                "(target < 3 s)\n",
-                name, cage.num_faces(), result.samples, result.iterations, result.before.mean, result.after.mean,
-                result.before.max, result.after.max, t);
+    const double t = best_time(1, [&] { result = remesh::fit_cage(cage, closest, input_points); });
+    std::printf("fit    %-22s %5zu faces, %6d samples, %6zu input points, %2d iterations: limit->input mean %.2e -> "
+                "%.2e, max %.2e -> %.2e; input->limit max %.2e -> %.2e: %.3f s (target < 3 s)\n",
+                name, cage.num_faces(), result.samples, input_points.size(), result.iterations, result.before.mean,
+                result.after.mean, result.before.max, result.after.max, result.before.input_max,
+                result.after.input_max, t);
 }
 
 } // namespace
@@ -129,12 +134,19 @@ int main(int argc, char** argv)
     const remesh::eval::SurfaceProjector projector(input);
     std::printf("input: triangle sphere of %zu faces\n", input.num_faces());
     bench_fit("sphere (AABB projector)", sphere_500, [&](const Vec3& p) { return projector.closest_point(p); });
+    bench_fit("sphere (two-sided)", sphere_500, [&](const Vec3& p) { return projector.closest_point(p); },
+              remesh::surface_points(input));
 
-    if (argc == 3) { // bench_subdiv CAGE INPUT: fit a real cage to a real input
-        const PolygonMesh cage = remesh::io::read_mesh(argv[1]);
-        const remesh::eval::SurfaceProjector real(remesh::io::read_mesh(argv[2]));
+    if (argc == 3) { // bench_subdiv CAGE INPUT: a real cage and its input, as `quadmesh subdiv --creases --fit` runs
+        PolygonMesh cage = remesh::io::read_mesh(argv[1]);
+        const PolygonMesh input = remesh::io::read_mesh(argv[2]);
+        const auto t0 = std::chrono::steady_clock::now();
+        const int added = remesh::add_detected_feature_edges(cage, input);
+        std::printf("detect %-22s %d crease edges added: %.3f s\n", argv[1], added,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        const remesh::eval::SurfaceProjector real(input);
         bench_refinement(argv[1], cage, true);
-        bench_fit(argv[1], cage, [&](const Vec3& p) { return real.closest_point(p); });
+        bench_fit(argv[1], cage, [&](const Vec3& p) { return real.closest_point(p); }, remesh::surface_points(input));
     }
     return 0;
 }
