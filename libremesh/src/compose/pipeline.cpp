@@ -155,7 +155,8 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
                 if (!(vsa.tolerance > 0.0))
                     vsa.tolerance = 0.05;
                 res.segmentation = segment_vsa(input, vsa);
-                const int cap = region_cap(input, options.delta);
+                // A region holds at least one face: a tiny mesh (a tetrahedron) caps the count at its faces.
+                const int cap = std::min(region_cap(input, options.delta), static_cast<int>(input.n_faces()));
                 const int floor = std::max(1, cap / 4);
                 if (res.segmentation.num_regions > cap || res.segmentation.num_regions < floor) {
                     vsa.regions = std::clamp(res.segmentation.num_regions, floor, cap);
@@ -252,6 +253,11 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         stitch.collapse_length = options.collapse_fraction * options.delta * bounding_box_diagonal(input);
         res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
         res.times.compose_s = seconds_since(t0);
+        // Never hand back an empty mesh as a result: say why instead (regions thinner than the sample spacing).
+        if (res.mesh.faces.empty())
+            throw InvalidInput("remeshing left no faces: the sample spacing (delta " + std::to_string(options.delta) +
+                               " of the bounding-box diagonal, " + std::to_string(options.delta * bounding_box_diagonal(input)) +
+                               ") is too coarse for the regions of this surface; use a smaller delta or --faces");
     });
 
     res.times.total_s = seconds_since(t_total);

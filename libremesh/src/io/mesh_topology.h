@@ -118,6 +118,25 @@ struct MeshTopology {
     const EdgeUse& use(int e, int k) const { return uses[edge_begin[e] + k]; }
 };
 
+/// Twice the vector area of a face (in-range indices), from the edge vectors at its first vertex, so that it does not
+/// depend on where the face is: Newell's sum of p_k x p_{k+1} loses a small face far from the origin to rounding.
+inline Vec3 doubled_vector_area(const std::vector<Vec3>& points, const std::vector<int>& face)
+{
+    Vec3 sum = Vec3::Zero();
+    if (face.empty())
+        return sum;
+    const Vec3& o = points[face[0]];
+    for (std::size_t k = 1; k + 1 < face.size(); ++k)
+        sum += (points[face[k]] - o).cross(points[face[k + 1]] - o);
+    return sum;
+}
+
+/// Exactly zero area (each component of the vector area zero, so tiny faces do not underflow into it).
+inline bool has_zero_area(const std::vector<Vec3>& points, const std::vector<int>& face)
+{
+    return doubled_vector_area(points, face) == Vec3::Zero();
+}
+
 /// Whether a face can take part in the topology: indices in range, three or more distinct vertices.
 bool is_usable_face(const std::vector<int>& face, int num_vertices);
 

@@ -79,14 +79,6 @@ private:
             face.pop_back();
     }
 
-    bool has_zero_area(const std::vector<int>& face) const
-    {
-        Vec3 normal = Vec3::Zero();
-        for (std::size_t k = 0; k < face.size(); ++k)
-            normal += mesh_.points[face[k]].cross(mesh_.points[face[(k + 1) % face.size()]]);
-        return normal.squaredNorm() == 0.0;
-    }
-
     void drop_degenerate_faces()
     {
         const int nv = static_cast<int>(mesh_.points.size());
@@ -96,7 +88,7 @@ private:
         for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
             std::vector<int> face = mesh_.faces[f];
             drop_repeated_neighbors(face);
-            if (!detail::is_usable_face(face, nv) || has_zero_area(face)) {
+            if (!detail::is_usable_face(face, nv) || detail::has_zero_area(mesh_.points, face)) {
                 ++report_.degenerate_faces_removed;
                 continue;
             }
@@ -198,15 +190,15 @@ std::vector<Repairer::OrientationPatch> Repairer::orientation_patches(const deta
     return patches;
 }
 
-/// Six times the signed volume enclosed by the patch with the proposed flips applied.
+/// Six times the signed volume enclosed by the patch with the proposed flips applied, measured from a vertex of
+/// the patch (the volume of a closed patch does not depend on the apex; one far away would lose it to rounding).
 double Repairer::signed_volume(const OrientationPatch& patch) const
 {
+    const Vec3 apex = mesh_.points[mesh_.faces[patch.faces.front()].front()];
     double volume = 0.0;
     for (std::size_t i = 0; i < patch.faces.size(); ++i) {
         const auto& face = mesh_.faces[patch.faces[i]];
-        double face_volume = 0.0;
-        for (std::size_t k = 1; k + 1 < face.size(); ++k)
-            face_volume += mesh_.points[face[0]].dot(mesh_.points[face[k]].cross(mesh_.points[face[k + 1]]));
+        const double face_volume = (mesh_.points[face[0]] - apex).dot(detail::doubled_vector_area(mesh_.points, face));
         volume += patch.flip[i] ? -face_volume : face_volume;
     }
     return volume;

@@ -64,14 +64,6 @@ private:
         }
     }
 
-    static bool has_zero_area(const std::vector<Vec3>& points, const std::vector<int>& face)
-    {
-        Vec3 normal = Vec3::Zero(); // Newell's normal: twice the vector area
-        for (std::size_t k = 0; k < face.size(); ++k)
-            normal += points[face[k]].cross(points[face[(k + 1) % face.size()]]);
-        return normal.squaredNorm() == 0.0;
-    }
-
     void check_faces()
     {
         for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
@@ -85,7 +77,7 @@ private:
                 }
             if (!in_range)
                 continue;
-            if (!topology_.usable_face[f] || has_zero_area(mesh_.points, face))
+            if (!topology_.usable_face[f] || detail::has_zero_area(mesh_.points, face))
                 note(d_.degenerate_faces++ == 0, "face " + std::to_string(f) + " is degenerate");
         }
     }
