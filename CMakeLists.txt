@@ -39,6 +39,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(RemeshDependencies)
+include(RemeshPch)
 
 add_subdirectory(libremesh)
 add_subdirectory(evaluation)

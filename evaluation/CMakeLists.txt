@@ -9,3 +9,4 @@ target_include_directories(remesh_evaluation PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(remesh_evaluation PUBLIC remesh_core PRIVATE CGAL::CGAL TBB::tbb nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(remesh_evaluation PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
+remesh_use_pch(remesh_evaluation)

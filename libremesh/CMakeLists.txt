@@ -18,6 +18,7 @@ function(remesh_stage name)
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(remesh_${name} PUBLIC ${S_DEPS} PRIVATE ${S_PRIVATE_DEPS})
   target_compile_options(remesh_${name} PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
+  remesh_use_pch(remesh_${name})
   set(REMESH_STAGE_TARGETS ${REMESH_STAGE_TARGETS} remesh_${name} CACHE INTERNAL "")
 endfunction()
 
