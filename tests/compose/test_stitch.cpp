@@ -150,6 +150,28 @@ TEST(Stitch, ShortEdgesCollapse)
     EXPECT_EQ(stitch_regions(t.constraints, SegmentationGraph{}, t.lifted()).points.size(), 8u);
 }
 
+TEST(Stitch, FoldedQuadsAreSplitAlongTheGoodDiagonal)
+{
+    // Quad 0-3 has a reflex corner at (0.6, 0.3): only the diagonal through it leaves two counter-clockwise
+    // triangles. The convex unit square 4-7 is left alone.
+    PolygonMesh m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0.6, 0.3, 0}, {2, 0, 0}, {3, 0, 0}, {3, 1, 0}, {2, 1, 0}};
+    m.faces = {{0, 1, 2, 3}, {4, 5, 6, 7}};
+    m.face_region = {0, 1};
+    EXPECT_EQ(split_folded_quads(m), 1);
+    ASSERT_EQ(m.faces.size(), 3u);
+    EXPECT_EQ(m.faces[1], (std::vector<int>{4, 5, 6, 7}));
+    for (const int f : {0, 2}) {
+        ASSERT_EQ(m.faces[f].size(), 3u);
+        const auto& t = m.faces[f];
+        const Vec3 n = (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]);
+        EXPECT_GT(n.z(), 0.0);
+        EXPECT_EQ(m.face_region[f], 0);
+    }
+    EXPECT_EQ(count_non_manifold_edges(m), 0);
+    EXPECT_EQ(split_folded_quads(m), 0); // nothing left to split
+}
+
 TEST(Stitch, InconsistentOrientationIsRefused)
 {
     TwoRegions t;

@@ -214,6 +214,23 @@ TEST(Vsa, ToleranceChoosesTheRegionCount)
     EXPECT_GT(s.num_regions, 1);
 }
 
+TEST(Vsa, ToleranceStopsAtTheRegionCap)
+{
+    // A tolerance that no segmentation of a sphere into a few regions reaches: the cap decides, and the
+    // energy stays above the tolerance (the cap, not the tolerance, stopped it).
+    const TriMesh mesh = build_trimesh(test::make_sphere(16));
+    VsaOptions options;
+    options.tolerance = 1e-9;
+    options.max_regions = 7;
+    options.split_non_disks = false;
+    const Segmentation s = segment_vsa(mesh, options);
+    EXPECT_EQ(s.num_regions, 7);
+    double area = 0.0;
+    for (auto f : mesh.faces())
+        area += mesh.calc_face_area(f);
+    EXPECT_GT(s.energy, options.tolerance * area);
+}
+
 TEST(Vsa, BadRequestsAreInvalidInput)
 {
     const TriMesh mesh = build_trimesh(test::make_grid(2, 2)); // 8 faces

@@ -154,9 +154,10 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
                 // samples leave no room for curves), and not so many that it is far from flat (organic shapes).
                 if (!(vsa.tolerance > 0.0))
                     vsa.tolerance = 0.05;
-                res.segmentation = segment_vsa(input, vsa);
                 // A region holds at least one face: a tiny mesh (a tetrahedron) caps the count at its faces.
                 const int cap = std::min(region_cap(input, options.delta), static_cast<int>(input.n_faces()));
+                vsa.max_regions = cap; // a noisy surface never reaches the tolerance
+                res.segmentation = segment_vsa(input, vsa);
                 const int floor = std::max(1, cap / 4);
                 if (res.segmentation.num_regions > cap || res.segmentation.num_regions < floor) {
                     vsa.regions = std::clamp(res.segmentation.num_regions, floor, cap);
@@ -252,6 +253,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
         stitch.collapse_length = options.collapse_fraction * options.delta * bounding_box_diagonal(input);
         res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
+        res.folded_quads_split = split_folded_quads(res.mesh);
         res.times.compose_s = seconds_since(t0);
         // Never hand back an empty mesh as a result: say why instead (regions thinner than the sample spacing).
         if (res.mesh.faces.empty())

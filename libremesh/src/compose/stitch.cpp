@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <unordered_map>
@@ -269,6 +270,60 @@ std::string first_bad_edge(const PolygonMesh& m)
 }
 
 } // namespace
+
+int split_folded_quads(PolygonMesh& m, double min_sine)
+{
+    std::unordered_map<std::uint64_t, int> edges;
+    for (const auto& f : m.faces)
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const int a = f[i], b = f[(i + 1) % f.size()];
+            ++edges[edge_key(std::min(a, b), std::max(a, b))];
+        }
+    int split = 0;
+    const std::size_t n = m.faces.size();
+    for (std::size_t fi = 0; fi < n; ++fi) {
+        if (m.faces[fi].size() != 4)
+            continue;
+        const std::array<int, 4> q{m.faces[fi][0], m.faces[fi][1], m.faces[fi][2], m.faces[fi][3]};
+        std::array<Vec3, 4> p;
+        for (int k = 0; k < 4; ++k)
+            p[k] = m.points[q[k]];
+        const Vec3 centre_normal = ((p[1] - p[0]) + (p[2] - p[3])).cross((p[2] - p[1]) + (p[3] - p[0])).normalized();
+        double worst = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 4; ++k) {
+            const Vec3 in = p[(k + 3) % 4] - p[k], out = p[(k + 1) % 4] - p[k];
+            const double l = in.norm() * out.norm();
+            worst = std::min(worst, l > 0.0 ? out.cross(in).dot(centre_normal) / l : 0.0);
+        }
+        if (worst > min_sine)
+            continue;
+        // Diagonal 0-2 gives (0,1,2), (0,2,3); diagonal 1-3 gives (1,2,3), (1,3,0).
+        int best = -1;
+        double best_agreement = -std::numeric_limits<double>::infinity();
+        for (int d = 0; d < 2; ++d) {
+            const int a = q[d], c = q[d + 2];
+            if (edges.count(edge_key(std::min(a, c), std::max(a, c))))
+                continue;
+            const Vec3 n1 = (p[d + 1] - p[d]).cross(p[d + 2] - p[d]);
+            const Vec3 n2 = (p[d + 2] - p[d]).cross(p[(d + 3) % 4] - p[d]);
+            const double agreement = n1.norm() > 0 && n2.norm() > 0 ? n1.normalized().dot(n2.normalized()) : -2.0;
+            if (agreement > best_agreement) {
+                best_agreement = agreement;
+                best = d;
+            }
+        }
+        if (best < 0)
+            continue;
+        const int a = q[best], b = q[best + 1], c = q[best + 2], d = q[(best + 3) % 4];
+        ++edges[edge_key(std::min(a, c), std::max(a, c))];
+        m.faces[fi] = {a, b, c};
+        m.faces.push_back({a, c, d});
+        if (!m.face_region.empty())
+            m.face_region.push_back(m.face_region[fi]);
+        ++split;
+    }
+    return split;
+}
 
 int count_non_manifold_edges(const PolygonMesh& mesh)
 {

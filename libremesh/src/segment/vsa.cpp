@@ -66,7 +66,8 @@ bool VsaSegmenter::Impl::target_reached() const
 {
     if (options_.regions > 0)
         return regions_ >= target_regions();
-    return energy_ <= options_.tolerance * faces_.total_area || regions_ >= faces_.size();
+    return energy_ <= options_.tolerance * faces_.total_area || regions_ >= faces_.size() ||
+           (options_.max_regions > 0 && regions_ >= std::max(options_.max_regions, faces_.num_components));
 }
 
 // --- flooding -------------------------------------------------------------------------------------
@@ -220,6 +221,8 @@ void VsaSegmenter::Impl::insert_round()
     int wanted = std::max(1, regions_ / kInsertDivisor);
     if (options_.regions > 0)
         wanted = std::min(wanted, target_regions() - regions_);
+    else if (options_.max_regions > 0)
+        wanted = std::max(1, std::min(wanted, options_.max_regions - regions_));
     std::vector<std::pair<int, int>> seeds;
     for (int r : order) {
         if (static_cast<int>(seeds.size()) == wanted)

@@ -46,6 +46,7 @@ struct RemeshResult {
     std::vector<CandidateSet> candidates;    ///< per region
     std::vector<SelectionResult> selections; ///< per region
     StageTimes times;
+    int folded_quads_split = 0; ///< quads that lifting folded in 3D (scaled Jacobian <= 0), split into two triangles
 };
 
 /// Total area of a triangle mesh.

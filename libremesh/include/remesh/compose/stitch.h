@@ -39,6 +39,12 @@ PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGra
 /// above `feature_angle_deg`). Arcs along the mesh boundary are not features.
 std::vector<bool> feature_arcs(const TriMesh& mesh, const SegmentationGraph& graph, double feature_angle_deg);
 
+/// Splits every quad that is folded in 3D (a corner whose sine, signed by the quad's center normal, is at
+/// most `min_sine`: non-convex or inverted, scaled Jacobian <= 0 for FEM) into two triangles, along the
+/// diagonal whose triangles agree best in orientation and that is not already an edge. Returns the number
+/// of quads split. Lifting a region that is far from flat can fold a quad that is convex in the plane.
+int split_folded_quads(PolygonMesh& mesh, double min_sine = 0.0);
+
 /// Directed-edge check of an indexed polygon mesh: every directed edge at most once, every undirected
 /// edge in at most two faces. Returns the number of offending edges.
 int count_non_manifold_edges(const PolygonMesh& mesh);

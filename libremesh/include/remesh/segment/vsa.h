@@ -13,6 +13,7 @@ namespace remesh {
 struct VsaOptions {
     int regions = 0;               ///< S: target number of regions; 0 = choose from `tolerance`
     double tolerance = 0.0;        ///< stop inserting regions when the L2,1 energy / total area falls below this (used when regions == 0)
+    int max_regions = 0;           ///< with a tolerance: stop inserting at this many regions even above it (noise never gets below); 0 = no cap
     int max_iterations = 200;      ///< Lloyd iterations cap (the loop stops earlier at convergence)
     int max_teleports = -1;        ///< tentative teleports to try; < 0 = as many as regions / 2, 0 = none
     int teleport_relax_steps = 5;  ///< Lloyd steps after a tentative teleport before it is judged
