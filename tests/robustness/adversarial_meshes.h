@@ -188,9 +188,11 @@ inline void expect_valid_remesh(const Outcome& o, double tolerance = 0.02)
     EXPECT_EQ(d.non_manifold_vertices, 0);
     EXPECT_EQ(d.inconsistent_orientation_edges, 0);
     EXPECT_EQ(count_non_manifold_edges(out), 0);
-    if (io::validate(o.input).boundary_edges == 0) {
+    const io::MeshDiagnosis in = io::validate(o.input);
+    if (in.boundary_edges == 0) {
         EXPECT_EQ(d.boundary_edges, 0) << "a closed input gave an output with boundary";
     }
+    EXPECT_EQ(d.components, in.components) << "the output does not have the input's components";
     const eval::SurfaceProjector projector(o.input);
     const double diag = bounding_box_diagonal(o.input.points);
     double worst = 0.0;
