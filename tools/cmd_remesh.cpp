@@ -159,6 +159,7 @@ int run_remesh(const RemeshArgs& args)
         row["peak_memory_mb"] = peak_memory_mb();
         row["input"] = args.input;
         row["repairs"] = in.repairs;
+        row["folded_quads_split"] = res.folded_quads_split; // quads the lifting folded, split into two triangles
         std::ofstream(args.stats_file) << row.dump(2) << "\n";
     }
     return 0;
