@@ -2,14 +2,10 @@
 #include "remesh/evaluation/raster.h"
 
 #include "remesh/core/errors.h"
+#include "stb_png.h"
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
-
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#include <stb/stb_image.h>
 
 #include <cmath>
 #include <cstdint>
