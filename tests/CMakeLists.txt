@@ -25,7 +25,12 @@ foreach(dir ${STAGE_DIRS})
         REMESH_DATA_DIR="${REMESH_DATA_DIR}"
         REMESH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
         REMESH_QUADMESH_EXE="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/quadmesh")
-      remesh_use_pch(test_${stage} <gtest/gtest.h>)
+      if(NOT REMESH_TEST_PCH_OWNER)
+        set(REMESH_TEST_PCH_OWNER test_${stage})
+        remesh_use_pch(test_${stage} <gtest/gtest.h>)
+      else()
+        remesh_reuse_pch(test_${stage} ${REMESH_TEST_PCH_OWNER})
+      endif()
       gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
     endif()
   endif()

@@ -4,6 +4,7 @@
 #include "remesh/core/errors.h"
 #include "remesh/evaluation/topology.h"
 #include "segment_set.h"
+#include "remesh/core/math.h"
 
 #include <Eigen/Dense>
 
@@ -19,13 +20,6 @@ namespace {
 
 /// At most this many points are tested along one edge (endpoints included).
 constexpr int kMaxEdgeSamples = 200;
-
-std::uint64_t edge_key(int a, int b)
-{
-    if (a > b)
-        std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
-}
 
 /// Newell normal of a polygon (unit, or zero for a degenerate polygon).
 Vec3 face_normal(const PolygonMesh& mesh, const std::vector<int>& f)
@@ -48,7 +42,7 @@ std::vector<std::array<Vec3, 2>> edge_segments(const PolygonMesh& mesh)
     for (const auto& f : mesh.faces)
         for (std::size_t i = 0; i < f.size(); ++i) {
             const int a = f[i], b = f[(i + 1) % f.size()];
-            if (a != b && seen.insert(edge_key(a, b)).second)
+            if (a != b && seen.insert(undirected_edge_key(a, b)).second)
                 segments.push_back({mesh.points[a], mesh.points[b]});
         }
     return segments;
@@ -80,7 +74,7 @@ std::vector<std::array<int, 2>> sharp_edges(const PolygonMesh& mesh, double angl
             const int a = face[i], b = face[(i + 1) % face.size()];
             if (a == b)
                 continue;
-            EdgeFaces& e = edge_faces[edge_key(a, b)];
+            EdgeFaces& e = edge_faces[undirected_edge_key(a, b)];
             (e.count == 0 ? e.first : e.second) = static_cast<int>(f);
             e.count++;
         }

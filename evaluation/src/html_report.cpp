@@ -5,6 +5,7 @@
 #include "remesh/core/errors.h"
 #include "remesh/evaluation/projector.h"
 #include "remesh/evaluation/raster.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,6 @@ using detail::css_color;
 using detail::format_number;
 using detail::html_escape;
 
-constexpr double kPi = 3.14159265358979323846;
 
 /// A well separated hue per label (golden-angle steps), for pages without a caller palette.
 Vec3 default_region_color(int region)

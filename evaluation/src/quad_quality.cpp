@@ -6,6 +6,7 @@
 // N0 = L3 x L0, N1 = L0 x L1, N2 = L1 x L2, N3 = L2 x L3 (unit: n_k); center unit normal nc = X1 x X2 / |X1 x X2|;
 // signed corner areas alpha_k = nc . N_k.
 #include "remesh/evaluation/quad_quality.h"
+#include "remesh/core/math.h"
 
 #include <Eigen/Dense>
 
@@ -18,8 +19,6 @@ namespace remesh::eval {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct QuadFrame {
     std::array<Vec3, 4> side;    // L0..L3
@@ -114,7 +113,7 @@ void angles(const QuadFrame& q, double& min_deg, double& max_deg)
             min_deg = 0.0, max_deg = 180.0;
             return;
         }
-        const double angle = std::acos(std::clamp(-a.dot(b) / l, -1.0, 1.0)) * kDeg;
+        const double angle = std::acos(std::clamp(-a.dot(b) / l, -1.0, 1.0)) * kDegPerRad;
         min_deg = std::min(min_deg, angle);
         max_deg = std::max(max_deg, angle);
     }

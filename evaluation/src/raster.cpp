@@ -2,6 +2,7 @@
 #include "remesh/evaluation/raster.h"
 
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <zlib.h>
 
@@ -14,7 +15,6 @@ namespace remesh::eval {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// The edge function of the segment p-q at (x, y), computed from the lexicographically smaller end point so
 /// that the two triangles sharing an edge get exactly opposite values (no pixel inside both or neither).

@@ -3,6 +3,7 @@
 
 #include "remesh/core/errors.h"
 #include "remesh/evaluation/quad_quality.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,6 @@ namespace remesh::eval {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 /// The q-quantile of sorted values, interpolating linearly between the closest ranks.
 double quantile(const std::vector<double>& sorted, double q)
@@ -40,7 +40,7 @@ double angle_deviation_deg(const std::vector<Vec3>& polygon)
     const std::vector<Vec2> flat = project_to_plane(polygon);
     const std::vector<double> angles = interior_angles(flat);
     const double beta = std::numbers::pi * (static_cast<double>(polygon.size()) - 2.0) / static_cast<double>(polygon.size());
-    return angle_deviation(angles, beta) * kDeg;
+    return angle_deviation(angles, beta) * kDegPerRad;
 }
 
 void resize_face_metrics(FaceMetrics& m, std::size_t n)

@@ -2,6 +2,7 @@
 #include "remesh/evaluation/topology.h"
 
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,15 +18,6 @@ namespace {
 /// A boundary vertex of valence 2 is a corner when its incident face angles sum to at most this.
 constexpr double kCornerAngle = 0.75 * std::numbers::pi;
 
-std::uint64_t edge_key(int a, int b)
-{
-    if (a > b)
-        std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
-}
-
-int key_first(std::uint64_t k) { return static_cast<int>(k >> 32); }
-int key_second(std::uint64_t k) { return static_cast<int>(k & 0xffffffffu); }
 
 /// Union-find over vertex indices.
 class DisjointSets {
@@ -120,7 +112,7 @@ TopologyStats topology_stats(const PolygonMesh& mesh)
             referenced[f[i]] = true;
             const int a = f[i], b = f[(i + 1) % f.size()];
             if (a != b)
-                edge_faces[edge_key(a, b)]++;
+                edge_faces[undirected_edge_key(a, b)]++;
         }
     }
 
@@ -128,7 +120,7 @@ TopologyStats topology_stats(const PolygonMesh& mesh)
     s.vertex_on_boundary.assign(nv, false);
     DisjointSets sets(nv);
     for (const auto& [key, count] : edge_faces) {
-        const int a = key_first(key), b = key_second(key);
+        const auto [a, b] = edge_key_vertices(key);
         s.vertex_valence[a]++;
         s.vertex_valence[b]++;
         sets.unite(a, b);

@@ -43,7 +43,7 @@ struct CubePair {
     }
 };
 
-ReportOptions quick()
+ReportOptions quick_html_options()
 {
     ReportOptions o;
     o.samples = 2000;
@@ -153,7 +153,7 @@ TEST(HtmlReport, WorstFacesByDecreasingEnergy)
     // Push some vertices off the cube so that the energies differ.
     for (std::size_t i = 0; i < cube.result.points.size(); i += 5)
         cube.result.points[i] += Vec3(0.13, -0.07, 0.05) * static_cast<double>(i % 3);
-    const Report r = evaluate(cube.result, nullptr, quick());
+    const Report r = evaluate(cube.result, nullptr, quick_html_options());
     const std::vector<int> worst = worst_faces(r, 10);
     ASSERT_EQ(worst.size(), 10u);
     const std::set<int> chosen(worst.begin(), worst.end());
@@ -169,7 +169,7 @@ TEST(HtmlReport, WorstFacesByDecreasingEnergy)
 TEST(HtmlReport, PageIsSelfContainedWithDecodablePictures)
 {
     const CubePair cube;
-    const Report r = evaluate(cube.result, &cube.input, quick());
+    const Report r = evaluate(cube.result, &cube.input, quick_html_options());
     HtmlReportOptions o;
     o.image_width = 120;
     o.image_height = 90;
@@ -188,7 +188,7 @@ TEST(HtmlReport, PageIsSelfContainedWithDecodablePictures)
     EXPECT_EQ(html.find("id=\"viewer\" data-state=\"loading\""), std::string::npos); // no viewer given
 
     // Without the input: no segmentation row.
-    const Report alone = evaluate(cube.result, nullptr, quick());
+    const Report alone = evaluate(cube.result, nullptr, quick_html_options());
     expect_pictures(html_report(alone, cube.result, nullptr, o), 9, o);
 
     PolygonMesh other = cube.result;
@@ -200,7 +200,7 @@ TEST(HtmlReport, PageIsSelfContainedWithDecodablePictures)
 TEST(HtmlReport, InlinedScriptsCannotCloseTheirElement)
 {
     const CubePair cube;
-    const Report r = evaluate(cube.result, nullptr, quick());
+    const Report r = evaluate(cube.result, nullptr, quick_html_options());
     HtmlReportOptions o;
     o.image_width = 60;
     o.image_height = 45;

@@ -15,7 +15,7 @@ using namespace remesh::eval;
 
 namespace {
 
-ReportOptions quick()
+ReportOptions quick_report_options()
 {
     ReportOptions o;
     o.samples = 3000;
@@ -36,7 +36,7 @@ PolygonMesh rhombus_grid(int n)
 
 TEST(Report, SquareGridIsRegularAndIdeal)
 {
-    const Report r = evaluate(test::make_grid(6, 4, 6.0, 4.0, true), nullptr, quick());
+    const Report r = evaluate(test::make_grid(6, 4, 6.0, 4.0, true), nullptr, quick_report_options());
     EXPECT_DOUBLE_EQ(r.topology.regular_faces_percent, 100.0);
     EXPECT_DOUBLE_EQ(r.topology.boundary_regular_vertices_percent, 100.0);
     for (int v = 0; v < static_cast<int>(r.topology.vertex_valence.size()); ++v)
@@ -55,7 +55,7 @@ TEST(Report, SquareGridIsRegularAndIdeal)
 TEST(Report, RhombusGridMatchesClosedForms)
 {
     // E_q of a 45-degree rhombus is pi (core test), its scaled Jacobian sin 45 and its skew cos 45.
-    const Report r = evaluate(rhombus_grid(3), nullptr, quick());
+    const Report r = evaluate(rhombus_grid(3), nullptr, quick_report_options());
     EXPECT_NEAR(r.quality.quad_energy.median, std::numbers::pi, 1e-9);
     EXPECT_NEAR(r.quality.scaled_jacobian.max, std::sin(std::numbers::pi / 4), 1e-12);
     EXPECT_NEAR(r.quality.scaled_jacobian.min, std::sin(std::numbers::pi / 4), 1e-12);
@@ -65,14 +65,14 @@ TEST(Report, RhombusGridMatchesClosedForms)
 TEST(Report, TrianglesAndRectangles)
 {
     // The triangulated grid: right isosceles triangles deviate by |90-60| + 2 |45-60| = 60 degrees.
-    const Report tri = evaluate(test::make_grid(4, 4), nullptr, quick());
+    const Report tri = evaluate(test::make_grid(4, 4), nullptr, quick_report_options());
     EXPECT_EQ(tri.quality.triangle_deviation_deg.count, 32u);
     EXPECT_NEAR(tri.quality.triangle_deviation_deg.max, 60.0, 1e-9);
     EXPECT_NEAR(tri.quality.triangle_deviation_deg.min, 60.0, 1e-9);
     EXPECT_EQ(tri.quality.quads, 0u);
     EXPECT_DOUBLE_EQ(tri.topology.regular_faces_percent, 0.0);
     // 2:1 rectangles: E_q = 1.25 (equation 2 by hand), aspect ratio 1.5.
-    const Report rect = evaluate(test::make_grid(3, 3, 6.0, 3.0, true), nullptr, quick());
+    const Report rect = evaluate(test::make_grid(3, 3, 6.0, 3.0, true), nullptr, quick_report_options());
     EXPECT_NEAR(rect.quality.quad_energy.mean, 1.25, 1e-12);
     EXPECT_NEAR(rect.quality.aspect_ratio.p99, 1.5, 1e-12);
 }
@@ -80,7 +80,7 @@ TEST(Report, TrianglesAndRectangles)
 TEST(Report, QuadCubeAgainstTriangulatedCube)
 {
     const PolygonMesh input = test::make_cube(4, 3.0);
-    const Report r = evaluate(test::make_cube(1, 3.0, true), &input, quick());
+    const Report r = evaluate(test::make_cube(1, 3.0, true), &input, quick_report_options());
     ASSERT_TRUE(r.distances && r.features);
     EXPECT_NEAR(r.distances->hausdorff, 0.0, 1e-9); // the same surface
     EXPECT_EQ(r.features->sharp_edges, 48u);
@@ -100,7 +100,7 @@ TEST(Report, TranslatedGridDistanceInPercentOfDiagonal)
     PolygonMesh result = test::make_grid(2, 3, 3.0, 4.0, true);
     for (Vec3& p : result.points)
         p.z() += 0.25;
-    const Report r = evaluate(result, &input, quick());
+    const Report r = evaluate(result, &input, quick_report_options());
     ASSERT_TRUE(r.distances);
     EXPECT_NEAR(r.distances->percent(r.distances->hausdorff), 100.0 * 0.25 / 5.0, 1e-9);
     EXPECT_NEAR(r.distances->percent(r.distances->result_to_reference.mean), 5.0, 1e-9);
@@ -111,7 +111,7 @@ TEST(Report, FlippedAndNonConvexQuadsAreCounted)
     PolygonMesh m;
     m.points = {{0, 0, 0}, {1, 0, 0}, {0.25, 0.25, 0}, {0, 1, 0}, {3, 0, 0}, {4, 0, 0}, {4, 1, 0}, {3, 1, 0}};
     m.faces = {{0, 1, 2, 3}, {4, 5, 6, 7}};
-    const Report r = evaluate(m, nullptr, quick());
+    const Report r = evaluate(m, nullptr, quick_report_options());
     EXPECT_EQ(r.quality.inverted_quads, 1u);
     EXPECT_LT(r.faces.scaled_jacobian[0], 0.0);
     EXPECT_NEAR(r.faces.scaled_jacobian[1], 1.0, 1e-12);
@@ -120,7 +120,7 @@ TEST(Report, FlippedAndNonConvexQuadsAreCounted)
 TEST(Report, JsonHoldsTheNumbers)
 {
     const PolygonMesh input = test::make_cube(2, 1.0);
-    const Report r = evaluate(test::make_cube(2, 1.0, true), &input, quick());
+    const Report r = evaluate(test::make_cube(2, 1.0, true), &input, quick_report_options());
     const nlohmann::json j = nlohmann::json::parse(to_json(r, true));
     EXPECT_EQ(j["topology"]["faces"].get<std::size_t>(), 24u);
     EXPECT_EQ(j["topology"]["face_sizes"]["4"].get<std::size_t>(), 24u);
@@ -134,7 +134,7 @@ TEST(Report, JsonHoldsTheNumbers)
 TEST(Report, FaceFieldsOnePerFace)
 {
     const PolygonMesh m = test::make_sphere(6);
-    const Report r = evaluate(m, nullptr, quick());
+    const Report r = evaluate(m, nullptr, quick_report_options());
     for (const NamedField& f : face_fields(r.faces))
         EXPECT_EQ(f.values.size(), m.faces.size()) << f.name;
 }
@@ -142,7 +142,7 @@ TEST(Report, FaceFieldsOnePerFace)
 TEST(Report, ProgressAndErrors)
 {
     int calls = 0;
-    ReportOptions o = quick();
+    ReportOptions o = quick_report_options();
     o.progress = [&](std::string_view, double f) {
         EXPECT_GE(f, 0.0);
         EXPECT_LE(f, 1.0);

@@ -2,6 +2,7 @@
 #include "plane_geometry.h"
 #include "remesh/candidates/candidates.h"
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <array>
@@ -13,10 +14,8 @@
 namespace remesh {
 namespace {
 
-using candidates_detail::cross2;
 using candidates_detail::segments_intersect;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// The integrand cross(b', b'')^2 / |b'|^5 of the bending energy at u.
 double curvature_density(const Bezier2& b, double u)

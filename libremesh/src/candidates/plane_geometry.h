@@ -2,13 +2,13 @@
 #pragma once
 
 #include "remesh/core/mesh.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <vector>
 
 namespace remesh::candidates_detail {
 
-inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// Twice the signed area of (a, b, c): positive when counter-clockwise.
 inline double orient(const Vec2& a, const Vec2& b, const Vec2& c) { return cross2(b - a, c - a); }

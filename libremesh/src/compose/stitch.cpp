@@ -2,6 +2,7 @@
 #include "remesh/compose/stitch.h"
 
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,11 +14,6 @@
 namespace remesh {
 
 namespace {
-
-std::uint64_t edge_key(int a, int b)
-{
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
 
 /// Removes consecutive repeated vertices (cyclically) of a face.
 std::vector<int> without_repeats(const std::vector<int>& face)
@@ -50,7 +46,7 @@ void cancel_pillows(PolygonMesh& m)
     std::vector<std::vector<int>> cycles(m.faces.size());
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
         cycles[f] = canonical(m.faces[f]);
-        by_edge[edge_key(cycles[f][0], cycles[f][1])].push_back(static_cast<int>(f));
+        by_edge[directed_edge_key(cycles[f][0], cycles[f][1])].push_back(static_cast<int>(f));
     }
     std::vector<bool> removed(m.faces.size(), false);
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
@@ -58,7 +54,7 @@ void cancel_pillows(PolygonMesh& m)
             continue;
         std::vector<int> reversed(cycles[f].rbegin(), cycles[f].rend());
         reversed = canonical(reversed);
-        const auto it = by_edge.find(edge_key(reversed[0], reversed[1]));
+        const auto it = by_edge.find(directed_edge_key(reversed[0], reversed[1]));
         if (it == by_edge.end())
             continue;
         for (int g : it->second)
@@ -182,7 +178,7 @@ void collapse_short_edges(PolygonMesh& m, double length, int keep_below)
                     continue;
                 for (std::size_t i = 0; i < c.size(); ++i) {
                     const int a = c[i], b = c[(i + 1) % c.size()];
-                    ok = ok && ++directed[edge_key(a, b)] == 1 && ++undirected[edge_key(std::min(a, b), std::max(a, b))] <= 2;
+                    ok = ok && ++directed[directed_edge_key(a, b)] == 1 && ++undirected[undirected_edge_key(a, b)] <= 2;
                 }
             }
         }
@@ -255,8 +251,8 @@ std::string first_bad_edge(const PolygonMesh& m)
     for (std::size_t f = 0; f < m.faces.size(); ++f)
         for (std::size_t i = 0; i < m.faces[f].size(); ++i) {
             const int a = m.faces[f][i], b = m.faces[f][(i + 1) % m.faces[f].size()];
-            directed[edge_key(a, b)].push_back(static_cast<int>(f));
-            undirected[edge_key(std::min(a, b), std::max(a, b))].push_back(static_cast<int>(f));
+            directed[directed_edge_key(a, b)].push_back(static_cast<int>(f));
+            undirected[undirected_edge_key(a, b)].push_back(static_cast<int>(f));
         }
     for (const auto* map : {&directed, &undirected})
         for (const auto& [key, faces] : *map)
@@ -277,7 +273,7 @@ int split_folded_quads(PolygonMesh& m, double min_sine)
     for (const auto& f : m.faces)
         for (std::size_t i = 0; i < f.size(); ++i) {
             const int a = f[i], b = f[(i + 1) % f.size()];
-            ++edges[edge_key(std::min(a, b), std::max(a, b))];
+            ++edges[undirected_edge_key(a, b)];
         }
     int split = 0;
     const std::size_t n = m.faces.size();
@@ -302,7 +298,7 @@ int split_folded_quads(PolygonMesh& m, double min_sine)
         double best_agreement = -std::numeric_limits<double>::infinity();
         for (int d = 0; d < 2; ++d) {
             const int a = q[d], c = q[d + 2];
-            if (edges.count(edge_key(std::min(a, c), std::max(a, c))))
+            if (edges.count(undirected_edge_key(a, c)))
                 continue;
             const Vec3 n1 = (p[d + 1] - p[d]).cross(p[d + 2] - p[d]);
             const Vec3 n2 = (p[d + 2] - p[d]).cross(p[(d + 3) % 4] - p[d]);
@@ -315,7 +311,7 @@ int split_folded_quads(PolygonMesh& m, double min_sine)
         if (best < 0)
             continue;
         const int a = q[best], b = q[best + 1], c = q[best + 2], d = q[(best + 3) % 4];
-        ++edges[edge_key(std::min(a, c), std::max(a, c))];
+        ++edges[undirected_edge_key(a, c)];
         m.faces[fi] = {a, b, c};
         m.faces.push_back({a, c, d});
         if (!m.face_region.empty())
@@ -332,8 +328,8 @@ int count_non_manifold_edges(const PolygonMesh& mesh)
     for (const auto& f : mesh.faces)
         for (std::size_t i = 0; i < f.size(); ++i) {
             const int a = f[i], b = f[(i + 1) % f.size()];
-            ++directed[edge_key(a, b)];
-            ++undirected[edge_key(std::min(a, b), std::max(a, b))];
+            ++directed[directed_edge_key(a, b)];
+            ++undirected[undirected_edge_key(a, b)];
         }
     int bad = 0;
     for (const auto& [k, n] : undirected)
@@ -351,7 +347,7 @@ int count_boundary_edges(const PolygonMesh& mesh)
     for (const auto& f : mesh.faces)
         for (std::size_t i = 0; i < f.size(); ++i) {
             const int a = f[i], b = f[(i + 1) % f.size()];
-            ++undirected[edge_key(std::min(a, b), std::max(a, b))];
+            ++undirected[undirected_edge_key(a, b)];
         }
     return static_cast<int>(std::count_if(undirected.begin(), undirected.end(), [](const auto& kv) { return kv.second == 1; }));
 }

@@ -1,5 +1,6 @@
 // Element shape energies of Section 6 (equation 2, triangle/pentagon angle deviation, T-joint rating).
 #include "remesh/core/element_energy.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +9,6 @@
 namespace remesh {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 } // namespace
 
 double quad_energy(const std::array<double, 4>& g, const std::array<double, 4>& l)

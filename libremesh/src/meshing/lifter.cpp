@@ -1,6 +1,7 @@
 // Lifting of parameter positions to 3D through a region's parameter triangles, with a uniform grid for point location (paper Section 7).
 #include "remesh/core/errors.h"
 #include "remesh/meshing/meshing.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@
 namespace remesh {
 namespace {
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// Squared distance from q to the segment [a, b].
 double segment_distance2(const Vec2& q, const Vec2& a, const Vec2& b)

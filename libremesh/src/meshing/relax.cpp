@@ -1,6 +1,7 @@
 // Laplacian relaxation of a region's planar mesh in its parameter domain, never flipping a face (paper Section 7).
 #include "remesh/core/errors.h"
 #include "remesh/meshing/meshing.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@
 namespace remesh {
 namespace {
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// Whether the closed segments [a, b] and [c, d] share a point.
 bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d)

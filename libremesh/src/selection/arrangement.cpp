@@ -2,6 +2,7 @@
 #include "arrangement.h"
 
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,6 @@ namespace {
 constexpr double kParamEps = 1e-12; // slack on segment parameters, so a crossing at a polyline vertex is not missed
 constexpr double kEndEps = 1e-7;    // polyline parameter (in segments) below which a contact counts as an end point
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 /// A number in [0, 4) increasing with the direction's angle in [0, 2pi) (cheaper than atan2, same order).
 double pseudo_angle(const Vec2& d)

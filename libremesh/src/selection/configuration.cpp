@@ -9,6 +9,7 @@
 
 #include "face_rating.h"
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,6 @@
 namespace remesh::selection_detail {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDegenerateSide = 1e-9; // a face side shorter than this times the region's size is degenerate
 
 bool contains(std::span<const int> list, int value) { return std::find(list.begin(), list.end(), value) != list.end(); }

@@ -1,5 +1,6 @@
 // Rating of one face of the selection's arrangement: concave faces split by diagonals, then E(f) of each part (paper Section 6).
 #include "face_rating.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +11,8 @@ namespace remesh::selection_detail {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kLookaheadValence = 16; // faces up to this size try every diagonal; larger ones take the most balanced
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 bool segments_touch(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1)
 {

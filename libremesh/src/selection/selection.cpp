@@ -3,6 +3,7 @@
 
 #include "configuration.h"
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,8 +17,6 @@ using namespace selection_detail;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = std::numbers::pi;
 using Clock = std::chrono::steady_clock;
 
 /// A move of phase II: the selected curves it removes and the candidates it adds (sorted).

@@ -2,6 +2,7 @@
 #include "remesh/subdiv/creases.h"
 
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,16 +19,10 @@ namespace {
 
 constexpr int kSamplesPerEdge = 8;
 
-std::uint64_t edge_key(int a, int b)
-{
-    if (a > b)
-        std::swap(a, b);
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
-}
-
 std::array<int, 2> key_edge(std::uint64_t key)
 {
-    return {static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu)};
+    const auto [a, b] = edge_key_vertices(key);
+    return {a, b};
 }
 
 double cos_deg(double deg) { return std::cos(deg * std::numbers::pi / 180.0); }
@@ -84,7 +79,7 @@ std::unordered_map<std::uint64_t, double> edge_normal_cosines(const PolygonMesh&
             const int a = face[i], b = face[(i + 1) % face.size()];
             if (a == b)
                 continue;
-            Faces& e = faces[edge_key(a, b)];
+            Faces& e = faces[undirected_edge_key(a, b)];
             (e.count == 0 ? e.first : e.second) = static_cast<int>(f);
             ++e.count;
         }
@@ -228,7 +223,7 @@ std::vector<std::array<int, 2>> detect_feature_edges(const PolygonMesh& cage, co
     for (const auto& face : cage.faces)
         for (std::size_t i = 0; i < face.size(); ++i) {
             const int a = face[i], b = face[(i + 1) % face.size()];
-            if (a != b && unique.insert(edge_key(a, b)).second)
+            if (a != b && unique.insert(undirected_edge_key(a, b)).second)
                 lengths.push_back((cage.points[a] - cage.points[b]).norm());
         }
     if (lengths.empty())

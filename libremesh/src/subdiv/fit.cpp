@@ -17,7 +17,7 @@ namespace {
 using Matrix = Eigen::SparseMatrix<double>;
 using Points = Eigen::Matrix<double, Eigen::Dynamic, 3>;
 
-constexpr const char* kStage = "cage fitting";
+constexpr const char* kFitStage = "cage fitting";
 constexpr int kMaxSampleLevels = 5;
 
 void check_options(const FitOptions& options, const ClosestPointFunction& closest)
@@ -287,7 +287,7 @@ FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_
     for (std::size_t i = 0; i < input_samples.size(); ++i)
         if (!input_samples[i].allFinite())
             throw InvalidInput("cage fitting: input sample " + std::to_string(i) + " is not finite");
-    report_progress(options.progress, kStage, 0.0);
+    report_progress(options.progress, kFitStage, 0.0);
 
     const Points cage_points = to_matrix(cage.points);
     std::vector<std::array<int, 4>> sample_faces;
@@ -313,14 +313,14 @@ FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_
             result.after = error;
             best = controls;
         }
-        report_progress(options.progress, kStage, static_cast<double>(it + 1) / options.iterations);
+        report_progress(options.progress, kFitStage, static_cast<double>(it + 1) / options.iterations);
     }
 
     result.cage = cage;
     for (std::size_t v = 0; v < cage.num_vertices(); ++v)
         result.cage.points[v] = best.row(static_cast<Eigen::Index>(v)).transpose();
     result.cage.normals.clear(); // the cage's normals no longer match its moved points
-    report_progress(options.progress, kStage, 1.0);
+    report_progress(options.progress, kFitStage, 1.0);
     return result;
 }
 

@@ -17,7 +17,7 @@ using namespace subdiv_detail;
 using PrimvarRefiner = Far::PrimvarRefinerReal<double>;
 
 constexpr int kMaxLevels = 10;
-constexpr const char* kStage = "subdivision";
+constexpr const char* kSubdivStage = "subdivision";
 
 void check_options(const SubdivOptions& options, const PolygonMesh& cage)
 {
@@ -140,7 +140,7 @@ SubdivResult subdivide(const PolygonMesh& cage, const SubdivOptions& options)
 {
     check_options(options, cage);
     validate_cage(cage);
-    report_progress(options.progress, kStage, 0.0);
+    report_progress(options.progress, kSubdivStage, 0.0);
 
     SubdivResult result;
     const SharpTags tags = sharp_tags(cage, options.sharp);
@@ -167,7 +167,7 @@ SubdivResult subdivide(const PolygonMesh& cage, const SubdivOptions& options)
         for (std::size_t f = 0; f < mesh.num_faces(); ++f)
             mesh.face_region[f] = cage.face_region[result.parent_face[f]];
     }
-    report_progress(options.progress, kStage, 1.0);
+    report_progress(options.progress, kSubdivStage, 1.0);
     return result;
 }
 

@@ -1,6 +1,7 @@
 // Validation of a Catmull-Clark control cage before it goes to OpenSubdiv, which accepts bad topology silently.
 #include "remesh/core/errors.h"
 #include "remesh/subdiv/subdiv.h"
+#include "remesh/core/math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,13 +14,6 @@
 namespace remesh {
 
 namespace {
-
-std::uint64_t edge_key(int a, int b)
-{
-    const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-    const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-    return (lo << 32) | hi;
-}
 
 std::string edge_name(int a, int b)
 {
@@ -77,7 +71,7 @@ std::unordered_map<std::uint64_t, EdgeUse> collect_edges(const PolygonMesh& cage
         const int k = static_cast<int>(face.size());
         for (int i = 0; i < k; ++i) {
             const int a = face[i], b = face[(i + 1) % k];
-            EdgeUse& use = edges[edge_key(a, b)];
+            EdgeUse& use = edges[undirected_edge_key(a, b)];
             if (use.count == 2)
                 throw TopologyError("non-manifold edge " + edge_name(a, b) + ": used by cage faces " +
                                     std::to_string(use.face[0]) + ", " + std::to_string(use.face[1]) + " and " +
@@ -142,7 +136,7 @@ void check_feature_edges(const PolygonMesh& cage, const std::unordered_map<std::
         const std::string name = "feature edge " + std::to_string(e) + " " + edge_name(a, b);
         if (a < 0 || a >= n || b < 0 || b >= n)
             throw InvalidInput(name + " has a vertex index out of range [0, " + std::to_string(n) + ")");
-        if (a == b || !edges.contains(edge_key(a, b)))
+        if (a == b || !edges.contains(undirected_edge_key(a, b)))
             throw InvalidInput(name + " is not an edge of the cage");
     }
 }
