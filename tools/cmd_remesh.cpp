@@ -27,6 +27,8 @@ struct RemeshArgs {
     std::string input, output, segmentation_file, stats_file, delta = "5%";
     int regions = 0, faces = 0, threads = 0;
     double w_tri = 40, w_pent = 40, w_t = 100, psi = 100, budget = 60;
+    double corner_window = 0.0;
+    bool paper_spacing = false;
     std::uint64_t seed = 1;
     bool quiet = false;
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
@@ -112,6 +114,8 @@ int run_remesh(const RemeshArgs& args)
     opt.w_pent = args.w_pent;
     opt.w_t = args.w_t;
     opt.psi_deg = args.psi;
+    opt.corner_window_fraction = args.corner_window;
+    opt.paper_spacing = args.paper_spacing;
     opt.seed = args.seed;
     opt.threads = args.threads;
     opt.selection_time_budget_s = args.budget;
@@ -181,6 +185,11 @@ Command register_remesh(CLI::App& parent)
     app->add_option("--w-pent", args->w_pent, "w_PT: weight of pentagons");
     app->add_option("--w-t", args->w_t, "w_T: weight of a T-joint");
     app->add_option("--psi", args->psi, "psi: smallest boundary angle (degrees) that takes a curve");
+    app->add_option("--corner-window", args->corner_window,
+                    "split region boundaries where they turn by over 60 degrees measured over this times delta (0 = three edges)")
+        ->check(CLI::NonNegativeNumber);
+    app->add_flag("--paper-spacing", args->paper_spacing,
+                  "sample every boundary arc at the spacing closest to delta, none inside arcs under 1.5 delta (default: one at least)");
     app->add_option("--seed", args->seed, "random seed");
     app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
     app->add_option("--selection-budget", args->budget, "time budget of the curve selection per region, seconds");

@@ -181,12 +181,13 @@ struct ConstraintCase {
     Constraints constraints;
 };
 
-ConstraintCase constrain(test::LabeledGrid grid, double delta)
+ConstraintCase constrain(test::LabeledGrid grid, double delta, bool inner_sample = true)
 {
     ConstraintCase c{std::move(grid), {}, {}};
     c.mesh = build_trimesh(c.grid.mesh);
     ConstraintOptions options;
     options.delta = delta;
+    options.inner_sample_on_short_arcs = inner_sample;
     c.constraints = compute_constraints(c.mesh, c.grid.graph, options);
     return c;
 }
@@ -221,6 +222,54 @@ TEST(ComputeConstraints, EveryAnchorOnceAndEveryInnerSampleOnce)
     EXPECT_EQ(anchor_points.size() + uses.size(), k.points.size());
 }
 
+// Points of a region loop: every arc contributes its samples but its last (the next arc's first).
+int loop_points(const RegionLoop& loop, const std::vector<int>& pieces)
+{
+    int n = 0;
+    for (const LoopArc& la : loop.arcs)
+        n += pieces[la.arc];
+    return n;
+}
+
+// The piece count whose spacing is closest to delta, by trying every count up to a bound; with
+// `inner_sample`, the closest count of at least two for arcs no shorter than delta / 2.
+int closest_piece_count(double total, double delta, bool inner_sample)
+{
+    const int first = inner_sample && total >= 0.5 * delta ? 2 : 1;
+    int best = first;
+    for (int n = first + 1; n <= 4 * static_cast<int>(total / delta) + 4; ++n)
+        if (std::abs(total / n - delta) < std::abs(total / best - delta))
+            best = n;
+    return best;
+}
+
+// Every arc has the piece count of spacing closest to delta, unless one piece fewer would leave one of its
+// region loops with fewer than `min_points` points.
+void expect_closest_spacing_or_loop_minimum(const ConstraintCase& c, int min_points, bool inner_sample)
+{
+    const double delta = c.constraints.delta;
+    std::vector<int> pieces;
+    for (const auto& ac : c.constraints.arcs)
+        pieces.push_back(static_cast<int>(ac.t.size()) - 1);
+    for (const auto& region : c.grid.graph.regions)
+        for (const auto& loop : region.loops)
+            EXPECT_GE(loop_points(loop, pieces), min_points);
+    for (std::size_t a = 0; a < c.constraints.arcs.size(); ++a) {
+        const int closest = closest_piece_count(dense_length(c.constraints.arcs[a].curve, 0.0, 1.0), delta, inner_sample);
+        if (pieces[a] == closest)
+            continue;
+        EXPECT_GT(pieces[a], closest) << "arc " << a;
+        std::vector<int> fewer = pieces;
+        --fewer[a];
+        bool needed = false;
+        for (const auto& region : c.grid.graph.regions)
+            for (const auto& loop : region.loops)
+                for (const auto& la : loop.arcs)
+                    needed = needed || (la.arc == static_cast<int>(a) && loop_points(loop, fewer) < min_points);
+        EXPECT_TRUE(needed) << "arc " << a << " has " << pieces[a] << " pieces, the closest spacing is " << closest;
+    }
+}
+
 TEST(ComputeConstraints, SamplesAreEquidistantOnTheCubicWithTheClosestSpacing)
 {
     const auto grid = test::lift_to_paraboloid(test::make_two_halves(5, 8).mesh, 0.8);
@@ -229,17 +278,14 @@ TEST(ComputeConstraints, SamplesAreEquidistantOnTheCubicWithTheClosestSpacing)
     const auto c = constrain(labeled, 0.06);
     const double delta = 0.06 * bounding_box_diagonal(c.grid.mesh.points);
     EXPECT_NEAR(c.constraints.delta, delta, 1e-12);
+    expect_closest_spacing_or_loop_minimum(c, ConstraintOptions{}.min_loop_points, true);
     for (const auto& ac : c.constraints.arcs) {
         const double s_m = ac.s.back();
         ASSERT_EQ(ac.t.front(), 0.0);
         ASSERT_EQ(ac.t.back(), s_m);
         const double total = dense_length(ac.curve, 0.0, 1.0);
         const int pieces = static_cast<int>(ac.t.size()) - 1;
-        // The spacing is the closest to delta of any piece count with at least one inner sample.
-        ASSERT_GE(pieces, 2);
-        EXPECT_LE(std::abs(total / pieces - delta), std::abs(total / (pieces + 1) - delta) + 1e-12);
-        if (pieces > 2)
-            EXPECT_LE(std::abs(total / pieces - delta), std::abs(total / (pieces - 1) - delta) + 1e-12);
+        ASSERT_GE(pieces, 1);
         for (int i = 0; i < pieces; ++i) {
             EXPECT_LT(ac.t[i], ac.t[i + 1]);
             EXPECT_NEAR(dense_length(ac.curve, ac.t[i] / s_m, ac.t[i + 1] / s_m), total / pieces, 1e-5 * total);
@@ -263,16 +309,22 @@ TEST(ComputeConstraints, SpacingIsRelativeToTheBoundingBoxSoScaleDoesNotMatter)
     }
 }
 
-TEST(ComputeConstraints, ArcsShorterThanHalfTheSpacingGetNoInnerSample)
+TEST(ComputeConstraints, ShortArcsGetTheirInnerSampleAndShortLoopsTheMinimumOnTheirLongestArcs)
 {
-    // Spacing far larger than every arc: each arc is shorter than delta / 2.
-    const auto c = constrain(test::make_two_halves(2, 2), 2.0);
-    for (const auto& ac : c.constraints.arcs)
-        EXPECT_EQ(ac.samples.size(), 2u);
-    // Spacing a little below the arc lengths: one inner sample each, the minimum.
-    const auto d = constrain(test::make_two_halves(2, 2), 0.3);
-    for (const auto& ac : d.constraints.arcs)
-        EXPECT_EQ(ac.samples.size(), 3u);
+    // Spacings from far larger than every arc (one piece each, then each loop filled up to the minimum)
+    // to a little below the arc lengths, with both sampling rules.
+    for (bool inner_sample : {true, false}) {
+        for (double delta : {2.0, 0.5, 0.3}) {
+            const auto c = constrain(test::make_two_halves(2, 2), delta, inner_sample);
+            expect_closest_spacing_or_loop_minimum(c, ConstraintOptions{}.min_loop_points, inner_sample);
+        }
+        for (double delta : {0.5, 0.2, 0.1, 0.06}) {
+            auto labeled = test::make_two_halves(5, 8);
+            labeled.mesh = test::lift_to_paraboloid(labeled.mesh, 0.8);
+            expect_closest_spacing_or_loop_minimum(constrain(labeled, delta, inner_sample),
+                                                   ConstraintOptions{}.min_loop_points, inner_sample);
+        }
+    }
 }
 
 TEST(ComputeConstraints, RejectsNonPositiveSpacing)

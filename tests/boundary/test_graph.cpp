@@ -174,6 +174,35 @@ TEST(SegmentationGraph, ArcsAreSplitAtCornersButNotAtStaircaseNoise)
     EXPECT_EQ(inner, 1);
 }
 
+TEST(SegmentationGraph, ACornerWindowIgnoresStairsShorterThanItButNotARealCorner)
+{
+    // Stairs of three cells (0.1) up to y = 0.8, then flat to the right side: over three edges every step is a
+    // 90-degree corner; over a window of 0.3 the stairs are a straight 45-degree line that meets the flat
+    // part at 45 degrees, so the arc stays whole. The quadrant's 90-degree corner is found either way.
+    const int n = 30;
+    const TriMesh mesh = build_trimesh(test::make_grid(n, n));
+    std::vector<int> stairs, quadrant;
+    for (auto f : mesh.faces()) {
+        const auto c = mesh.calc_face_centroid(f);
+        stairs.push_back(c[1] < std::min(std::floor(c[0] * 10.0), 7.0) / 10.0 + 0.1 ? 1 : 0);
+        quadrant.push_back(c[0] < 0.5 && c[1] < 0.5 ? 1 : 0);
+    }
+    auto inner_arcs = [&](const std::vector<int>& labels, double window) {
+        GraphOptions options;
+        options.corner_window = window;
+        const SegmentationGraph g = build_segmentation_graph(mesh, labels, 2, options);
+        expect_valid_graph(mesh, labels, 2, g);
+        int inner = 0;
+        for (const Arc& arc : g.arcs)
+            inner += arc.right_region >= 0 ? 1 : 0;
+        return inner;
+    };
+    EXPECT_GE(inner_arcs(stairs, 0.0), 8);
+    EXPECT_EQ(inner_arcs(stairs, 0.3), 1);
+    EXPECT_EQ(inner_arcs(quadrant, 0.0), 2);
+    EXPECT_EQ(inner_arcs(quadrant, 0.3), 2);
+}
+
 TEST(SegmentationGraph, VsaSegmentationsGiveValidGraphs)
 {
     for (const auto& input : {test::make_cylinder(48, 10, 1.0, 1.0), test::make_torus(40, 16), test::make_sphere(16)}) {

@@ -40,6 +40,7 @@ public:
     }
 
     double total() const { return cumulative_.back(); }
+    const Bezier3& curve() const { return curve_; }
 
     // The parameter u in [0, 1] at which the arc length from u = 0 equals `length`.
     double parameter_at(double length) const
@@ -65,19 +66,15 @@ private:
     std::vector<double> cumulative_;
 };
 
-// Number of pieces n (n - 1 inner samples) whose spacing length / n is closest to delta; at least two pieces
-// (one inner sample) unless the arc is shorter than delta / 2.
-int sample_pieces(double length, double delta)
+// Number of pieces n (n - 1 inner samples) whose spacing length / n is closest to delta, at least one; with
+// `inner_sample` at least two (one inner sample) unless the arc is shorter than delta / 2.
+int sample_pieces(double length, double delta, bool inner_sample)
 {
-    if (!(delta > 0.0))
-        throw InvalidInput("compute_constraints: the sample spacing delta must be positive");
-    if (length < 0.5 * delta)
-        return 1;
     const double ratio = length / delta;
     const int lo = std::max(1, static_cast<int>(std::floor(ratio)));
     const int hi = lo + 1;
-    const int best = std::abs(length / lo - delta) <= std::abs(length / hi - delta) ? lo : hi;
-    return std::max(best, 2);
+    const int closest = std::abs(length / lo - delta) <= std::abs(length / hi - delta) ? lo : hi;
+    return inner_sample && length >= 0.5 * delta ? std::max(closest, 2) : closest;
 }
 
 std::vector<Vec3> arc_polyline(const TriMesh& mesh, const Arc& arc)
@@ -101,12 +98,38 @@ public:
 
     Constraints run()
     {
+        if (!(options_.delta > 0.0))
+            throw InvalidInput("compute_constraints: the sample spacing delta must be positive");
+        if (options_.min_loop_points < 3)
+            throw InvalidInput("compute_constraints: a boundary loop needs at least 3 points");
         result_.delta = options_.delta * bounding_box_diagonal(mesh_);
         for (int v : graph_.anchors)
             anchor_point(v);
+
+        // Equation (1) for every arc and the piece count of spacing closest to delta.
+        std::vector<Bezier3> curves;
+        std::vector<ArcLengthTable> tables; // refers to curves, which never reallocates
+        std::vector<std::vector<double>> s(graph_.arcs.size());
+        std::vector<double> length(graph_.arcs.size());
+        std::vector<int> pieces(graph_.arcs.size());
+        curves.reserve(graph_.arcs.size());
+        tables.reserve(graph_.arcs.size());
+        for (std::size_t a = 0; a < graph_.arcs.size(); ++a) {
+            const Arc& arc = graph_.arcs[a];
+            if (arc.vertices.size() < 2)
+                throw InvalidInput("compute_constraints: an arc needs at least two vertices");
+            const std::vector<Vec3> polyline = arc_polyline(mesh_, arc);
+            s[a] = arc_length_parameters(polyline);
+            curves.push_back(fit_arc_cubic<3>(polyline, s[a]));
+            tables.emplace_back(curves.back());
+            length[a] = tables.back().total();
+            pieces[a] = sample_pieces(length[a], result_.delta, options_.inner_sample_on_short_arcs);
+        }
+        add_pieces_to_short_loops(length, pieces);
+
         result_.arcs.reserve(graph_.arcs.size());
         for (std::size_t a = 0; a < graph_.arcs.size(); ++a) {
-            result_.arcs.push_back(constrain_arc(graph_.arcs[a]));
+            result_.arcs.push_back(sample_arc(graph_.arcs[a], tables[a], std::move(s[a]), pieces[a]));
             report_progress(options_.progress, "constraints", double(a + 1) / graph_.arcs.size());
         }
         return std::move(result_);
@@ -131,18 +154,38 @@ private:
         return static_cast<int>(result_.points.size()) - 1;
     }
 
-    ArcConstraint constrain_arc(const Arc& arc)
+    // A region's boundary loop with fewer than min_loop_points points (arcs shorter than delta) could only be
+    // a triangle or less: its longest arcs, by length per piece, get one more piece each until it has enough.
+    // Both regions of an arc see the added sample.
+    void add_pieces_to_short_loops(const std::vector<double>& length, std::vector<int>& pieces) const
     {
-        if (arc.vertices.size() < 2)
-            throw InvalidInput("compute_constraints: an arc needs at least two vertices");
-        const std::vector<Vec3> polyline = arc_polyline(mesh_, arc);
-        ArcConstraint c;
-        c.s = arc_length_parameters(polyline);
-        c.curve = fit_arc_cubic<3>(polyline, c.s);
-        const double s_m = c.s.back();
+        for (const RegionBoundary& region : graph_.regions) {
+            for (const RegionLoop& loop : region.loops) {
+                if (loop.arcs.empty())
+                    continue;
+                auto points = [&] {
+                    int n = 0;
+                    for (const LoopArc& la : loop.arcs)
+                        n += pieces.at(la.arc);
+                    return n;
+                };
+                while (points() < options_.min_loop_points) {
+                    const auto longest = std::max_element(loop.arcs.begin(), loop.arcs.end(),
+                        [&](const LoopArc& x, const LoopArc& y) {
+                            return length[x.arc] / pieces[x.arc] < length[y.arc] / pieces[y.arc];
+                        });
+                    ++pieces[longest->arc];
+                }
+            }
+        }
+    }
 
-        const ArcLengthTable table(c.curve);
-        const int pieces = sample_pieces(table.total(), result_.delta);
+    ArcConstraint sample_arc(const Arc& arc, const ArcLengthTable& table, std::vector<double> s, int pieces)
+    {
+        ArcConstraint c;
+        c.s = std::move(s);
+        c.curve = table.curve();
+        const double s_m = c.s.back();
         c.t.push_back(0.0);
         c.samples.push_back(anchor_point(arc.vertices.front()));
         for (int k = 1; k < pieces; ++k) {

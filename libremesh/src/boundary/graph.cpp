@@ -2,6 +2,7 @@
 #include "remesh/boundary/graph.h"
 
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <Eigen/Geometry>
 
@@ -164,16 +165,26 @@ private:
 
     // --- corners --------------------------------------------------------------------------------------
 
-    // The turn angle (degrees) at the start of path[i], measured over up to kCornerWindow edges each side.
+    // The turn angle (degrees) at the start of path[i]: between the chords to the path points a window
+    // before and after it, the window being corner_window long (at least one edge; truncated at the path's
+    // ends) or, when that is 0, kCornerWindow edges each side (fewer, the same both sides, near the ends).
     double turn_angle(const Path& path, int i) const
     {
         const int n = static_cast<int>(path.size());
-        const int k = std::min({kCornerWindow, i, n - i});
         const Vec3 p = point(from(path[i]));
-        const Vec3 in = p - point(from(path[i - k]));
-        const Vec3 out = point(to(path[i + k - 1])) - p;
+        int back = 1, ahead = 1;
+        if (options_.corner_window > 0.0) {
+            while (back < i && (p - point(from(path[i - back]))).norm() < options_.corner_window)
+                ++back;
+            while (ahead < n - i && (point(to(path[i + ahead - 1])) - p).norm() < options_.corner_window)
+                ++ahead;
+        } else {
+            back = ahead = std::min({kCornerWindow, i, n - i});
+        }
+        const Vec3 in = p - point(from(path[i - back]));
+        const Vec3 out = point(to(path[i + ahead - 1])) - p;
         const double c = in.dot(out) / std::max(in.norm() * out.norm(), 1e-300);
-        return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+        return std::acos(std::clamp(c, -1.0, 1.0)) * kDegPerRad;
     }
 
     // Splits arcs at the vertices where they turn by more than corner_angle_deg (the sharpest vertex of

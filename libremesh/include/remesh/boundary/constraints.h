@@ -11,6 +11,9 @@ namespace remesh {
 
 struct ConstraintOptions {
     double delta = 0.05;      ///< delta: target spacing of the samples, as a fraction of the input's bounding-box diagonal
+    int min_loop_points = 4;  ///< a region boundary loop gets at least this many points (anchors and samples)
+    bool inner_sample_on_short_arcs = true; ///< an arc at least delta / 2 long gets one inner sample at least; false:
+                                            ///< the paper's count (spacing closest to delta), none below 1.5 delta
     ProgressCallback progress; ///< called with stage "constraints"
 };
 

@@ -32,6 +32,9 @@ struct RegionBoundary {
 
 struct GraphOptions {
     double corner_angle_deg = 60.0; ///< an arc is split at a vertex where the path turns by more than this
+    double corner_window = 0.0;     ///< length (mesh units) of the chords each side over which the turn is measured;
+                                    ///< 0 = three edges. Wiggles of the edge path shorter than the window are no
+                                    ///< corners (RemeshOptions::corner_window_fraction sets it from the spacing).
     int min_arcs_per_loop = 3;      ///< loops with fewer arcs get extra anchors, so every arc can be fitted by a cubic
 };
 

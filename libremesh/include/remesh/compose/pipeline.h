@@ -26,6 +26,10 @@ struct RemeshOptions {
     int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)
     double selection_time_budget_s = 60.0; ///< wall-time budget of the selection of one region
     double feature_angle_deg = 40.0;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
+    double corner_window_fraction = 0.0; ///< arcs are split where they turn by more than 60 degrees over this times the
+                                         ///< sample spacing; 0 = over three mesh edges
+    bool paper_spacing = false;       ///< true: every arc gets the sample count of spacing closest to delta (none inside an
+                                      ///< arc shorter than 1.5 delta); false: one inner sample at least on arcs over delta / 2
     double collapse_fraction = 0.1;   ///< output edges shorter than this times the sample spacing are collapsed (anchors a mesh edge apart)
     std::optional<std::vector<int>> segmentation; ///< use this face labeling instead of running VSA
     VsaOptions vsa;                   ///< further segmentation options (regions and seed are taken from above)
