@@ -119,6 +119,39 @@ TEST(SegmentationGraph, SingleSquareRegionIsSplitAtItsCorners)
     ASSERT_EQ(g.regions[0].loops.size(), 1u);
 }
 
+TEST(SegmentationGraph, CornersOfAnAnchorlessLoopAreItsAnchorsWhateverItsEdgeLengths)
+{
+    // One region whose boundary has no anchor: a square of two triangles (four edges), and a square whose
+    // bottom side has 40 edges and the other sides one each. Every arc must be one straight side.
+    PolygonMesh uneven;
+    uneven.points.emplace_back(0.5, 0.5, 0.0);
+    for (int i = 0; i <= 40; ++i)
+        uneven.points.emplace_back(i / 40.0, 0.0, 0.0);
+    uneven.points.emplace_back(1.0, 1.0, 0.0);
+    uneven.points.emplace_back(0.0, 1.0, 0.0);
+    for (int i = 0; i < 40; ++i)
+        uneven.faces.push_back({0, 1 + i, 2 + i});
+    uneven.faces.push_back({0, 41, 42});
+    uneven.faces.push_back({0, 42, 43});
+    uneven.faces.push_back({0, 43, 1});
+    for (const PolygonMesh& square : {test::make_grid(1, 1), uneven}) {
+        const TriMesh mesh = build_trimesh(square);
+        const std::vector<int> labels(mesh.n_faces(), 0);
+        const SegmentationGraph g = build_segmentation_graph(mesh, labels, 1);
+        expect_valid_graph(mesh, labels, 1, g);
+        EXPECT_EQ(g.anchors.size(), 4u);
+        EXPECT_EQ(g.arcs.size(), 4u);
+        for (const Arc& arc : g.arcs) {
+            const Vec3 a = to_eigen(mesh.point(TriMesh::VertexHandle(arc.vertices.front())));
+            const Vec3 b = to_eigen(mesh.point(TriMesh::VertexHandle(arc.vertices.back())));
+            for (int v : arc.vertices) { // on the segment [a, b]
+                const Vec3 p = to_eigen(mesh.point(TriMesh::VertexHandle(v)));
+                EXPECT_NEAR((p - a).cross(b - a).norm(), 0.0, 1e-12) << "an arc turns a corner of the square";
+            }
+        }
+    }
+}
+
 TEST(SegmentationGraph, CircleWithoutAnchorsGetsInsertedSharedAnchors)
 {
     // A disk region inside an annulus region of a planar grid; with the corner split disabled, the circle

@@ -63,9 +63,7 @@ TEST(Adversarial, SingleTriangle)
     expect_valid_remesh(remesh_input(m));
 }
 
-// Disabled: an output vertex lands 0.036 diagonals off the square (outside it), in the pipeline's internals;
-// rerun with --gtest_also_run_disabled_tests --gtest_filter=Adversarial.DISABLED_SquareOfTwoTriangles.
-TEST(Adversarial, DISABLED_SquareOfTwoTriangles) { expect_valid_remesh(remesh_input(make_grid(1, 1))); }
+TEST(Adversarial, SquareOfTwoTriangles) { expect_valid_remesh(remesh_input(make_grid(1, 1))); }
 
 TEST(Adversarial, FlatSquare) { expect_valid_remesh(remesh_input(make_grid(16, 16))); }
 
@@ -77,7 +75,10 @@ TEST(Adversarial, LongThinCylinder)
     expect_valid_or_refused(remesh_input(make_capped_cylinder(16, 200, 100.0)), "delta");
 }
 
-// Disabled: as DISABLED_SquareOfTwoTriangles, an output vertex 0.036 diagonals off the square.
+// Disabled: an output vertex 0.036 diagonals off the square (outside it). VSA makes 3 regions; an arc that
+// turns the square's corner one edge from its end, next to the needles' tiny edges, is not split (the
+// corner test looks three edges each side and never at the first or last edge), so its cubic bulges out.
+// Rerun with --gtest_also_run_disabled_tests --gtest_filter=Adversarial.DISABLED_SliversAndNeedles.
 TEST(Adversarial, DISABLED_SliversAndNeedles) { expect_valid_remesh(remesh_input(make_needle_square(200))); }
 
 // Disabled: repair removes the zero-area faces, which opens zero-width slits; the output then has a face that

@@ -115,8 +115,10 @@ private:
         }
     }
 
-    // A closed cycle of separating edges with no anchor (a circle between two regions, a hole rim):
-    // anchors are inserted at points spread by arc length, so that it has min_arcs_per_loop arcs.
+    // A closed cycle of separating edges with no anchor (a circle between two regions, a hole rim, the
+    // boundary of a one-region mesh): anchors go to its corners (turns above corner_angle_deg), then into the
+    // middle of the longest pieces until it has min_arcs_per_loop arcs; a cycle without corners is cut at
+    // points spread by arc length.
     void trace_anchorless_cycles()
     {
         for (auto e : mesh_.edges()) {
@@ -127,14 +129,86 @@ private:
                 continue;
             if (!canonical(h))
                 h = opposite(h);
-            const Path cycle = trace_from(h, used_);
-            const int pieces = std::clamp(options_.min_arcs_per_loop, 1, static_cast<int>(cycle.size()));
-            const auto cuts = spread_cuts(cycle, pieces);
-            for (int k = 0; k < pieces; ++k) {
-                const int end = k + 1 < pieces ? cuts[k + 1] : static_cast<int>(cycle.size());
+            Path cycle = trace_from(h, used_);
+            std::vector<int> cuts = cycle_corners(cycle);
+            if (cuts.empty()) {
+                const int pieces = std::clamp(options_.min_arcs_per_loop, 1, static_cast<int>(cycle.size()));
+                cuts = spread_cuts(cycle, pieces);
+            } else {
+                const int shift = cuts.front();
+                std::rotate(cycle.begin(), cycle.begin() + shift, cycle.end());
+                for (int& c : cuts)
+                    c -= shift;
+                split_longest_pieces(cycle, cuts);
+            }
+            for (std::size_t k = 0; k < cuts.size(); ++k) {
+                const int end = k + 1 < cuts.size() ? cuts[k + 1] : static_cast<int>(cycle.size());
                 paths_.emplace_back(cycle.begin() + cuts[k], cycle.begin() + end);
                 anchor_[from(cycle[cuts[k]])] = 1;
             }
+        }
+    }
+
+    // The corners of a closed cycle, increasing: vertices (from(cycle[j])) where it turns by more than
+    // corner_angle_deg between the chords to the vertices a window away each side, the sharpest within its
+    // window. The window is a sixteenth of the cycle's length (a circle turns by 22.5 degrees over it), at
+    // least one edge and less than half the cycle, so short and long edges are treated alike.
+    std::vector<int> cycle_corners(const Path& cycle) const
+    {
+        const int n = static_cast<int>(cycle.size());
+        std::vector<int> corners;
+        if (n < 3)
+            return corners;
+        auto vertex = [&](int j) { return point(from(cycle[((j % n) + n) % n])); };
+        const double window = lengths(cycle).back() / 16.0;
+        std::vector<int> back(n, 1), ahead(n, 1);
+        std::vector<double> turn(n);
+        for (int j = 0; j < n; ++j) {
+            const Vec3 p = vertex(j);
+            while (2 * (back[j] + 1) < n && (p - vertex(j - back[j])).norm() < window)
+                ++back[j];
+            while (2 * (ahead[j] + 1) < n && (vertex(j + ahead[j]) - p).norm() < window)
+                ++ahead[j];
+            const Vec3 in = p - vertex(j - back[j]), out = vertex(j + ahead[j]) - p;
+            const double c = in.dot(out) / std::max(in.norm() * out.norm(), 1e-300);
+            turn[j] = std::acos(std::clamp(c, -1.0, 1.0)) * kDegPerRad;
+        }
+        for (int j = 0; j < n; ++j) {
+            bool sharpest = turn[j] > options_.corner_angle_deg;
+            for (int d = 1; d < back[j] && sharpest; ++d)
+                sharpest = turn[j] > turn[(j - d + n) % n];
+            for (int d = 1; d < ahead[j] && sharpest; ++d)
+                sharpest = turn[j] >= turn[(j + d) % n];
+            if (sharpest)
+                corners.push_back(j);
+        }
+        return corners;
+    }
+
+    // Adds cuts (increasing edge indices into the closed `cycle`, the first 0) in the middle (by length) of
+    // the longest piece until there are min_arcs_per_loop pieces or no piece has two edges.
+    void split_longest_pieces(const Path& cycle, std::vector<int>& cuts) const
+    {
+        const auto s = lengths(cycle);
+        const int n = static_cast<int>(cycle.size());
+        while (static_cast<int>(cuts.size()) < options_.min_arcs_per_loop) {
+            int best = -1;
+            double best_length = 0.0;
+            for (std::size_t k = 0; k < cuts.size(); ++k) {
+                const int end = k + 1 < cuts.size() ? cuts[k + 1] : n;
+                if (end - cuts[k] >= 2 && s[end] - s[cuts[k]] > best_length) {
+                    best = static_cast<int>(k);
+                    best_length = s[end] - s[cuts[k]];
+                }
+            }
+            if (best < 0)
+                return;
+            const int begin = cuts[best], end = best + 1 < static_cast<int>(cuts.size()) ? cuts[best + 1] : n;
+            const double middle = 0.5 * (s[begin] + s[end]);
+            int cut = begin + 1;
+            while (cut + 1 < end && std::abs(s[cut + 1] - middle) < std::abs(s[cut] - middle))
+                ++cut;
+            cuts.insert(cuts.begin() + best + 1, cut);
         }
     }
 
