@@ -116,9 +116,11 @@ private:
     }
 
     // A closed cycle of separating edges with no anchor (a circle between two regions, a hole rim, the
-    // boundary of a one-region mesh): anchors go to its corners (turns above corner_angle_deg), then into the
-    // middle of the longest pieces until it has min_arcs_per_loop arcs; a cycle without corners is cut at
-    // points spread by arc length.
+    // boundary of a one-region mesh). On the mesh boundary, anchors go to its corners (turns above
+    // corner_angle_deg), then into the middle of the longest pieces until it has min_arcs_per_loop arcs.
+    // Otherwise, or without corners, it is cut at points spread by arc length (corners are then found by
+    // split_corners; between two regions a corner test over the whole cycle finds the stairs of anisotropic
+    // meshes, e.g. around a thin cylinder, whose extra anchors fold the output at a coarse spacing).
     void trace_anchorless_cycles()
     {
         for (auto e : mesh_.edges()) {
@@ -129,8 +131,9 @@ private:
                 continue;
             if (!canonical(h))
                 h = opposite(h);
+            const bool on_mesh_boundary = region(opposite(h)) < 0;
             Path cycle = trace_from(h, used_);
-            std::vector<int> cuts = cycle_corners(cycle);
+            std::vector<int> cuts = on_mesh_boundary ? cycle_corners(cycle) : std::vector<int>{};
             if (cuts.empty()) {
                 const int pieces = std::clamp(options_.min_arcs_per_loop, 1, static_cast<int>(cycle.size()));
                 cuts = spread_cuts(cycle, pieces);
@@ -150,9 +153,10 @@ private:
     }
 
     // The corners of a closed cycle, increasing: vertices (from(cycle[j])) where it turns by more than
-    // corner_angle_deg between the chords to the vertices a window away each side, the sharpest within its
-    // window. The window is a sixteenth of the cycle's length (a circle turns by 22.5 degrees over it), at
-    // least one edge and less than half the cycle, so short and long edges are treated alike.
+    // corner_angle_deg both over a window of a sixteenth of the cycle's length and over twice that (so
+    // zigzags of edges are no corners), the sharpest within its window. A window reaches the chord end at
+    // that distance, at least one edge and less than half the cycle away, so short and long edges are
+    // treated alike; a circle turns by 22.5 and 45 degrees over the two windows.
     std::vector<int> cycle_corners(const Path& cycle) const
     {
         const int n = static_cast<int>(cycle.size());
@@ -161,17 +165,23 @@ private:
             return corners;
         auto vertex = [&](int j) { return point(from(cycle[((j % n) + n) % n])); };
         const double window = lengths(cycle).back() / 16.0;
-        std::vector<int> back(n, 1), ahead(n, 1);
+        // The turn at j over `w`, and the reach (edges back and ahead) of its chords.
+        auto turn_over = [&](int j, double w, int& back, int& ahead) {
+            const Vec3 p = vertex(j);
+            back = ahead = 1;
+            while (2 * (back + 1) < n && (p - vertex(j - back)).norm() < w)
+                ++back;
+            while (2 * (ahead + 1) < n && (vertex(j + ahead) - p).norm() < w)
+                ++ahead;
+            const Vec3 in = p - vertex(j - back), out = vertex(j + ahead) - p;
+            const double c = in.dot(out) / std::max(in.norm() * out.norm(), 1e-300);
+            return std::acos(std::clamp(c, -1.0, 1.0)) * kDegPerRad;
+        };
+        std::vector<int> back(n), ahead(n);
         std::vector<double> turn(n);
         for (int j = 0; j < n; ++j) {
-            const Vec3 p = vertex(j);
-            while (2 * (back[j] + 1) < n && (p - vertex(j - back[j])).norm() < window)
-                ++back[j];
-            while (2 * (ahead[j] + 1) < n && (vertex(j + ahead[j]) - p).norm() < window)
-                ++ahead[j];
-            const Vec3 in = p - vertex(j - back[j]), out = vertex(j + ahead[j]) - p;
-            const double c = in.dot(out) / std::max(in.norm() * out.norm(), 1e-300);
-            turn[j] = std::acos(std::clamp(c, -1.0, 1.0)) * kDegPerRad;
+            int b2 = 0, a2 = 0;
+            turn[j] = std::min(turn_over(j, window, back[j], ahead[j]), turn_over(j, 2.0 * window, b2, a2));
         }
         for (int j = 0; j < n; ++j) {
             bool sharpest = turn[j] > options_.corner_angle_deg;

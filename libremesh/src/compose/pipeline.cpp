@@ -47,6 +47,32 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
                            std::to_string(input.n_faces()) + " faces");
 }
 
+/// Output faces whose normal (the fan's area vector) points against the area-weighted normal of their region's
+/// input faces.
+int faces_against_regions(const TriMesh& input, const Segmentation& segmentation, const PolygonMesh& mesh)
+{
+    std::vector<Vec3> region_normal(segmentation.num_regions, Vec3::Zero());
+    for (auto f : input.faces()) {
+        const auto h = input.halfedge_handle(f);
+        const Vec3 a = to_eigen(input.point(input.from_vertex_handle(h)));
+        const Vec3 b = to_eigen(input.point(input.to_vertex_handle(h)));
+        const Vec3 c = to_eigen(input.point(input.to_vertex_handle(input.next_halfedge_handle(h))));
+        region_normal[segmentation.face_region[f.idx()]] += (b - a).cross(c - a);
+    }
+    int against = 0;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        const auto& face = mesh.faces[f];
+        Vec3 n = Vec3::Zero();
+        const Vec3& origin = mesh.points[face[0]]; // relative coordinates: no cancellation far from (0, 0, 0)
+        for (std::size_t i = 1; i + 1 < face.size(); ++i)
+            n += (mesh.points[face[i]] - origin).cross(mesh.points[face[i + 1]] - origin);
+        const int r = f < mesh.face_region.size() ? mesh.face_region[f] : -1;
+        if (r >= 0 && r < segmentation.num_regions && n.dot(region_normal[r]) < 0.0)
+            ++against;
+    }
+    return against;
+}
+
 /// Uses a given labeling: checks it and renumbers its labels to 0..n-1 in order of first appearance.
 Segmentation given_segmentation(const TriMesh& mesh, const std::vector<int>& labels)
 {
@@ -260,6 +286,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         stitch.collapse_length = options.collapse_fraction * options.delta * bounding_box_diagonal(input);
         res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
         res.folded_quads_split = split_folded_quads(res.mesh);
+        res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
         res.times.compose_s = seconds_since(t0);
         // Never hand back an empty mesh as a result: say why instead (regions thinner than the sample spacing).
         if (res.mesh.faces.empty())

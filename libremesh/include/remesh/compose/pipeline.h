@@ -51,6 +51,8 @@ struct RemeshResult {
     std::vector<SelectionResult> selections; ///< per region
     StageTimes times;
     int folded_quads_split = 0; ///< quads that lifting folded in 3D (scaled Jacobian <= 0), split into two triangles
+    int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
+                                 ///< (folded over, or a region whose normals spread beyond 90 degrees)
 };
 
 /// Total area of a triangle mesh.
