@@ -260,6 +260,43 @@ TEST(Repair, DegenerateFacesAndUnusedVerticesGoRegionsFollow)
     EXPECT_EQ(m.faces.back(), (std::vector<int>{6, 7, 8})); // renumbered after the unused vertex 6
 }
 
+double total_area(const PolygonMesh& m)
+{
+    double a = 0.0;
+    for (const auto& f : m.faces)
+        for (std::size_t i = 1; i + 1 < f.size(); ++i)
+            a += 0.5 * (m.points[f[i]] - m.points[f[0]]).cross(m.points[f[i + 1]] - m.points[f[0]]).norm();
+    return a;
+}
+
+TEST(Repair, SlitsLeftByZeroAreaTrianglesAreClosed)
+{
+    // A closed cube; three of its triangles (a, b, c) are split at the midpoint m of (a, b) into (a, m, c) and
+    // (m, b, c), and the zero-area sliver (a, b, m) fills the side (b, a) of the triangle across. Removing the
+    // sliver alone would leave three slits (boundary loops a -> b -> m).
+    PolygonMesh m = test::make_cube(4);
+    const double area = total_area(m);
+    const std::size_t faces = m.faces.size();
+    int made = 0;
+    for (std::size_t f = 0; f < faces && made < 3; f += 11, ++made) {
+        const std::vector<int> face = m.faces[f];
+        const int mid = static_cast<int>(m.points.size());
+        m.points.push_back(0.5 * (m.points[face[0]] + m.points[face[1]]));
+        m.faces[f] = {face[0], mid, face[2]};
+        m.faces.push_back({mid, face[1], face[2]});
+        m.faces.push_back({face[0], face[1], mid});
+    }
+    const io::RepairReport report = io::repair(m);
+    EXPECT_EQ(report.degenerate_faces_removed, 3);
+    EXPECT_EQ(report.slits_zipped, 3);
+    const io::MeshDiagnosis d = io::validate(m);
+    EXPECT_EQ(d.boundary_edges, 0);
+    EXPECT_EQ(d.non_manifold_edges, 0);
+    EXPECT_EQ(d.degenerate_faces, 0);
+    EXPECT_EQ(m.faces.size(), faces + 6); // two halves per split triangle, the face across split too
+    EXPECT_NEAR(total_area(m), area, 1e-12 * area);
+}
+
 TEST(Repair, NonManifoldInputThrowsAndIsLeftUnchanged)
 {
     PolygonMesh fin = three_triangles_on_an_edge();

@@ -81,9 +81,7 @@ TEST(Adversarial, LongThinCylinder)
 // Rerun with --gtest_also_run_disabled_tests --gtest_filter=Adversarial.DISABLED_SliversAndNeedles.
 TEST(Adversarial, DISABLED_SliversAndNeedles) { expect_valid_remesh(remesh_input(make_needle_square(200))); }
 
-// Disabled: repair removes the zero-area faces, which opens zero-width slits; the output then has a face that
-// repeats a vertex and a non-manifold vertex (pipeline internals).
-TEST(Adversarial, DISABLED_ZeroAreaFaces) { expect_valid_remesh(remesh_input(make_cube_with_zero_area_faces(8, 3))); }
+TEST(Adversarial, ZeroAreaFaces) { expect_valid_remesh(remesh_input(make_cube_with_zero_area_faces(8, 3))); }
 
 // Disabled: 2000 spheres of diameter 0.8 on a lattice (diagonal 63): the default spacing (3.2) is four times a sphere,
 // and 765 output faces come out turned against the input (components smaller than the spacing collapse).

@@ -85,11 +85,14 @@ private:
         std::vector<std::vector<int>> faces;
         std::vector<int> regions;
         const bool has_regions = mesh_.face_region.size() == mesh_.faces.size();
+        std::vector<std::vector<int>> slivers; // zero-area triangles of three distinct vertices
         for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
             std::vector<int> face = mesh_.faces[f];
             drop_repeated_neighbors(face);
             if (!detail::is_usable_face(face, nv) || detail::has_zero_area(mesh_.points, face)) {
                 ++report_.degenerate_faces_removed;
+                if (face.size() == 3 && detail::is_usable_face(face, nv))
+                    slivers.push_back(std::move(face));
                 continue;
             }
             faces.push_back(std::move(face));
@@ -102,6 +105,69 @@ private:
         if (report_.degenerate_faces_removed > 0)
             report_.messages.push_back("removed " + std::to_string(report_.degenerate_faces_removed) +
                                        " degenerate faces (zero area, repeated or missing vertices)");
+        zip_slits(slivers);
+    }
+
+    /// A removed sliver (u, v, w) whose vertex m lies inside the opposite side [p, q] leaves a slit: the
+    /// faces on its side use p -> m -> q, the face across uses q -> p alone. Splitting that face's side at m
+    /// (a triangle (q, p, x) becomes (q, m, x) and (m, p, x); a polygon gets m inserted) closes the slit
+    /// without changing the surface.
+    void zip_slits(const std::vector<std::vector<int>>& slivers)
+    {
+        if (slivers.empty())
+            return;
+        std::unordered_map<std::uint64_t, int> face_of; // directed edge -> kept face using it
+        auto key = [](int a, int b) {
+            return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+        };
+        auto index_face = [&](int f, bool add) {
+            const auto& face = mesh_.faces[f];
+            for (std::size_t i = 0; i < face.size(); ++i) {
+                const std::uint64_t k = key(face[i], face[(i + 1) % face.size()]);
+                if (add)
+                    face_of[k] = f;
+                else if (auto it = face_of.find(k); it != face_of.end() && it->second == f)
+                    face_of.erase(it);
+            }
+        };
+        for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f)
+            index_face(f, true);
+        const bool has_regions = mesh_.face_region.size() == mesh_.faces.size();
+        for (const auto& s : slivers) {
+            for (int k = 0; k < 3; ++k) {
+                const int m = s[k], p = s[(k + 1) % 3], q = s[(k + 2) % 3]; // side p -> q opposite m
+                const Vec3 d = mesh_.points[q] - mesh_.points[p];
+                const double t = (mesh_.points[m] - mesh_.points[p]).dot(d) / d.squaredNorm();
+                if (!(t > 0.0 && t < 1.0))
+                    continue;
+                // The sliver's own side p -> q is matched by q -> p across; the faces beside it use p -> m, m -> q.
+                const auto across = face_of.find(key(q, p));
+                if (across == face_of.end() || !face_of.count(key(p, m)) || !face_of.count(key(m, q)) ||
+                    face_of.count(key(q, m)) || face_of.count(key(m, p)))
+                    break;
+                const int g = across->second;
+                index_face(g, false);
+                std::vector<int> face = mesh_.faces[g];
+                const auto at = std::find(face.begin(), face.end(), p);
+                if (face.size() == 3) {
+                    const int x = face[(at - face.begin() + 1) % 3]; // (q, p, x) in some rotation
+                    mesh_.faces[g] = {q, m, x};
+                    mesh_.faces.push_back({m, p, x});
+                    if (has_regions)
+                        mesh_.face_region.push_back(mesh_.face_region[g]);
+                    index_face(static_cast<int>(mesh_.faces.size()) - 1, true);
+                } else {
+                    face.insert(at, m); // ... q, m, p ...
+                    mesh_.faces[g] = std::move(face);
+                }
+                index_face(g, true);
+                ++report_.slits_zipped;
+                break;
+            }
+        }
+        if (report_.slits_zipped > 0)
+            report_.messages.push_back("closed " + std::to_string(report_.slits_zipped) +
+                                       " slits left by zero-area faces (split the face across at the sliver's middle vertex)");
     }
 
     void drop_unreferenced_vertices()
@@ -244,7 +310,8 @@ void Repairer::require_manifold() const
 
 bool RepairReport::changed() const
 {
-    return duplicate_vertices_merged + unreferenced_vertices_removed + degenerate_faces_removed + orientation_flips > 0;
+    return duplicate_vertices_merged + unreferenced_vertices_removed + degenerate_faces_removed + orientation_flips +
+               slits_zipped > 0;
 }
 
 RepairReport repair(PolygonMesh& mesh)

@@ -56,6 +56,7 @@ struct RepairReport {
     int unreferenced_vertices_removed = 0;
     int degenerate_faces_removed = 0;
     int orientation_flips = 0; ///< faces whose vertex order was reversed
+    int slits_zipped = 0;      ///< slits left by removed zero-area triangles, closed by splitting the face across
     std::vector<std::string> messages;
     bool changed() const;
 };
@@ -63,8 +64,9 @@ struct RepairReport {
 /// Repairs what can be repaired without changing the surface, in this order:
 /// 1. merges vertices at exactly the same (finite) position into the first of them;
 /// 2. drops a vertex repeated right after itself in a face, then removes faces that are still degenerate
-///    (fewer than three distinct vertices, an index out of range, or exactly zero area; note that removing
-///    a zero-area sliver between other faces can open a slit, which validate() then reports as boundary);
+///    (fewer than three distinct vertices, an index out of range, or exactly zero area); where a removed
+///    zero-area triangle (a, m, b) leaves a slit (its neighbours use a -> m -> b on one side and b -> a on
+///    the other), the face across is split at m, so the surface stays closed;
 /// 3. removes unreferenced vertices (renumbering faces, normals and feature edges; face_region follows
 ///    the faces that are kept);
 /// 4. orients faces consistently: faces connected across two-face edges are flipped together so that each
