@@ -117,8 +117,16 @@ inline PolygonMesh make_many_spheres(int count, int rings)
     PolygonMesh m;
     const PolygonMesh s = make_sphere(rings, 0.4);
     const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
-    for (int k = 0; k < count; ++k)
-        m = make_union(m, s, Vec3(k % side, k / side, 0.0));
+    for (int k = 0; k < count; ++k) { // appended in place (make_union copies the whole mesh each time)
+        const int base = static_cast<int>(m.points.size());
+        for (const Vec3& p : s.points)
+            m.points.push_back(p + Vec3(k % side, k / side, 0.0));
+        for (std::vector<int> f : s.faces) {
+            for (int& v : f)
+                v += base;
+            m.faces.push_back(std::move(f));
+        }
+    }
     return m;
 }
 

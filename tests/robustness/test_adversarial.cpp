@@ -83,9 +83,16 @@ TEST(Adversarial, DISABLED_SliversAndNeedles) { expect_valid_remesh(remesh_input
 
 TEST(Adversarial, ZeroAreaFaces) { expect_valid_remesh(remesh_input(make_cube_with_zero_area_faces(8, 3))); }
 
-// Disabled: 2000 spheres of diameter 0.8 on a lattice (diagonal 63): the default spacing (3.2) is four times a sphere,
-// and 765 output faces come out turned against the input (components smaller than the spacing collapse).
-TEST(Adversarial, DISABLED_ThousandsOfComponents) { expect_valid_remesh(remesh_input(make_many_spheres(2000, 4))); }
+TEST(Adversarial, ThousandsOfComponents)
+{
+    // 2000 spheres of diameter 0.8 on a lattice (diagonal 63): at the default spacing (3.2, four times a
+    // sphere) refused, naming delta. At a spacing below a sphere's size every component is remeshed (shown on
+    // 200 spheres, to keep the suite short: 2000 take 28 s).
+    expect_valid_or_refused(remesh_input(make_many_spheres(2000, 4)), "delta");
+    RemeshOptions fine;
+    fine.delta = 0.02;
+    expect_valid_remesh(remesh_input(make_many_spheres(200, 4), fine));
+}
 
 TEST(Adversarial, PerfectQuadGrid) { expect_valid_remesh(remesh_input(make_cube(8))); }
 

@@ -3,6 +3,7 @@
 
 #include "remesh/compose/stitch.h"
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -45,6 +46,43 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
     if (o.segmentation && o.segmentation->size() != input.n_faces())
         throw InvalidInput("the given segmentation has " + std::to_string(o.segmentation->size()) + " labels for " +
                            std::to_string(input.n_faces()) + " faces");
+}
+
+/// Refuses an input with a component smaller than the sample spacing: its boundary samples could not
+/// describe it, and its output would collapse or fold over.
+void check_component_sizes(const TriMesh& input, double spacing, double delta)
+{
+    std::vector<int> component(input.n_faces(), -1);
+    int count = 0, too_small = 0;
+    double smallest = kInf;
+    std::vector<int> stack;
+    for (auto start : input.faces()) {
+        if (component[start.idx()] >= 0)
+            continue;
+        Eigen::AlignedBox3d box;
+        component[start.idx()] = count;
+        stack.assign(1, start.idx());
+        while (!stack.empty()) {
+            const TriMesh::FaceHandle f(stack.back());
+            stack.pop_back();
+            for (auto v : input.fv_range(f))
+                box.extend(to_eigen(input.point(v)));
+            for (auto g : input.ff_range(f))
+                if (component[g.idx()] < 0) {
+                    component[g.idx()] = count;
+                    stack.push_back(g.idx());
+                }
+        }
+        ++count;
+        const double diagonal = box.diagonal().norm();
+        smallest = std::min(smallest, diagonal);
+        too_small += diagonal < spacing ? 1 : 0;
+    }
+    if (too_small > 0)
+        throw InvalidInput(std::to_string(too_small) + " of the input's " + std::to_string(count) +
+                           " components are smaller than the sample spacing (delta " + std::to_string(delta) + ", " +
+                           std::to_string(spacing) + "); the smallest has a bounding-box diagonal of " +
+                           std::to_string(smallest) + ": use a smaller delta or --faces, or remove them");
 }
 
 /// Output faces whose normal (the fan's area vector) points against the area-weighted normal of their region's
@@ -159,6 +197,7 @@ int region_cap(const TriMesh& mesh, double delta)
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
 {
     check_options(input, options);
+    check_component_sizes(input, options.delta * bounding_box_diagonal(input), options.delta);
     const auto t_total = Clock::now();
     RemeshResult res;
 
