@@ -27,7 +27,7 @@ struct RemeshArgs {
     std::string input, output, segmentation_file, stats_file, delta = "5%";
     int regions = 0, faces = 0, threads = 0;
     double w_tri = 40, w_pent = 40, w_t = 100, psi = 100, budget = 60;
-    double corner_window = 0.0;
+    double corner_window = 0.0, arc_fit = 0.5;
     bool paper_spacing = false;
     std::uint64_t seed = 1;
     bool quiet = false;
@@ -115,6 +115,7 @@ int run_remesh(const RemeshArgs& args)
     opt.w_t = args.w_t;
     opt.psi_deg = args.psi;
     opt.corner_window_fraction = args.corner_window;
+    opt.arc_fit_fraction = args.arc_fit;
     opt.paper_spacing = args.paper_spacing;
     opt.seed = args.seed;
     opt.threads = args.threads;
@@ -188,6 +189,9 @@ Command register_remesh(CLI::App& parent)
     app->add_option("--psi", args->psi, "psi: smallest boundary angle (degrees) that takes a curve");
     app->add_option("--corner-window", args->corner_window,
                     "split region boundaries where they turn by over 60 degrees measured over this times delta (0 = three edges)")
+        ->check(CLI::NonNegativeNumber);
+    app->add_option("--arc-fit", args->arc_fit,
+                    "split region boundaries whose cubic misses them by more than this times delta (0 = never)")
         ->check(CLI::NonNegativeNumber);
     app->add_flag("--paper-spacing", args->paper_spacing,
                   "sample every boundary arc at the spacing closest to delta, none inside arcs under 1.5 delta (default: one at least)");

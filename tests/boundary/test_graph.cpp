@@ -119,37 +119,74 @@ TEST(SegmentationGraph, SingleSquareRegionIsSplitAtItsCorners)
     ASSERT_EQ(g.regions[0].loops.size(), 1u);
 }
 
+// The unit square z = 0 with a fan from (0.5, 0.5) to a bottom side of `n` edges, closed by three large
+// triangles: edges of length 1/n and about 1 meet at the square's corners.
+PolygonMesh uneven_square(int n)
+{
+    PolygonMesh m;
+    m.points.emplace_back(0.5, 0.5, 0.0);
+    for (int i = 0; i <= n; ++i)
+        m.points.emplace_back(static_cast<double>(i) / n, 0.0, 0.0);
+    m.points.emplace_back(1.0, 1.0, 0.0);
+    m.points.emplace_back(0.0, 1.0, 0.0);
+    for (int i = 0; i < n; ++i)
+        m.faces.push_back({0, 1 + i, 2 + i});
+    m.faces.push_back({0, n + 1, n + 2});
+    m.faces.push_back({0, n + 2, n + 3});
+    m.faces.push_back({0, n + 3, 1});
+    return m;
+}
+
+// Arcs that do not lie on the segment between their end anchors (that turn a corner of a flat square).
+int bent_arcs(const TriMesh& mesh, const SegmentationGraph& g)
+{
+    int bent = 0;
+    for (const Arc& arc : g.arcs) {
+        const Vec3 a = to_eigen(mesh.point(TriMesh::VertexHandle(arc.vertices.front())));
+        const Vec3 b = to_eigen(mesh.point(TriMesh::VertexHandle(arc.vertices.back())));
+        bool straight = true;
+        for (int v : arc.vertices) {
+            const Vec3 p = to_eigen(mesh.point(TriMesh::VertexHandle(v)));
+            straight = straight && (p - a).cross(b - a).norm() < 1e-12;
+        }
+        bent += straight ? 0 : 1;
+    }
+    return bent;
+}
+
 TEST(SegmentationGraph, CornersOfAnAnchorlessLoopAreItsAnchorsWhateverItsEdgeLengths)
 {
     // One region whose boundary has no anchor: a square of two triangles (four edges), and a square whose
     // bottom side has 40 edges and the other sides one each. Every arc must be one straight side.
-    PolygonMesh uneven;
-    uneven.points.emplace_back(0.5, 0.5, 0.0);
-    for (int i = 0; i <= 40; ++i)
-        uneven.points.emplace_back(i / 40.0, 0.0, 0.0);
-    uneven.points.emplace_back(1.0, 1.0, 0.0);
-    uneven.points.emplace_back(0.0, 1.0, 0.0);
-    for (int i = 0; i < 40; ++i)
-        uneven.faces.push_back({0, 1 + i, 2 + i});
-    uneven.faces.push_back({0, 41, 42});
-    uneven.faces.push_back({0, 42, 43});
-    uneven.faces.push_back({0, 43, 1});
-    for (const PolygonMesh& square : {test::make_grid(1, 1), uneven}) {
+    for (const PolygonMesh& square : {test::make_grid(1, 1), uneven_square(40)}) {
         const TriMesh mesh = build_trimesh(square);
         const std::vector<int> labels(mesh.n_faces(), 0);
         const SegmentationGraph g = build_segmentation_graph(mesh, labels, 1);
         expect_valid_graph(mesh, labels, 1, g);
         EXPECT_EQ(g.anchors.size(), 4u);
         EXPECT_EQ(g.arcs.size(), 4u);
-        for (const Arc& arc : g.arcs) {
-            const Vec3 a = to_eigen(mesh.point(TriMesh::VertexHandle(arc.vertices.front())));
-            const Vec3 b = to_eigen(mesh.point(TriMesh::VertexHandle(arc.vertices.back())));
-            for (int v : arc.vertices) { // on the segment [a, b]
-                const Vec3 p = to_eigen(mesh.point(TriMesh::VertexHandle(v)));
-                EXPECT_NEAR((p - a).cross(b - a).norm(), 0.0, 1e-12) << "an arc turns a corner of the square";
-            }
-        }
+        EXPECT_EQ(bent_arcs(mesh, g), 0);
     }
+}
+
+TEST(SegmentationGraph, ArcsTheirCubicMissesAreSplitWhereTheTurnTestCannotSee)
+{
+    // The uneven square in two regions (the left half of the fan, and the rest): the rest's boundary arc runs
+    // from (0.5, 0) over 20 short edges and three long ones to (0, 0); its corner at (0, 1) is one edge from
+    // the end, where the turn test does not look. The fit test splits it there.
+    const int n = 40;
+    const TriMesh mesh = build_trimesh(uneven_square(n));
+    std::vector<int> labels(mesh.n_faces(), 0);
+    for (int f = 0; f < n / 2; ++f)
+        labels[f] = 1;
+    const SegmentationGraph loose = build_segmentation_graph(mesh, labels, 2);
+    expect_valid_graph(mesh, labels, 2, loose);
+    EXPECT_GT(bent_arcs(mesh, loose), 0);
+    GraphOptions options;
+    options.fit_tolerance = 0.01;
+    const SegmentationGraph fitted = build_segmentation_graph(mesh, labels, 2, options);
+    expect_valid_graph(mesh, labels, 2, fitted);
+    EXPECT_EQ(bent_arcs(mesh, fitted), 0);
 }
 
 TEST(SegmentationGraph, CircleWithoutAnchorsGetsInsertedSharedAnchors)

@@ -75,11 +75,7 @@ TEST(Adversarial, LongThinCylinder)
     expect_valid_or_refused(remesh_input(make_capped_cylinder(16, 200, 100.0)), "delta");
 }
 
-// Disabled: an output vertex 0.036 diagonals off the square (outside it). VSA makes 3 regions; an arc that
-// turns the square's corner one edge from its end, next to the needles' tiny edges, is not split (the
-// corner test looks three edges each side and never at the first or last edge), so its cubic bulges out.
-// Rerun with --gtest_also_run_disabled_tests --gtest_filter=Adversarial.DISABLED_SliversAndNeedles.
-TEST(Adversarial, DISABLED_SliversAndNeedles) { expect_valid_remesh(remesh_input(make_needle_square(200))); }
+TEST(Adversarial, SliversAndNeedles) { expect_valid_remesh(remesh_input(make_needle_square(200))); }
 
 TEST(Adversarial, ZeroAreaFaces) { expect_valid_remesh(remesh_input(make_cube_with_zero_area_faces(8, 3))); }
 

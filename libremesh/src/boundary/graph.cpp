@@ -1,5 +1,6 @@
 // The segmentation graph: anchors, the arcs between them and every region's ordered boundary loops (paper Section 4, "Segmentation connectivity").
 #include "remesh/boundary/graph.h"
+#include "remesh/boundary/constraints.h"
 
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -32,6 +34,7 @@ public:
         trace_arcs_from_anchors();
         trace_anchorless_cycles();
         split_corners();
+        split_badly_fitted();
         auto loops = build_loops();
         for (int pass = 0; pass < 8 && split_short_loops(loops); ++pass)
             loops = build_loops();
@@ -301,6 +304,58 @@ private:
                 result.emplace_back(path.begin() + cuts[k], path.begin() + end);
                 anchor_[from(path[cuts[k]])] = 1;
             }
+        }
+        paths_ = std::move(result);
+    }
+
+    // The largest distance of a path's inner vertices from its least-squares cubic (equation 1), and the
+    // index of the path vertex where it is reached (-1 for a single edge).
+    std::pair<double, int> fit_deviation(const Path& path) const
+    {
+        std::vector<Vec3> polyline{point(from(path.front()))};
+        for (Halfedge h : path)
+            polyline.push_back(point(to(h)));
+        const Bezier3 cubic = fit_arc_cubic<3>(polyline, arc_length_parameters(polyline));
+        constexpr int kSamples = 64;
+        std::vector<Vec3> dense;
+        for (int k = 0; k <= kSamples; ++k)
+            dense.push_back(cubic.eval(static_cast<double>(k) / kSamples));
+        double worst = 0.0;
+        int at = -1;
+        for (int i = 1; i + 1 < static_cast<int>(polyline.size()); ++i) {
+            double d = std::numeric_limits<double>::infinity();
+            for (int k = 0; k < kSamples; ++k) {
+                const Vec3 e = dense[k + 1] - dense[k];
+                const double u = std::clamp((polyline[i] - dense[k]).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+                d = std::min(d, (polyline[i] - dense[k] - u * e).norm());
+            }
+            if (d > worst) {
+                worst = d;
+                at = i;
+            }
+        }
+        return {worst, at};
+    }
+
+    // Splits every arc whose cubic misses its edge path by more than fit_tolerance at its worst vertex, until
+    // every arc is fitted. This catches corners the turn test cannot see (next to an arc's end, or between
+    // edges of very different lengths).
+    void split_badly_fitted()
+    {
+        if (!(options_.fit_tolerance > 0.0))
+            return;
+        std::vector<Path> result, todo = std::move(paths_);
+        while (!todo.empty()) {
+            Path path = std::move(todo.back());
+            todo.pop_back();
+            const auto [deviation, cut] = fit_deviation(path);
+            if (cut < 0 || deviation <= options_.fit_tolerance) {
+                result.push_back(std::move(path));
+                continue;
+            }
+            anchor_[from(path[cut])] = 1;
+            todo.emplace_back(path.begin() + cut, path.end());
+            todo.emplace_back(path.begin(), path.begin() + cut);
         }
         paths_ = std::move(result);
     }

@@ -41,8 +41,8 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("psi must be in (0, 180) degrees, got " + std::to_string(o.psi_deg));
     if (o.w_tri < 0 || o.w_pent < 0 || o.w_t < 0)
         throw InvalidInput("the weights w_tri, w_pent and w_t must not be negative");
-    if (!(o.corner_window_fraction >= 0.0) || !(o.collapse_fraction >= 0.0) || !(o.collapse_fraction < 0.5))
-        throw InvalidInput("corner_window_fraction must not be negative and collapse_fraction must be in [0, 0.5)");
+    if (!(o.corner_window_fraction >= 0.0) || !(o.arc_fit_fraction >= 0.0) || !(o.collapse_fraction >= 0.0) || !(o.collapse_fraction < 0.5))
+        throw InvalidInput("corner_window_fraction and arc_fit_fraction must not be negative and collapse_fraction must be in [0, 0.5)");
     if (o.segmentation && o.segmentation->size() != input.n_faces())
         throw InvalidInput("the given segmentation has " + std::to_string(o.segmentation->size()) + " labels for " +
                            std::to_string(input.n_faces()) + " faces");
@@ -242,6 +242,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         GraphOptions gopt;
         const double spacing = options.delta * bounding_box_diagonal(input);
         gopt.corner_window = options.corner_window_fraction * spacing;
+        gopt.fit_tolerance = options.arc_fit_fraction * spacing;
         res.graph = build_segmentation_graph(input, res.segmentation.face_region, res.segmentation.num_regions, gopt);
         ConstraintOptions copt;
         copt.delta = options.delta;
