@@ -132,13 +132,20 @@ int run_remesh(const RemeshArgs& args)
     }
     remesh::RemeshResult res = remesh::remesh(in.mesh, opt);
     if (args.faces > 0) {
-        // Output size scales with 1 / delta^2: correct delta until the face count is within 10%.
+        // Output size goes as delta^-k: k = 2 for faces of size delta, less where short arcs keep a minimum of
+        // samples. Correct delta with k = 2 first, then with k measured from the last two runs (a secant in
+        // log-log), until the face count is within 10%.
         opt.segmentation = res.segmentation.face_region;
+        double previous_delta = 0.0, previous_faces = 0.0, k = 2.0;
         for (int iter = 0; iter < 6; ++iter) {
             const double f = static_cast<double>(res.mesh.faces.size());
             if (std::abs(f - args.faces) <= 0.1 * args.faces)
                 break;
-            opt.delta = std::clamp(opt.delta * std::sqrt(f / args.faces), 1e-4, 0.5);
+            if (previous_delta > 0.0 && previous_delta != opt.delta && previous_faces > 0.0 && f > 0.0 && f != previous_faces)
+                k = std::clamp(-std::log(f / previous_faces) / std::log(opt.delta / previous_delta), 0.5, 4.0);
+            previous_delta = opt.delta;
+            previous_faces = f;
+            opt.delta = std::clamp(opt.delta * std::pow(std::max(f, 1.0) / args.faces, 1.0 / k), 1e-4, 0.5);
             res = remesh::remesh(in.mesh, opt);
         }
     }
