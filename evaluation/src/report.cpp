@@ -2,6 +2,7 @@
 #include "remesh/evaluation/report.h"
 
 #include "remesh/core/errors.h"
+#include "remesh/evaluation/projector.h"
 #include "remesh/evaluation/quad_quality.h"
 #include "remesh/core/math.h"
 
@@ -153,6 +154,41 @@ std::vector<NamedField> face_fields(const FaceMetrics& m)
             {"max_angle_deg", m.max_angle_deg}};
 }
 
+namespace {
+
+/// The fan's area vector of a polygon, relative to its first corner (no cancellation far from the origin).
+Vec3 area_vector(const std::vector<Vec3>& points, const std::vector<int>& face)
+{
+    Vec3 n = Vec3::Zero();
+    for (std::size_t i = 1; i + 1 < face.size(); ++i)
+        n += (points[face[i]] - points[face[0]]).cross(points[face[i + 1]] - points[face[0]]);
+    return 0.5 * n;
+}
+
+std::size_t count_faces_against(const PolygonMesh& result, const PolygonMesh& reference)
+{
+    const SurfaceProjector projector(reference);
+    auto normal_at = [&](const Vec3& p) {
+        const int f = projector.project(p).face;
+        return f >= 0 ? Vec3(area_vector(reference.points, reference.faces[f]).normalized()) : Vec3(Vec3::Zero());
+    };
+    std::size_t against = 0;
+    for (const auto& face : result.faces) {
+        const Vec3 n = area_vector(result.points, face);
+        Vec3 centroid = Vec3::Zero(), corners = Vec3::Zero();
+        for (int v : face) {
+            centroid += (result.points[v] - result.points[face[0]]) / static_cast<double>(face.size());
+            corners += normal_at(result.points[v]);
+        }
+        centroid += result.points[face[0]];
+        if (n.dot(corners) < 0.0 && n.dot(normal_at(centroid)) < 0.0)
+            ++against;
+    }
+    return against;
+}
+
+} // namespace
+
 Report evaluate(const PolygonMesh& result, const PolygonMesh* reference, const ReportOptions& options)
 {
     check_polygon_mesh(result, "report: result");
@@ -188,6 +224,7 @@ Report evaluate(const PolygonMesh& result, const PolygonMesh* reference, const R
     dopt.seed = options.seed;
     dopt.threads = options.threads;
     r.distances = measure_distances(result, *reference, dopt, &r.vertices.distance);
+    r.faces_against_reference = count_faces_against(result, *reference);
 
     report_progress(options.progress, "report: features", 0.9);
     FeatureOptions fopt;

@@ -203,6 +203,9 @@ std::string reference_table(const Report& r)
                         d.percent(side->mean), d.percent(side->rms), side->samples, side->vertices);
         s += format("  %-24s %10.4f\n", "Hausdorff", d.percent(d.hausdorff));
     }
+    if (r.faces_against_reference)
+        s += format("Orientation\n  %-24s %zu of %zu\n", "faces against the input", *r.faces_against_reference,
+                    r.topology.faces);
     if (r.features) {
         const FeatureStats& f = *r.features;
         s += format("Features (input edges sharper than %.4g deg, tolerance %.6g)\n", r.feature_angle_deg, f.tolerance);
@@ -237,6 +240,8 @@ std::string to_json(const Report& r, bool per_element)
         j["distance"] = distance_json(*r.distances);
     if (r.features)
         j["features"] = feature_json(*r.features, r.feature_angle_deg);
+    if (r.faces_against_reference)
+        j["orientation"] = Json{{"faces_against_input", *r.faces_against_reference}};
     if (per_element)
         j["per_element"] = per_element_json(r);
     return j.dump(2);

@@ -5,6 +5,8 @@
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -92,6 +94,22 @@ TEST(Report, QuadCubeAgainstTriangulatedCube)
     EXPECT_DOUBLE_EQ(r.topology.regular_vertices_percent, 0.0);
     for (double d : r.vertices.distance)
         EXPECT_NEAR(d, 0.0, 1e-9);
+}
+
+TEST(Report, FacesTurnedAgainstTheInputAreCounted)
+{
+    // A quad cube against the triangulated cube: none turned; with every face reversed: all; with three
+    // reversed: those three. Without an input there is no count.
+    const PolygonMesh input = test::make_cube(4);
+    PolygonMesh cage = test::make_cube(3, 1.0, true);
+    EXPECT_EQ(evaluate(cage, &input, quick_report_options()).faces_against_reference, 0u);
+    for (int f : {0, 7, 20})
+        std::reverse(cage.faces[f].begin(), cage.faces[f].end());
+    EXPECT_EQ(evaluate(cage, &input, quick_report_options()).faces_against_reference, 3u);
+    for (auto& f : cage.faces)
+        std::reverse(f.begin(), f.end());
+    EXPECT_EQ(evaluate(cage, &input, quick_report_options()).faces_against_reference, cage.faces.size() - 3);
+    EXPECT_FALSE(evaluate(cage, nullptr, quick_report_options()).faces_against_reference.has_value());
 }
 
 TEST(Report, TranslatedGridDistanceInPercentOfDiagonal)

@@ -87,6 +87,9 @@ struct Report {
     std::size_t reference_vertices = 0; ///< Table 1 "input V" (referenced vertices)
     std::optional<DistanceStats> distances;
     std::optional<FeatureStats> features;
+    /// Result faces turned against the reference: their normal disagrees with the reference's normal both at
+    /// the closest point to their centroid and summed over the closest points to their corners.
+    std::optional<std::size_t> faces_against_reference;
     double feature_angle_deg = 0.0;     ///< options echoed for the output
     ElementEnergyOptions energy_options;
 };
