@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <set>
 
 namespace remesh {
@@ -119,6 +122,36 @@ TEST(Vsa, ClosedAndHandleRegionsAreSplit)
         expect_disks(mesh, s);
         EXPECT_GE(s.num_regions, 2);
     }
+}
+
+// The largest angle (degrees) between a face normal and its region's proxy, over all regions.
+double largest_normal_deviation(const TriMesh& mesh, const Segmentation& s)
+{
+    double worst = 0.0;
+    for (auto f : mesh.faces()) {
+        const Vec3 n = to_eigen(mesh.calc_face_normal(f)).normalized();
+        const Vec3& proxy = s.proxy_normals[s.face_region[f.idx()]];
+        worst = std::max(worst, std::acos(std::clamp(n.dot(proxy), -1.0, 1.0)) * 180.0 / std::numbers::pi);
+    }
+    return worst;
+}
+
+TEST(Vsa, RegionsWhoseNormalsSpreadTooFarAreSplit)
+{
+    // Two regions on a sphere are two caps of about 90 degrees; with a limit of 50 degrees they are split
+    // until no face is further than that from its proxy, without the limit they stay two.
+    const TriMesh mesh = build_trimesh(test::make_sphere(16));
+    VsaOptions options;
+    options.regions = 2;
+    const Segmentation loose = segment_vsa(mesh, options);
+    EXPECT_EQ(loose.num_regions, 2);
+    EXPECT_GT(largest_normal_deviation(mesh, loose), 50.0);
+    options.max_normal_deviation_deg = 50.0;
+    const Segmentation tight = segment_vsa(mesh, options);
+    expect_partition(mesh, tight);
+    expect_disks(mesh, tight);
+    EXPECT_GT(tight.num_regions, 2);
+    EXPECT_LE(largest_normal_deviation(mesh, tight), 50.0);
 }
 
 TEST(Vsa, RegionTopologyOfKnownSurfaces)

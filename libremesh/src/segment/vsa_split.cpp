@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 namespace remesh {
@@ -55,9 +56,15 @@ int VsaSegmenter::Impl::split_non_disks()
         for (int f = 0; f < faces_.size(); ++f)
             areas[labels_[f]] += faces_.area[f];
         const auto best = best_faces();
+        // The cosine of the largest deviation of a face normal from its region's proxy.
+        std::vector<double> min_cos(regions_, 1.0);
+        if (options_.max_normal_deviation_deg < 180.0)
+            for (int f = 0; f < faces_.size(); ++f)
+                min_cos[labels_[f]] = std::min(min_cos[labels_[f]], faces_.normal[f].dot(proxies_[labels_[f]]));
+        const double cos_limit = std::cos(options_.max_normal_deviation_deg * std::numbers::pi / 180.0);
         std::vector<int> bad;
         for (int r = 0; r < regions_; ++r)
-            if (!acceptable(r, topology[r], sums, areas))
+            if (!acceptable(r, topology[r], sums, areas) || min_cos[r] < cos_limit)
                 bad.push_back(r);
         if (bad.empty())
             break;

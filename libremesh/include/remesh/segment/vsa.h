@@ -20,6 +20,8 @@ struct VsaOptions {
     std::uint64_t seed = 1;        ///< seed of the initial seeding
     bool split_non_disks = true;   ///< split regions that are not topological disks (with holes allowed)
     double hole_min_flatness = 0.5; ///< a region with holes is kept only if |sum_f area_f n_f| / area (its projected area over its proxy plane, the mean cosine of its normals' deviation) is at least this; a band around an axis has about 0 and is split
+    double max_normal_deviation_deg = 180.0; ///< a region with a face normal further than this from its proxy is split like a
+                                             ///< non-disk (with split_non_disks); 180 = never
     int insert_relax_steps = 2;    ///< Lloyd steps after each round of seed insertion (not full convergence)
     ProgressCallback progress;     ///< called with stage "segmentation"
 };
