@@ -156,25 +156,16 @@ std::vector<NamedField> face_fields(const FaceMetrics& m)
 
 namespace {
 
-/// The fan's area vector of a polygon, relative to its first corner (no cancellation far from the origin).
-Vec3 area_vector(const std::vector<Vec3>& points, const std::vector<int>& face)
-{
-    Vec3 n = Vec3::Zero();
-    for (std::size_t i = 1; i + 1 < face.size(); ++i)
-        n += (points[face[i]] - points[face[0]]).cross(points[face[i + 1]] - points[face[0]]);
-    return 0.5 * n;
-}
-
 std::size_t count_faces_against(const PolygonMesh& result, const PolygonMesh& reference)
 {
     const SurfaceProjector projector(reference);
     auto normal_at = [&](const Vec3& p) {
         const int f = projector.project(p).face;
-        return f >= 0 ? Vec3(area_vector(reference.points, reference.faces[f]).normalized()) : Vec3(Vec3::Zero());
+        return f >= 0 ? Vec3(doubled_vector_area(reference.points, reference.faces[f]).normalized()) : Vec3(Vec3::Zero());
     };
     std::size_t against = 0;
     for (const auto& face : result.faces) {
-        const Vec3 n = area_vector(result.points, face);
+        const Vec3 n = doubled_vector_area(result.points, face);
         Vec3 centroid = Vec3::Zero(), corners = Vec3::Zero();
         for (int v : face) {
             centroid += (result.points[v] - result.points[face[0]]) / static_cast<double>(face.size());

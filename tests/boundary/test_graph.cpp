@@ -220,6 +220,12 @@ TEST(SegmentationGraph, CircleWithoutAnchorsGetsInsertedSharedAnchors)
         EXPECT_EQ(g.arcs[u.arc].right_region, -1);
 }
 
+// Arcs between two regions (not along the mesh boundary).
+int inner_arc_count(const SegmentationGraph& g)
+{
+    return static_cast<int>(std::count_if(g.arcs.begin(), g.arcs.end(), [](const Arc& a) { return a.right_region >= 0; }));
+}
+
 TEST(SegmentationGraph, ArcsAreSplitAtCornersButNotAtStaircaseNoise)
 {
     // Lower-left quadrant against the rest: the arc between them turns by 90 degrees at (0.5, 0.5).
@@ -238,10 +244,7 @@ TEST(SegmentationGraph, ArcsAreSplitAtCornersButNotAtStaircaseNoise)
     // The diagonal boundary is a staircase of grid edges: one arc between the two mesh-boundary anchors.
     const SegmentationGraph d = build_segmentation_graph(mesh, diagonal, 2);
     expect_valid_graph(mesh, diagonal, 2, d);
-    int inner = 0;
-    for (const Arc& arc : d.arcs)
-        inner += arc.right_region >= 0 ? 1 : 0;
-    EXPECT_EQ(inner, 1);
+    EXPECT_EQ(inner_arc_count(d), 1);
 }
 
 TEST(SegmentationGraph, ACornerWindowIgnoresStairsShorterThanItButNotARealCorner)
@@ -262,10 +265,7 @@ TEST(SegmentationGraph, ACornerWindowIgnoresStairsShorterThanItButNotARealCorner
         options.corner_window = window;
         const SegmentationGraph g = build_segmentation_graph(mesh, labels, 2, options);
         expect_valid_graph(mesh, labels, 2, g);
-        int inner = 0;
-        for (const Arc& arc : g.arcs)
-            inner += arc.right_region >= 0 ? 1 : 0;
-        return inner;
+        return inner_arc_count(g);
     };
     EXPECT_GE(inner_arcs(stairs, 0.0), 8);
     EXPECT_EQ(inner_arcs(stairs, 0.3), 1);

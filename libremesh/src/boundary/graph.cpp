@@ -176,9 +176,7 @@ private:
                 ++back;
             while (2 * (ahead + 1) < n && (vertex(j + ahead) - p).norm() < w)
                 ++ahead;
-            const Vec3 in = p - vertex(j - back), out = vertex(j + ahead) - p;
-            const double c = in.dot(out) / std::max(in.norm() * out.norm(), 1e-300);
-            return std::acos(std::clamp(c, -1.0, 1.0)) * kDegPerRad;
+            return turn_between(p - vertex(j - back), vertex(j + ahead) - p);
         };
         std::vector<int> back(n), ahead(n);
         std::vector<double> turn(n);
@@ -252,6 +250,13 @@ private:
 
     // --- corners --------------------------------------------------------------------------------------
 
+    // The angle (degrees) by which a path turns from the chord `in` to the chord `out`.
+    static double turn_between(const Vec3& in, const Vec3& out)
+    {
+        const double c = in.dot(out) / std::max(in.norm() * out.norm(), 1e-300);
+        return std::acos(std::clamp(c, -1.0, 1.0)) * kDegPerRad;
+    }
+
     // The turn angle (degrees) at the start of path[i]: between the chords to the path points a window
     // before and after it, the window being corner_window long (at least one edge; truncated at the path's
     // ends) or, when that is 0, kCornerWindow edges each side (fewer, the same both sides, near the ends).
@@ -268,10 +273,7 @@ private:
         } else {
             back = ahead = std::min({kCornerWindow, i, n - i});
         }
-        const Vec3 in = p - point(from(path[i - back]));
-        const Vec3 out = point(to(path[i + ahead - 1])) - p;
-        const double c = in.dot(out) / std::max(in.norm() * out.norm(), 1e-300);
-        return std::acos(std::clamp(c, -1.0, 1.0)) * kDegPerRad;
+        return turn_between(p - point(from(path[i - back])), point(to(path[i + ahead - 1])) - p);
     }
 
     // Splits arcs at the vertices where they turn by more than corner_angle_deg (the sharpest vertex of

@@ -85,7 +85,7 @@ void check_component_sizes(const TriMesh& input, double spacing, double delta)
                            std::to_string(smallest) + ": use a smaller delta or --faces, or remove them");
 }
 
-/// Output faces whose normal (the fan's area vector) points against the area-weighted normal of their region's
+/// Output faces whose normal (their area vector) points against the area-weighted normal of their region's
 /// input faces.
 int faces_against_regions(const TriMesh& input, const Segmentation& segmentation, const PolygonMesh& mesh)
 {
@@ -100,10 +100,7 @@ int faces_against_regions(const TriMesh& input, const Segmentation& segmentation
     int against = 0;
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
         const auto& face = mesh.faces[f];
-        Vec3 n = Vec3::Zero();
-        const Vec3& origin = mesh.points[face[0]]; // relative coordinates: no cancellation far from (0, 0, 0)
-        for (std::size_t i = 1; i + 1 < face.size(); ++i)
-            n += (mesh.points[face[i]] - origin).cross(mesh.points[face[i + 1]] - origin);
+        const Vec3 n = doubled_vector_area(mesh.points, face);
         const int r = f < mesh.face_region.size() ? mesh.face_region[f] : -1;
         if (r >= 0 && r < segmentation.num_regions && n.dot(region_normal[r]) < 0.0)
             ++against;
@@ -197,7 +194,8 @@ int region_cap(const TriMesh& mesh, double delta)
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
 {
     check_options(input, options);
-    check_component_sizes(input, options.delta * bounding_box_diagonal(input), options.delta);
+    const double spacing = options.delta * bounding_box_diagonal(input); // delta in mesh units
+    check_component_sizes(input, spacing, options.delta);
     const auto t_total = Clock::now();
     RemeshResult res;
 
@@ -240,7 +238,6 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         // Section 4: segmentation graph, arc cubics and their samples.
         t0 = Clock::now();
         GraphOptions gopt;
-        const double spacing = options.delta * bounding_box_diagonal(input);
         gopt.corner_window = options.corner_window_fraction * spacing;
         gopt.fit_tolerance = options.arc_fit_fraction * spacing;
         res.graph = build_segmentation_graph(input, res.segmentation.face_region, res.segmentation.num_regions, gopt);
@@ -323,7 +320,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         }
         StitchOptions stitch;
         stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
-        stitch.collapse_length = options.collapse_fraction * options.delta * bounding_box_diagonal(input);
+        stitch.collapse_length = options.collapse_fraction * spacing;
         res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
         res.folded_quads_split = split_folded_quads(res.mesh);
         res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
@@ -331,7 +328,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         // Never hand back an empty mesh as a result: say why instead (regions thinner than the sample spacing).
         if (res.mesh.faces.empty())
             throw InvalidInput("remeshing left no faces: the sample spacing (delta " + std::to_string(options.delta) +
-                               " of the bounding-box diagonal, " + std::to_string(options.delta * bounding_box_diagonal(input)) +
+                               " of the bounding-box diagonal, " + std::to_string(spacing) +
                                ") is too coarse for the regions of this surface; use a smaller delta or --faces");
     });
 

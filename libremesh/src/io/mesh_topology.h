@@ -1,6 +1,7 @@
 // Edge and vertex-fan structure of a raw indexed face list (no half-edge mesh needed), for validation and repair.
 #pragma once
 
+#include "remesh/core/math.h"
 #include "remesh/core/mesh.h"
 
 #include <algorithm>
@@ -118,25 +119,6 @@ struct MeshTopology {
     int edge_size(int e) const { return edge_begin[e + 1] - edge_begin[e]; }
     const EdgeUse& use(int e, int k) const { return uses[edge_begin[e] + k]; }
 };
-
-/// Twice the vector area of a face of distinct in-range vertices, from the edge vectors at its lowest-index vertex,
-/// which does not depend on where the face is (Newell's sum of p_k x p_{k+1} loses a small face far from the origin).
-/// The traversal starts at that vertex towards its lower-index neighbor, so a reversed or rotated face gives
-/// exactly the negated or the same sum: repair's flips never change whether a face has zero area.
-inline Vec3 doubled_vector_area(const std::vector<Vec3>& points, const std::vector<int>& face)
-{
-    Vec3 sum = Vec3::Zero();
-    const int n = static_cast<int>(face.size());
-    if (n < 3)
-        return sum;
-    const int s = static_cast<int>(std::min_element(face.begin(), face.end()) - face.begin());
-    const int dir = face[(s + 1) % n] < face[(s + n - 1) % n] ? 1 : -1;
-    auto at = [&](int k) -> const Vec3& { return points[face[((s + dir * k) % n + n) % n]]; };
-    const Vec3& o = at(0);
-    for (int k = 1; k + 1 < n; ++k)
-        sum += (at(k) - o).cross(at(k + 1) - o);
-    return dir > 0 ? sum : Vec3(-sum);
-}
 
 /// Exactly zero area (each component of the vector area zero, so tiny faces do not underflow into it).
 inline bool has_zero_area(const std::vector<Vec3>& points, const std::vector<int>& face)

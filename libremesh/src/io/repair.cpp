@@ -117,9 +117,7 @@ private:
         if (slivers.empty())
             return;
         std::unordered_map<std::uint64_t, int> face_of; // directed edge -> kept face using it
-        auto key = [](int a, int b) {
-            return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-        };
+        const auto key = directed_edge_key;
         auto index_face = [&](int f, bool add) {
             const auto& face = mesh_.faces[f];
             for (std::size_t i = 0; i < face.size(); ++i) {
@@ -264,7 +262,7 @@ double Repairer::signed_volume(const OrientationPatch& patch) const
     double volume = 0.0;
     for (std::size_t i = 0; i < patch.faces.size(); ++i) {
         const auto& face = mesh_.faces[patch.faces[i]];
-        const double face_volume = (mesh_.points[face[0]] - apex).dot(detail::doubled_vector_area(mesh_.points, face));
+        const double face_volume = (mesh_.points[face[0]] - apex).dot(doubled_vector_area(mesh_.points, face));
         volume += patch.flip[i] ? -face_volume : face_volume;
     }
     return volume;

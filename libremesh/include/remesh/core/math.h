@@ -1,12 +1,14 @@
-// Small numeric helpers shared by every stage: constants, the 2D cross product, and hash keys of mesh edges.
+// Small numeric helpers shared by every stage: constants, the 2D cross product, hash keys of mesh edges, polygon area vectors.
 #pragma once
 
 #include "remesh/core/mesh.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <numbers>
 #include <utility>
+#include <vector>
 
 namespace remesh {
 
@@ -36,6 +38,25 @@ inline std::uint64_t undirected_edge_key(int a, int b)
 inline std::pair<int, int> edge_key_vertices(std::uint64_t key)
 {
     return {static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffu)};
+}
+
+/// Twice the vector area of a face of distinct in-range vertices, from the edge vectors at its lowest-index vertex,
+/// which does not depend on where the face is (Newell's sum of p_k x p_{k+1} loses a small face far from the origin).
+/// The traversal starts at that vertex towards its lower-index neighbor, so a reversed or rotated face gives
+/// exactly the negated or the same sum: flipping a face never changes whether it has zero area.
+inline Vec3 doubled_vector_area(const std::vector<Vec3>& points, const std::vector<int>& face)
+{
+    Vec3 sum = Vec3::Zero();
+    const int n = static_cast<int>(face.size());
+    if (n < 3)
+        return sum;
+    const int s = static_cast<int>(std::min_element(face.begin(), face.end()) - face.begin());
+    const int dir = face[(s + 1) % n] < face[(s + n - 1) % n] ? 1 : -1;
+    auto at = [&](int k) -> const Vec3& { return points[face[((s + dir * k) % n + n) % n]]; };
+    const Vec3& o = at(0);
+    for (int k = 1; k + 1 < n; ++k)
+        sum += (at(k) - o).cross(at(k + 1) - o);
+    return dir > 0 ? sum : Vec3(-sum);
 }
 
 } // namespace remesh
