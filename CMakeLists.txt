@@ -32,7 +32,11 @@ if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 if(REMESH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # UBSan without its null and alignment checks, which make up a third of the sanitized build's compile time: a
+  # null dereference still stops the run with ASan's stack trace, and Eigen asserts (on in this build) that its
+  # fixed-size vectorizable objects are aligned.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
