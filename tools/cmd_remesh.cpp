@@ -172,6 +172,7 @@ int run_remesh(const RemeshArgs& args)
         row["input"] = args.input;
         row["repairs"] = in.repairs;
         row["folded_quads_split"] = res.folded_quads_split; // quads the lifting folded, split into two triangles
+        row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
         row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
         std::ofstream(args.stats_file) << row.dump(2) << "\n";
     }

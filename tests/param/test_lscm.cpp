@@ -184,6 +184,21 @@ TEST(Lscm, FoldedInputIsMappedWithoutFlips)
     }
 }
 
+TEST(Lscm, StripWithoutInnerVerticesMapsWithBothMethods)
+{
+    // One row of quads: every vertex lies on the boundary, so the mean-value embedding has nothing to solve
+    // (Eigen's sparse LU divided by zero on the empty system).
+    const PolygonMesh strip = test::make_grid(5, 1);
+    const TriMesh mesh = build_trimesh(strip);
+    for (bool fallback : {false, true}) {
+        LscmOptions options;
+        options.force_fallback = fallback;
+        const RegionParam p = lscm_region(mesh, std::vector<int>(strip.faces.size(), 0), 0, options);
+        expect_all_counter_clockwise(p);
+        EXPECT_EQ(p.vertices.size(), 12u);
+    }
+}
+
 TEST(Lscm, ClosedSurfaceCannotBeMapped)
 {
     const PolygonMesh sphere = test::make_sphere(6);

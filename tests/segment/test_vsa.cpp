@@ -154,6 +154,42 @@ TEST(Vsa, RegionsWhoseNormalsSpreadTooFarAreSplit)
     EXPECT_LE(largest_normal_deviation(mesh, tight), 50.0);
 }
 
+TEST(Vsa, SplittingARegionKeepsTheOthers)
+{
+    // A sphere in four VSA regions; splitting region 1 gives it a new neighbour region and leaves the rest alone.
+    const TriMesh mesh = build_trimesh(test::make_sphere(16));
+    VsaOptions options;
+    options.regions = 4;
+    const Segmentation before = segment_vsa(mesh, options);
+    ASSERT_EQ(before.num_regions, 4);
+    const int split = 1;
+    const std::vector<int> regions{split};
+    const Segmentation after = split_regions(mesh, before, regions, options);
+    expect_partition(mesh, after);
+    expect_disks(mesh, after);
+    ASSERT_EQ(after.num_regions, 5);
+    EXPECT_EQ(after.regions_split, before.regions_split + 1);
+    int kept = 0, moved = 0;
+    for (std::size_t f = 0; f < before.face_region.size(); ++f) {
+        if (before.face_region[f] != split)
+            EXPECT_EQ(after.face_region[f], before.face_region[f]) << "face " << f;
+        else {
+            EXPECT_TRUE(after.face_region[f] == split || after.face_region[f] == 4) << "face " << f;
+            kept += after.face_region[f] == split;
+            moved += after.face_region[f] == 4;
+        }
+    }
+    EXPECT_GT(kept, 0);
+    EXPECT_GT(moved, 0);
+    EXPECT_NEAR(after.energy, l21_energy(mesh, after.face_region, after.num_regions), 1e-9 * (1.0 + after.energy));
+
+    const std::vector<int> unknown{7};
+    EXPECT_THROW(split_regions(mesh, before, unknown, options), InvalidInput);
+    Segmentation short_labels = before;
+    short_labels.face_region.pop_back();
+    EXPECT_THROW(split_regions(mesh, short_labels, regions, options), InvalidInput);
+}
+
 TEST(Vsa, RegionTopologyOfKnownSurfaces)
 {
     // Whole surfaces as one region: V - E + F and the loops are those of the surface itself.

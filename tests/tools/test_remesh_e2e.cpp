@@ -107,6 +107,28 @@ TEST(EndToEnd, OutputIsCloseToInputAndNotFlipped)
     EXPECT_EQ(disagreeing, 0);
 }
 
+TEST(EndToEnd, RegionsTooFarFromFlatAreSplitOnce)
+{
+    // With a tiny distortion limit every curved region of the fandisk is "too far from flat": one round splits
+    // exactly those regions of the unsplit run, and the result is still closed and manifold.
+    RemeshOptions o = small_options();
+    o.max_angle_distortion = 1e-8; // the developable fandisk maps with distortions of 1e-17 to 3e-7
+    o.max_flatness_splits = 0;
+    const RemeshResult unsplit = remesh::remesh(fandisk().mesh, o);
+    EXPECT_EQ(unsplit.regions_split_for_flatness, 0);
+    int bent = 0;
+    for (const RegionParam& p : unsplit.param.params)
+        bent += p.angle_distortion > o.max_angle_distortion;
+    ASSERT_GT(bent, 0);
+    o.max_flatness_splits = 1;
+    const RemeshResult split = remesh::remesh(fandisk().mesh, o);
+    EXPECT_EQ(split.regions_split_for_flatness, bent);
+    EXPECT_GE(split.segmentation.num_regions, unsplit.segmentation.num_regions + bent);
+    EXPECT_EQ(split.param.params.size(), static_cast<std::size_t>(split.segmentation.num_regions));
+    EXPECT_EQ(count_non_manifold_edges(split.mesh), 0);
+    EXPECT_EQ(count_boundary_edges(split.mesh), 0);
+}
+
 TEST(EndToEnd, BoundarySamplesAreSharedByBothRegions)
 {
     const RemeshResult res = remesh::remesh(fandisk().mesh, small_options());

@@ -43,6 +43,8 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("the weights w_tri, w_pent and w_t must not be negative");
     if (!(o.corner_window_fraction >= 0.0) || !(o.arc_fit_fraction >= 0.0) || !(o.collapse_fraction >= 0.0) || !(o.collapse_fraction < 0.5))
         throw InvalidInput("corner_window_fraction and arc_fit_fraction must not be negative and collapse_fraction must be in [0, 0.5)");
+    if (!(o.max_angle_distortion > 0.0) || o.max_flatness_splits < 0)
+        throw InvalidInput("max_angle_distortion must be positive and max_flatness_splits not negative");
     if (o.segmentation && o.segmentation->size() != input.n_faces())
         throw InvalidInput("the given segmentation has " + std::to_string(o.segmentation->size()) + " labels for " +
                            std::to_string(input.n_faces()) + " faces");
@@ -235,27 +237,47 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         }
         res.times.segmentation_s = seconds_since(t0);
 
-        // Section 4: segmentation graph, arc cubics and their samples.
-        t0 = Clock::now();
+        // Section 4: segmentation graph, arc cubics and their samples; LSCM per region, 2D pre-image cubics,
+        // angles and tangents.
         GraphOptions gopt;
         gopt.corner_window = options.corner_window_fraction * spacing;
         gopt.fit_tolerance = options.arc_fit_fraction * spacing;
-        res.graph = build_segmentation_graph(input, res.segmentation.face_region, res.segmentation.num_regions, gopt);
         ConstraintOptions copt;
         copt.delta = options.delta;
         copt.inner_sample_on_short_arcs = !options.paper_spacing;
         copt.progress = options.progress;
-        res.constraints = compute_constraints(input, res.graph, copt);
-        res.times.constraints_s = seconds_since(t0);
-
-        // Section 4: LSCM per region, 2D pre-image cubics, angles and tangents.
-        t0 = Clock::now();
         ParamOptions popt;
         popt.domain.psi = options.psi_deg * std::numbers::pi / 180.0;
         popt.threads = threads;
         popt.progress = options.progress;
-        res.param = parametrize_regions(input, res.segmentation.face_region, res.graph, res.constraints, popt);
-        res.times.parametrization_s = seconds_since(t0);
+        const auto map_regions = [&] {
+            auto t = Clock::now();
+            res.graph = build_segmentation_graph(input, res.segmentation.face_region, res.segmentation.num_regions, gopt);
+            res.constraints = compute_constraints(input, res.graph, copt);
+            res.times.constraints_s += seconds_since(t);
+            t = Clock::now();
+            res.param = parametrize_regions(input, res.segmentation.face_region, res.graph, res.constraints, popt);
+            res.times.parametrization_s += seconds_since(t);
+        };
+        map_regions();
+        // A VSA region too far from flat for a conformal map (its angle distortion is above the limit, which the
+        // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
+        // in 3D: it is split in two and everything from the graph on is computed again.
+        for (int round = 0; !options.segmentation && round < options.max_flatness_splits; ++round) {
+            std::vector<int> bent;
+            for (const RegionParam& p : res.param.params)
+                if (p.angle_distortion > options.max_angle_distortion)
+                    bent.push_back(p.region);
+            if (bent.empty())
+                break;
+            const auto t = Clock::now();
+            VsaOptions vsa = options.vsa;
+            vsa.seed = options.seed;
+            res.segmentation = split_regions(input, res.segmentation, bent, vsa);
+            res.regions_split_for_flatness += static_cast<int>(bent.size());
+            res.times.segmentation_s += seconds_since(t);
+            map_regions();
+        }
 
         const int n = static_cast<int>(res.param.domains.size());
 

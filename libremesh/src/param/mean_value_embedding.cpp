@@ -70,6 +70,8 @@ using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 // fixed at `uv`; writes the solution into uv. False if the solve fails.
 bool solve_harmonic(const RowMatrix& w, const std::vector<int>& free, int num_free, std::vector<Vec2>& uv)
 {
+    if (num_free == 0) // every vertex is fixed (a region of one strip of triangles): nothing to solve, and
+        return true;   // Eigen's SparseLU divides by zero on an empty matrix
     std::vector<Eigen::Triplet<double>> entries;
     Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(num_free, 2);
     for (int i = 0; i < static_cast<int>(free.size()); ++i) {

@@ -297,6 +297,8 @@ double VsaSegmenter::lloyd_step() { return impl_->lloyd_step(); }
 int VsaSegmenter::relax(int max_steps) { return impl_->relax(max_steps); }
 bool VsaSegmenter::try_teleport() { return impl_->try_teleport(); }
 int VsaSegmenter::split_non_disks() { return impl_->split_non_disks(); }
+void VsaSegmenter::assign(const std::vector<int>& face_region, int num_regions) { impl_->assign(face_region, num_regions); }
+int VsaSegmenter::split_regions(std::span<const int> regions) { return impl_->split_regions(regions); }
 const std::vector<int>& VsaSegmenter::labels() const { return impl_->labels(); }
 int VsaSegmenter::num_regions() const { return impl_->num_regions(); }
 double VsaSegmenter::energy() const { return impl_->energy(); }

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <limits>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -67,6 +68,8 @@ public:
     int relax(int max_steps);
     bool try_teleport();
     int split_non_disks();
+    void assign(const std::vector<int>& face_region, int num_regions);
+    int split_regions(std::span<const int> regions);
 
     const std::vector<int>& labels() const { return labels_; }
     int num_regions() const { return regions_; }

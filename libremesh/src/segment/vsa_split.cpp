@@ -76,4 +76,63 @@ int VsaSegmenter::Impl::split_non_disks()
     return regions_split_ - before;
 }
 
+void VsaSegmenter::Impl::assign(const std::vector<int>& face_region, int num_regions)
+{
+    if (face_region.size() != static_cast<std::size_t>(faces_.size()))
+        throw InvalidInput("VsaSegmenter::assign: " + std::to_string(face_region.size()) + " labels for a mesh of " +
+                           std::to_string(faces_.size()) + " faces");
+    std::vector<char> used(std::max(num_regions, 0), 0);
+    for (int r : face_region) {
+        if (r < 0 || r >= num_regions)
+            throw InvalidInput("VsaSegmenter::assign: region label " + std::to_string(r) + " outside [0, " +
+                               std::to_string(num_regions) + ")");
+        used[r] = 1;
+    }
+    if (std::find(used.begin(), used.end(), 0) != used.end())
+        throw InvalidInput("VsaSegmenter::assign: a region of the " + std::to_string(num_regions) + " has no face");
+    labels_ = face_region;
+    regions_ = num_regions;
+    proxies_.assign(regions_, Vec3::UnitZ());
+    fit_proxies();
+    energy_ = compute_energy();
+}
+
+int VsaSegmenter::Impl::split_regions(std::span<const int> regions)
+{
+    if (regions_ == 0)
+        seed();
+    std::vector<char> chosen(regions_, 0);
+    for (int r : regions) {
+        if (r < 0 || r >= regions_)
+            throw InvalidInput("VsaSegmenter::split_regions: no region " + std::to_string(r) + " among " +
+                               std::to_string(regions_));
+        chosen[r] = 1;
+    }
+    const int before = regions_split_;
+    const auto best = best_faces();
+    for (int r = 0; r < static_cast<int>(chosen.size()); ++r)
+        if (chosen[r])
+            split_region(r, best[r]);
+    fit_proxies();
+    energy_ = compute_energy();
+    if (options_.split_non_disks)
+        split_non_disks();
+    return regions_split_ - before;
+}
+
+Segmentation split_regions(const TriMesh& mesh, const Segmentation& segmentation, std::span<const int> regions,
+                           VsaOptions options)
+{
+    options.regions = std::max(1, std::min(segmentation.num_regions, static_cast<int>(mesh.n_faces())));
+    VsaSegmenter vsa(mesh, options);
+    vsa.assign(segmentation.face_region, segmentation.num_regions);
+    vsa.split_regions(regions);
+    Segmentation s = vsa.result();
+    s.iterations = segmentation.iterations;
+    s.teleports_tried = segmentation.teleports_tried;
+    s.teleports_kept = segmentation.teleports_kept;
+    s.regions_split += segmentation.regions_split;
+    return s;
+}
+
 } // namespace remesh

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace remesh {
@@ -59,6 +60,13 @@ public:
     bool try_teleport();
     /// Splits every region that is not a disk (possibly with holes) until none is left; returns the number of splits.
     int split_non_disks();
+    /// Takes an existing labeling (one region in [0, num_regions) per face, every region used) instead of
+    /// seeding, and fits its proxies. Throws InvalidInput for a labeling that does not fit the mesh.
+    void assign(const std::vector<int>& face_region, int num_regions);
+    /// Splits each listed region in two (flooded from its best-fitting face and the face that fits its proxy
+    /// worst), then every region that is no longer a disk (with split_non_disks). The other regions keep their
+    /// index; the new ones are appended. Returns the number of splits. Throws InvalidInput for an unknown region.
+    int split_regions(std::span<const int> regions);
 
     const std::vector<int>& labels() const;
     int num_regions() const;
@@ -77,6 +85,11 @@ private:
 /// A mesh with more connected components than S gets one region per component; splitting non-disks
 /// may add regions, so Segmentation::num_regions can exceed S.
 Segmentation segment_vsa(const TriMesh& mesh, const VsaOptions& options = {});
+
+/// `segmentation` with the listed regions split in two as VsaSegmenter::split_regions does; used on regions
+/// too far from flat to be mapped to the plane. Indices of the other regions are kept.
+Segmentation split_regions(const TriMesh& mesh, const Segmentation& segmentation, std::span<const int> regions,
+                           VsaOptions options = {});
 
 /// The L2,1 energy of a labeling (independent of how it was produced).
 double l21_energy(const TriMesh& mesh, const std::vector<int>& face_region, int num_regions);
