@@ -25,11 +25,14 @@ namespace {
 
 struct RemeshArgs {
     std::string input, output, segmentation_file, stats_file, delta = "5%";
-    int regions = 0, faces = 0, threads = 0;
-    double w_tri = 40, w_pent = 40, w_t = 100, psi = 100, budget = 60;
-    double corner_window = 0.0, arc_fit = 0.5;
-    bool paper_spacing = false;
-    std::uint64_t seed = 1;
+    // The library's defaults, so that the help text and the library agree.
+    static inline const remesh::RemeshOptions defaults{};
+    int regions = defaults.regions, faces = 0, threads = defaults.threads;
+    double w_tri = defaults.w_tri, w_pent = defaults.w_pent, w_t = defaults.w_t, psi = defaults.psi_deg,
+           budget = defaults.selection_time_budget_s;
+    double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
+    bool paper_spacing = defaults.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
+    std::uint64_t seed = defaults.seed;
     bool quiet = false;
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
     std::string cage_file;       ///< --cage FILE: with --subdiv, the control cage
@@ -117,6 +120,7 @@ int run_remesh(const RemeshArgs& args)
     opt.corner_window_fraction = args.corner_window;
     opt.arc_fit_fraction = args.arc_fit;
     opt.paper_spacing = args.paper_spacing;
+    opt.vsa.smooth_boundaries = !args.rough_boundaries;
     opt.seed = args.seed;
     opt.threads = args.threads;
     opt.selection_time_budget_s = args.budget;
@@ -186,6 +190,7 @@ Command register_remesh(CLI::App& parent)
     auto args = std::make_shared<RemeshArgs>();
     Command cmd;
     CLI::App* app = parent.add_subcommand("remesh", "Remesh a triangle mesh into a quad-dominant mesh");
+    app->option_defaults()->always_capture_default(); // --help shows every default
     app->add_option("input", args->input, "input mesh (.obj .off .ply .stl)")->required();
     app->add_option("-o,--output", args->output, "output mesh (.obj .off .ply .glb .gltf .msh .vtk)")->required();
     app->add_option("--regions", args->regions, "S: number of regions (0 = chosen from the surface)");
@@ -201,6 +206,8 @@ Command register_remesh(CLI::App& parent)
     app->add_option("--arc-fit", args->arc_fit,
                     "split region boundaries whose cubic misses them by more than this times delta (0 = never)")
         ->check(CLI::NonNegativeNumber);
+    app->add_flag("--rough-boundaries", args->rough_boundaries,
+                  "keep the segmentation's zigzag boundaries (no smoothing of faces that jut into a neighbour region)");
     app->add_flag("--paper-spacing", args->paper_spacing,
                   "sample every boundary arc at the spacing closest to delta, none inside arcs under 1.5 delta (default: one at least)");
     app->add_option("--seed", args->seed, "random seed");

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <set>
 
@@ -188,6 +189,96 @@ TEST(Vsa, SplittingARegionKeepsTheOthers)
     Segmentation short_labels = before;
     short_labels.face_region.pop_back();
     EXPECT_THROW(split_regions(mesh, short_labels, regions, options), InvalidInput);
+}
+
+// Faces with exactly one neighbour in their own region and two in one other region (teeth).
+int count_teeth(const TriMesh& mesh, const std::vector<int>& labels)
+{
+    int teeth = 0;
+    for (auto f : mesh.faces()) {
+        std::map<int, int> around;
+        for (auto g : mesh.ff_range(f))
+            ++around[labels[g.idx()]];
+        const int own = labels[f.idx()];
+        bool tooth = around[own] == 1;
+        bool two_other = false;
+        for (const auto& [r, n] : around)
+            two_other |= r != own && n == 2;
+        teeth += tooth && two_other;
+    }
+    return teeth;
+}
+
+int count_region_boundary_edges(const TriMesh& mesh, const std::vector<int>& labels)
+{
+    int n = 0;
+    for (auto e : mesh.edges())
+        if (!mesh.is_boundary(e))
+            n += labels[mesh.face_handle(mesh.halfedge_handle(e, 0)).idx()] !=
+                 labels[mesh.face_handle(mesh.halfedge_handle(e, 1)).idx()];
+    return n;
+}
+
+TEST(Vsa, SmoothingRemovesTheTeethOfAPlanarBoundary)
+{
+    // A flat grid cut at x = 0.5, with a triangle along the cut given to the other side in every other row: the
+    // smoothed labeling has no teeth, a shorter boundary, and both regions connected.
+    const TriMesh mesh = build_trimesh(test::make_grid(12, 12));
+    std::vector<int> labels(mesh.n_faces());
+    for (auto f : mesh.faces())
+        labels[f.idx()] = to_eigen(mesh.calc_face_centroid(f)).x() < 0.5 ? 0 : 1;
+    // The triangles right of the cut with an edge on it (centroid at x = 0.5 + h/3) in every other row.
+    const double h = 1.0 / 12;
+    for (auto f : mesh.faces()) {
+        const Vec3 c = to_eigen(mesh.calc_face_centroid(f));
+        if (std::abs(c.x() - (0.5 + h / 3)) < 1e-9 && static_cast<int>(c.y() / h) % 2 == 0)
+            labels[f.idx()] = 0;
+    }
+    ASSERT_GT(count_teeth(mesh, labels), 0);
+    VsaOptions options;
+    options.regions = 2;
+    VsaSegmenter vsa(mesh, options);
+    vsa.assign(labels, 2);
+    EXPECT_GT(vsa.smooth_boundaries(), 0);
+    const Segmentation s = vsa.result();
+    expect_partition(mesh, s);
+    expect_disks(mesh, s);
+    EXPECT_EQ(count_teeth(mesh, s.face_region), 0);
+    EXPECT_LT(count_region_boundary_edges(mesh, s.face_region), count_region_boundary_edges(mesh, labels));
+    EXPECT_NEAR(s.energy, independent_energy(mesh, s.face_region, 2), 1e-9);
+}
+
+TEST(Vsa, SmoothingMovesNoFaceToAProxyItFitsWorse)
+{
+    // On a sphere with the deviation allowance at zero, a face only moves to a region whose proxy is at
+    // least as close to its normal as its own region's (proxies of the unsmoothed labeling, recomputed here).
+    const TriMesh mesh = build_trimesh(test::make_sphere(16));
+    VsaOptions options;
+    options.regions = 8;
+    options.smooth_boundaries = false;
+    const Segmentation rough = segment_vsa(mesh, options);
+    std::vector<Vec3> proxy(rough.num_regions, Vec3::Zero());
+    for (auto f : mesh.faces())
+        proxy[rough.face_region[f.idx()]] += mesh.calc_face_area(f) * to_eigen(mesh.calc_face_normal(f));
+    for (Vec3& p : proxy)
+        p.normalize();
+    options.smooth_max_deviation_deg = 0.0;
+    VsaSegmenter vsa(mesh, options);
+    vsa.assign(rough.face_region, rough.num_regions);
+    const int moved = vsa.smooth_boundaries();
+    const std::vector<int>& smooth = vsa.labels();
+    int changed = 0;
+    for (auto f : mesh.faces()) {
+        const int a = rough.face_region[f.idx()], b = smooth[f.idx()];
+        if (a == b)
+            continue;
+        ++changed;
+        const Vec3 n = to_eigen(mesh.calc_face_normal(f));
+        EXPECT_LE((n - proxy[b]).squaredNorm(), (n - proxy[a]).squaredNorm() + 1e-9) << "face " << f.idx();
+    }
+    EXPECT_GT(changed, 0);
+    EXPECT_LE(changed, moved); // a face may move twice
+    EXPECT_EQ(vsa.result().faces_smoothed, moved);
 }
 
 TEST(Vsa, RegionTopologyOfKnownSurfaces)

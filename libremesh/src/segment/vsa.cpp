@@ -22,6 +22,8 @@ void check_options(const TriMesh& mesh, const VsaOptions& options)
     if (options.regions > static_cast<int>(mesh.n_faces()))
         throw InvalidInput("segment_vsa: " + std::to_string(options.regions) + " regions requested for a mesh of " +
                            std::to_string(mesh.n_faces()) + " faces");
+    if (!(options.smooth_max_deviation_deg >= 0.0))
+        throw InvalidInput("segment_vsa: smooth_max_deviation_deg must not be negative");
     if (options.max_iterations < 1 || options.teleport_relax_steps < 1 || options.insert_relax_steps < 0)
         throw InvalidInput("segment_vsa: max_iterations and teleport_relax_steps must be >= 1, insert_relax_steps >= 0");
 }
@@ -282,6 +284,7 @@ Segmentation VsaSegmenter::Impl::result() const
     s.teleports_tried = teleports_tried_;
     s.teleports_kept = teleports_kept_;
     s.regions_split = regions_split_;
+    s.faces_smoothed = faces_smoothed_;
     return s;
 }
 
@@ -297,6 +300,7 @@ double VsaSegmenter::lloyd_step() { return impl_->lloyd_step(); }
 int VsaSegmenter::relax(int max_steps) { return impl_->relax(max_steps); }
 bool VsaSegmenter::try_teleport() { return impl_->try_teleport(); }
 int VsaSegmenter::split_non_disks() { return impl_->split_non_disks(); }
+int VsaSegmenter::smooth_boundaries() { return impl_->smooth_boundaries(); }
 void VsaSegmenter::assign(const std::vector<int>& face_region, int num_regions) { impl_->assign(face_region, num_regions); }
 int VsaSegmenter::split_regions(std::span<const int> regions) { return impl_->split_regions(regions); }
 const std::vector<int>& VsaSegmenter::labels() const { return impl_->labels(); }
@@ -316,6 +320,8 @@ Segmentation segment_vsa(const TriMesh& mesh, const VsaOptions& options)
     }
     if (teleports > 0)
         vsa.relax(options.max_iterations); // the teleports relaxed locally; settle globally
+    if (options.smooth_boundaries)
+        vsa.smooth_boundaries();
     if (options.split_non_disks)
         vsa.split_non_disks();
     report_progress(options.progress, "segmentation", 1.0);

@@ -68,6 +68,7 @@ public:
     int relax(int max_steps);
     bool try_teleport();
     int split_non_disks();
+    int smooth_boundaries();
     void assign(const std::vector<int>& face_region, int num_regions);
     int split_regions(std::span<const int> regions);
 
@@ -121,7 +122,7 @@ private:
     int regions_ = 0;
     double energy_ = 0.0;
     bool converged_ = false;
-    int iterations_ = 0, teleports_tried_ = 0, teleports_kept_ = 0, regions_split_ = 0;
+    int iterations_ = 0, teleports_tried_ = 0, teleports_kept_ = 0, regions_split_ = 0, faces_smoothed_ = 0;
     int rejected_in_a_row_ = 0;
     segment_detail::BucketQueue<QueueEntry> queue_; // scratch of grow()
 };

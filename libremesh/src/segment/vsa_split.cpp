@@ -76,6 +76,57 @@ int VsaSegmenter::Impl::split_non_disks()
     return regions_split_ - before;
 }
 
+// A face of region a whose three neighbours are one of a and two of b is a tooth of a into b (flooding
+// leaves such zigzags on smooth parts, where the two proxies fit about equally well). Giving it to b shortens
+// the boundary by one edge, so the passes end; a stays connected (the face hangs on a by one edge). A face that
+// fits b's proxy much worse than a's (across a sharp feature) stays.
+int VsaSegmenter::Impl::smooth_boundaries()
+{
+    if (regions_ == 0)
+        seed();
+    const double deviation = 2.0 * std::sin(0.5 * options_.smooth_max_deviation_deg * std::numbers::pi / 180.0);
+    const double slack = deviation * deviation; // |n - N|^2 of a normal that far from a proxy
+    std::vector<int> size(regions_, 0);
+    for (int r : labels_)
+        ++size[r];
+    int moved = 0;
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (int f = 0; f < faces_.size(); ++f) {
+            const int a = labels_[f];
+            const auto& adj = faces_.adjacent[f];
+            int same = 0;
+            for (int g : adj)
+                same += g >= 0 && labels_[g] == a;
+            if (same != 1 || size[a] < 2)
+                continue;
+            int b = -1;
+            for (int i = 0; i < 3 && b < 0; ++i)
+                for (int j = i + 1; j < 3; ++j)
+                    if (adj[i] >= 0 && adj[j] >= 0 && labels_[adj[i]] != a && labels_[adj[i]] == labels_[adj[j]]) {
+                        b = labels_[adj[i]];
+                        break;
+                    }
+            if (b < 0)
+                continue;
+            const Vec3& n = faces_.normal[f];
+            if ((n - proxies_[b]).squaredNorm() > (n - proxies_[a]).squaredNorm() + slack)
+                continue;
+            labels_[f] = b;
+            --size[a];
+            ++size[b];
+            ++moved;
+            changed = true;
+        }
+    }
+    faces_smoothed_ += moved;
+    if (moved > 0) {
+        fit_proxies();
+        energy_ = compute_energy();
+    }
+    return moved;
+}
+
 void VsaSegmenter::Impl::assign(const std::vector<int>& face_region, int num_regions)
 {
     if (face_region.size() != static_cast<std::size_t>(faces_.size()))
@@ -132,6 +183,7 @@ Segmentation split_regions(const TriMesh& mesh, const Segmentation& segmentation
     s.teleports_tried = segmentation.teleports_tried;
     s.teleports_kept = segmentation.teleports_kept;
     s.regions_split += segmentation.regions_split;
+    s.faces_smoothed += segmentation.faces_smoothed;
     return s;
 }
 

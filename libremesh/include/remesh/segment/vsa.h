@@ -23,6 +23,11 @@ struct VsaOptions {
     double hole_min_flatness = 0.5; ///< a region with holes is kept only if |sum_f area_f n_f| / area (its projected area over its proxy plane, the mean cosine of its normals' deviation) is at least this; a band around an axis has about 0 and is split
     double max_normal_deviation_deg = 180.0; ///< a region with a face normal further than this from its proxy is split like a
                                              ///< non-disk (with split_non_disks); 180 = never
+    bool smooth_boundaries = true; ///< after relaxation, give every face that juts into a neighbour region (two of its three
+                                   ///< neighbours there, one in its own) to that region: zigzag boundaries give spurious
+                                   ///< anchors and corners (see VsaSegmenter::smooth_boundaries)
+    double smooth_max_deviation_deg = 15.0; ///< ... unless the face's normal is further from the neighbour's proxy than from its
+                                            ///< own by more than a deviation of this angle (a face across a sharp edge)
     int insert_relax_steps = 2;    ///< Lloyd steps after each round of seed insertion (not full convergence)
     ProgressCallback progress;     ///< called with stage "segmentation"
 };
@@ -36,6 +41,7 @@ struct Segmentation {
     int teleports_tried = 0;
     int teleports_kept = 0;
     int regions_split = 0;            ///< regions split because they were not disks
+    int faces_smoothed = 0;           ///< faces given to a neighbour region by smooth_boundaries
 };
 
 /// The steppable VSA: seeding, Lloyd steps, tentative teleports and the splitting of non-disk regions.
@@ -60,6 +66,10 @@ public:
     bool try_teleport();
     /// Splits every region that is not a disk (possibly with holes) until none is left; returns the number of splits.
     int split_non_disks();
+    /// Gives every face of a region that has one neighbour in its region and two in another to that other
+    /// region (until none is left), unless its normal fits the other proxy worse by more than
+    /// VsaOptions::smooth_max_deviation_deg; refits the proxies. Returns the number of faces moved.
+    int smooth_boundaries();
     /// Takes an existing labeling (one region in [0, num_regions) per face, every region used) instead of
     /// seeding, and fits its proxies. Throws InvalidInput for a labeling that does not fit the mesh.
     void assign(const std::vector<int>& face_region, int num_regions);
