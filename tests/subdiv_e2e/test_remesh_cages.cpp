@@ -170,8 +170,10 @@ TEST(RemeshedCage, FittingBringsTheLimitSurfaceCloser)
     PolygonMesh cage = r.cage;
     add_detected_feature_edges(cage, r.input);
     const eval::SurfaceProjector projector(r.input);
+    FitOptions o;
+    o.sample_levels = 2; // a third of the default's work; the property does not depend on the sample level
     const FitResult fit =
-        fit_cage(cage, [&](const Vec3& p) { return projector.closest_point(p); }, surface_points(r.input));
+        fit_cage(cage, [&](const Vec3& p) { return projector.closest_point(p); }, surface_points(r.input), o);
     EXPECT_LT(fit.after.mean, fit.before.mean);
     eval::DistanceOptions d;
     d.samples = 20000;

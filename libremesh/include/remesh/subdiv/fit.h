@@ -16,7 +16,8 @@ namespace remesh {
 using ClosestPointFunction = std::function<Vec3(const Vec3&)>;
 
 struct FitOptions {
-    int sample_levels = 2;        ///< the limit points of the level-k refined vertices are the samples (16 per quad at k = 2), in [1, 5]
+    int sample_levels = 3;        ///< the limit points of the level-k refined vertices are the samples (64 per quad at k = 3), in [1, 5];
+                                  ///< level 2 is about three times faster (rocker arm 3%: 0.50% Hausdorff against 0.48% at level 3)
     int iterations = 10;          ///< at most this many project / solve rounds (the sparsity pattern is analyzed once)
     double lambda = 0.05;         ///< weight of the fairness term |L (P - P_cage)|^2 (umbrella Laplacian of the control-point displacement), >= 0
     double tolerance = 1e-4;      ///< stop when two iterations in a row improve the best score (see fit_cage) by less than this fraction
