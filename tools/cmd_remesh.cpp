@@ -27,7 +27,7 @@ struct RemeshArgs {
     std::string input, output, segmentation_file, stats_file, delta = "5%";
     // The library's defaults, so that the help text and the library agree.
     static inline const remesh::RemeshOptions defaults{};
-    int regions = defaults.regions, faces = 0, threads = defaults.threads;
+    int regions = defaults.regions, faces = 0, threads = defaults.threads, anneal = defaults.anneal_rounds;
     double w_tri = defaults.w_tri, w_pent = defaults.w_pent, w_t = defaults.w_t, psi = defaults.psi_deg,
            budget = defaults.selection_time_budget_s;
     double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
@@ -120,6 +120,7 @@ int run_remesh(const RemeshArgs& args)
     opt.corner_window_fraction = args.corner_window;
     opt.arc_fit_fraction = args.arc_fit;
     opt.paper_spacing = args.paper_spacing;
+    opt.anneal_rounds = args.anneal;
     opt.vsa.smooth_boundaries = !args.rough_boundaries;
     opt.seed = args.seed;
     opt.threads = args.threads;
@@ -178,6 +179,18 @@ int run_remesh(const RemeshArgs& args)
         row["folded_quads_split"] = res.folded_quads_split; // quads the lifting folded, split into two triangles
         row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
         row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
+        // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).
+        double energy = 0.0, energy_phase3 = 0.0;
+        int improved = 0;
+        long long evaluated = 0;
+        for (const auto& sel : res.selections) {
+            energy += sel.energy;
+            energy_phase3 += sel.stats.energy_phase3;
+            improved += sel.stats.anneal_improvements;
+            evaluated += sel.stats.moves_evaluated;
+        }
+        row["selection"] = {{"energy", energy}, {"energy_phase3", energy_phase3}, {"anneal_improvements", improved},
+                            {"moves_evaluated", evaluated}};
         std::ofstream(args.stats_file) << row.dump(2) << "\n";
     }
     return 0;
@@ -212,6 +225,9 @@ Command register_remesh(CLI::App& parent)
                   "sample every boundary arc at the spacing closest to delta, none inside arcs under 1.5 delta (default: one at least)");
     app->add_option("--seed", args->seed, "random seed");
     app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
+    app->add_option("--anneal", args->anneal,
+                    "rounds of an annealing search after the paper's phase III (kick, descend, keep the best; 0 = off)")
+        ->check(CLI::NonNegativeNumber);
     app->add_option("--selection-budget", args->budget, "time budget of the curve selection per region, seconds");
     app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
     app->add_option("--stats", args->stats_file, "write the Table 1 row and stage times as JSON");

@@ -297,5 +297,24 @@ TEST(Selection, DiskWithComputedCandidatesIsQuadDominant)
     EXPECT_NEAR(mesh_energy(r.mesh), r.energy, 1e-9 * std::max(1.0, r.energy));
 }
 
+TEST(Selection, AnnealingKeepsTheBestAndItsEnergyIsExact)
+{
+    // The search after phase III ends at or below where it started, its energy is that of its mesh (from
+    // scratch), and it is deterministic for a seed.
+    const RegionDomain d = disk_domain(28, 3.0);
+    const CandidateSet c = compute_candidates(d);
+    SelectionOptions o;
+    const SelectionResult plain = select_curves(d, c, o);
+    o.anneal_rounds = 6;
+    const SelectionResult annealed = select_curves(d, c, o);
+    EXPECT_NEAR(annealed.stats.energy_phase3, plain.energy, 1e-9 * std::max(1.0, plain.energy));
+    EXPECT_LE(annealed.energy, plain.energy + 1e-9 * std::max(1.0, plain.energy));
+    EXPECT_EQ(annealed.energy < plain.energy - 1e-9 * std::max(1.0, plain.energy), annealed.stats.anneal_improvements > 0);
+    const SelectionResult scratch = evaluate_selection(d, c, annealed.selected, o);
+    EXPECT_NEAR(scratch.energy, annealed.energy, 1e-9 * std::max(1.0, annealed.energy));
+    EXPECT_NEAR(mesh_energy(annealed.mesh), annealed.energy, 1e-9 * std::max(1.0, annealed.energy));
+    EXPECT_EQ(select_curves(d, c, o).selected, annealed.selected);
+}
+
 } // namespace
 } // namespace remesh

@@ -43,6 +43,8 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("the weights w_tri, w_pent and w_t must not be negative");
     if (!(o.corner_window_fraction >= 0.0) || !(o.arc_fit_fraction >= 0.0) || !(o.collapse_fraction >= 0.0) || !(o.collapse_fraction < 0.5))
         throw InvalidInput("corner_window_fraction and arc_fit_fraction must not be negative and collapse_fraction must be in [0, 0.5)");
+    if (o.anneal_rounds < 0)
+        throw InvalidInput("anneal_rounds must not be negative");
     if (!(o.max_angle_distortion > 0.0) || o.max_flatness_splits < 0)
         throw InvalidInput("max_angle_distortion must be positive and max_flatness_splits not negative");
     if (o.segmentation && o.segmentation->size() != input.n_faces())
@@ -308,6 +310,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             sopt.energy.w_t = options.w_t;
             sopt.seed = options.seed;
             sopt.time_budget_s = options.selection_time_budget_s;
+            sopt.anneal_rounds = options.anneal_rounds;
             for_each_region(n, [&](int r) {
                 try {
                     res.selections[r] = select_curves(res.param.domains[r], res.candidates[r], sopt);

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <unordered_map>
 
 namespace remesh {
@@ -162,7 +163,54 @@ public:
         stats_.phase2_s = p2; // the phase II runs inside phase III count as phase III
         stats_.energy_phase2 = e2;
         stats_.phase3_s += seconds_since(t0);
+        stats_.energy_phase3 = energy();
         report_progress(options_.progress, "selection", 1.0);
+    }
+
+    /// Annealing over local minima (the escape the paper's Section 9 suggests instead of phase III): each round
+    /// kicks the current selection with random moves and descends with phase II; a worse minimum is accepted
+    /// with probability exp(-dE / T), T falling linearly to 0; the best selection seen is restored at the end.
+    void anneal()
+    {
+        const auto t0 = Clock::now();
+        const double p2 = stats_.phase2_s, e2 = stats_.energy_phase2;
+        if (!options_.phase3)
+            stats_.energy_phase3 = energy();
+        std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ULL + 0x2545F4914F6CDD1DULL);
+        const auto uniform = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+        std::vector<int> best = selected(), current = best;
+        double best_energy = energy(), current_energy = best_energy;
+        const double scale = std::abs(best_energy) / std::max<std::size_t>(1, best.size());
+        const double tolerance = 1e-10 * std::max(1.0, std::abs(best_energy));
+        const int rounds = std::max(0, options_.anneal_rounds);
+        for (int round = 0; round < rounds && !out_of_time(); ++round) {
+            for (int k = 0; k < options_.anneal_kick_moves; ++k) {
+                std::vector<Move> moves;
+                for_each_move([&](Move&& m) { moves.push_back(std::move(m)); });
+                for (int tries = 0; tries < 8 && !moves.empty(); ++tries)
+                    if (apply(moves[rng() % moves.size()]))
+                        break;
+            }
+            phase2();
+            const double e = energy();
+            const double temperature = options_.anneal_temperature * scale * (1.0 - static_cast<double>(round) / rounds);
+            if (e < best_energy - tolerance) {
+                best_energy = e;
+                best = selected();
+                ++stats_.anneal_improvements;
+            }
+            if (e < current_energy || (temperature > 0.0 && uniform() < std::exp(-(e - current_energy) / temperature))) {
+                current = selected();
+                current_energy = e;
+            } else {
+                config_.reset(current);
+            }
+        }
+        if (selected() != best)
+            config_.reset(best);
+        stats_.phase2_s = p2; // the phase II runs inside the search count as the search
+        stats_.energy_phase2 = e2;
+        stats_.anneal_s += seconds_since(t0);
     }
 
     SelectionResult result() const
@@ -353,6 +401,7 @@ bool CurveSelector::apply_move(std::span<const int> removed, std::span<const int
 void CurveSelector::run_phase1() { impl_->phase1(); }
 void CurveSelector::run_phase2() { impl_->phase2(); }
 void CurveSelector::run_phase3() { impl_->phase3(); }
+void CurveSelector::run_anneal() { impl_->anneal(); }
 SelectionResult CurveSelector::result() const { return impl_->result(); }
 
 SelectionResult evaluate_selection(const RegionDomain& domain, const CandidateSet& candidates, const std::vector<int>& selected,
@@ -380,6 +429,8 @@ SelectionResult select_curves(const RegionDomain& domain, const CandidateSet& ca
     report_progress(options.progress, "selection", 2.0 / 3.0);
     if (options.phase3)
         selector.run_phase3();
+    if (options.anneal_rounds > 0)
+        selector.run_anneal();
     report_progress(options.progress, "selection", 1.0);
     return selector.result();
 }

@@ -38,6 +38,11 @@ struct SelectionOptions {
     bool swap_neighbors_only = true;  ///< phase II swaps only pairs of curves that bound a common face (Figures 6 and 7 moves are local)
     int swap_port_window = 3;         ///< ... and only when two of their end points are at most this many boundary points apart on one loop (0 = any)
     bool add_remove_moves = true;     ///< phase II also tries adding a curve between two free ports and removing a curve (beyond the paper)
+    int anneal_rounds = 0;            ///< beyond the paper (its Section 9): after phase III, this many rounds of an annealing
+                                      ///< search over local minima (0 = off): kick the selection by random moves, descend
+                                      ///< with phase II, accept a worse minimum with probability exp(-dE / T); the best is kept
+    int anneal_kick_moves = 3;        ///< random moves per kick
+    double anneal_temperature = 0.05; ///< starting temperature T as a fraction of E(L) per selected curve; falls linearly to 0
     ProgressCallback progress;        ///< called with stage "selection"
 };
 
@@ -47,8 +52,9 @@ struct SelectionStats {
     long long moves_evaluated = 0;    ///< moves whose energy change was computed (cache hits excluded)
     long long moves_cached = 0;       ///< moves whose energy change was reused from the move cache
     int moves_accepted = 0;
-    double phase1_s = 0, phase2_s = 0, phase3_s = 0;
-    double energy_phase1 = 0, energy_phase2 = 0, energy_final = 0;
+    double phase1_s = 0, phase2_s = 0, phase3_s = 0, anneal_s = 0;
+    double energy_phase1 = 0, energy_phase2 = 0, energy_phase3 = 0, energy_final = 0; ///< energy_phase3: after phase III (before the annealing search)
+    int anneal_improvements = 0;      ///< annealing rounds that found a new best selection
     bool budget_exhausted = false;
 };
 
@@ -90,6 +96,7 @@ public:
     void run_phase1();   ///< greedy selection by the end-point angle heuristic (Figure 5)
     void run_phase2();   ///< steepest descent over swap, reconnect (and add/remove) moves (Figures 6, 7)
     void run_phase3();   ///< remove curves crossing at small angles, re-saturate, keep the best
+    void run_anneal();   ///< SelectionOptions::anneal_rounds of the annealing search, keeping the best
     SelectionResult result() const; ///< the current selection, its mesh, energy and statistics
 
 private:
