@@ -75,6 +75,27 @@ TEST(Adversarial, LongThinCylinder)
     expect_valid_or_refused(remesh_input(make_capped_cylinder(16, 200, 100.0)), "delta");
 }
 
+TEST(Adversarial, StripThinnerThanTheSpacing)
+{
+    // A flat 100 x 1 strip: at the default delta the spacing (5) is five times its width, refused naming delta;
+    // at a spacing of 0.8 it remeshes.
+    const PolygonMesh strip = test::make_grid(100, 2, 100.0, 1.0);
+    EXPECT_THROW(
+        {
+            try {
+                remesh::remesh(build_trimesh(strip), RemeshOptions{});
+            } catch (const InvalidInput& e) {
+                EXPECT_NE(std::string(e.what()).find("thinner"), std::string::npos) << e.what();
+                EXPECT_NE(std::string(e.what()).find("delta"), std::string::npos) << e.what();
+                throw;
+            }
+        },
+        InvalidInput);
+    RemeshOptions fine;
+    fine.delta = 0.008;
+    expect_valid_remesh(remesh_input(strip, fine));
+}
+
 TEST(Adversarial, SliversAndNeedles) { expect_valid_remesh(remesh_input(make_needle_square(200))); }
 
 TEST(Adversarial, ZeroAreaFaces) { expect_valid_remesh(remesh_input(make_cube_with_zero_area_faces(8, 3))); }

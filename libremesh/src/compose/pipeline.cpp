@@ -22,6 +22,11 @@ namespace remesh {
 
 namespace {
 
+// The automatic region count is at most the expected output face count (area / delta^2) over this. The paper's
+// own counts give 6 (feline 5%) to 16 (fandisk 5%) faces per region; with 16 the feline at 5% got 30 regions and
+// a Hausdorff distance of 5.3% of the diagonal, with 8 46 regions and 2.0% (and a selection twice as fast).
+constexpr double kFacesPerRegion = 8.0;
+
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0)
@@ -52,23 +57,25 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
                            std::to_string(input.n_faces()) + " faces");
 }
 
-/// Refuses an input with a component smaller than the sample spacing: its boundary samples could not
-/// describe it, and its output would collapse or fold over.
+/// Refuses an input with a component smaller or thinner than the sample spacing: its boundary samples could
+/// not describe it, and its output would collapse or fold over.
 void check_component_sizes(const TriMesh& input, double spacing, double delta)
 {
     std::vector<int> component(input.n_faces(), -1);
-    int count = 0, too_small = 0;
-    double smallest = kInf;
+    int count = 0, too_small = 0, too_thin = 0;
+    double smallest = kInf, thinnest = kInf;
     std::vector<int> stack;
     for (auto start : input.faces()) {
         if (component[start.idx()] >= 0)
             continue;
         Eigen::AlignedBox3d box;
+        double area = 0.0;
         component[start.idx()] = count;
         stack.assign(1, start.idx());
         while (!stack.empty()) {
             const TriMesh::FaceHandle f(stack.back());
             stack.pop_back();
+            area += input.calc_face_area(f);
             for (auto v : input.fv_range(f))
                 box.extend(to_eigen(input.point(v)));
             for (auto g : input.ff_range(f))
@@ -81,7 +88,20 @@ void check_component_sizes(const TriMesh& input, double spacing, double delta)
         const double diagonal = box.diagonal().norm();
         smallest = std::min(smallest, diagonal);
         too_small += diagonal < spacing ? 1 : 0;
+        // Area over diagonal: the width of a strip, the circumference of a tube. Below the spacing not even one
+        // sample fits across it (a tube of 100:1 at delta 5% would be flattened into a few folded faces).
+        const double width = diagonal > 0.0 ? area / diagonal : 0.0;
+        if (diagonal >= spacing) {
+            thinnest = std::min(thinnest, width);
+            too_thin += width < spacing ? 1 : 0;
+        }
     }
+    if (too_small == 0 && too_thin > 0)
+        throw InvalidInput(std::to_string(too_thin) + " of the input's " + std::to_string(count) +
+                           " components are thinner than the sample spacing (delta " + std::to_string(delta) + ", " +
+                           std::to_string(spacing) + "): the thinnest has an area over bounding-box diagonal (the width of a "
+                           "strip, the circumference of a tube) of " + std::to_string(thinnest) +
+                           ": use a smaller delta or --faces");
     if (too_small > 0)
         throw InvalidInput(std::to_string(too_small) + " of the input's " + std::to_string(count) +
                            " components are smaller than the sample spacing (delta " + std::to_string(delta) + ", " +
@@ -192,7 +212,7 @@ int region_cap(const TriMesh& mesh, double delta)
     if (!(spacing > 0.0))
         return 1;
     const double expected_faces = surface_area(mesh) / (spacing * spacing);
-    return std::max(1, static_cast<int>(std::lround(expected_faces / 16.0)));
+    return std::max(1, static_cast<int>(std::lround(expected_faces / kFacesPerRegion)));
 }
 
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
@@ -219,7 +239,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             vsa.progress = options.progress;
             if (vsa.regions == 0) {
                 // The count follows the surface's structure (an L2,1 tolerance), kept between a quarter of the
-                // cap and the cap: a region should carry at least about 16 output faces at this delta (or its
+                // cap and the cap: a region should carry at least about 8 output faces at this delta (or its
                 // samples leave no room for curves), and not so many that it is far from flat (organic shapes).
                 if (!(vsa.tolerance > 0.0))
                     vsa.tolerance = 0.05;

@@ -66,7 +66,7 @@ struct RemeshResult {
 double surface_area(const TriMesh& mesh);
 
 /// The largest region count chosen automatically at spacing `delta` (fraction of the diagonal): the surface
-/// area over 16 squares of side delta, so each region carries about 16 output faces or more.
+/// area over 8 squares of side delta, so each region carries about 8 output faces or more.
 int region_cap(const TriMesh& mesh, double delta);
 
 /// Remeshes a manifold triangle mesh. Throws InvalidInput for bad options or an empty mesh.
