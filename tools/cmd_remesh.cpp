@@ -131,9 +131,11 @@ int run_remesh(const RemeshArgs& args)
 
     const auto t0 = std::chrono::steady_clock::now();
     if (args.faces > 0) {
-        // An output face covers about delta^2 of the surface: start from there.
+        // An output face covers about delta^2 / 2 of the surface (measured on the paper's models: the corners and
+        // short arcs of the boundaries add samples): start from there. The region count is chosen on this first
+        // run and kept while delta is corrected.
         const double diag = remesh::bounding_box_diagonal(in.mesh);
-        opt.delta = std::clamp(std::sqrt(remesh::surface_area(in.mesh) / args.faces) / diag, 1e-4, 0.5);
+        opt.delta = std::clamp(std::sqrt(2.0 * remesh::surface_area(in.mesh) / args.faces) / diag, 1e-4, 0.5);
     }
     remesh::RemeshResult res = remesh::remesh(in.mesh, opt);
     if (args.faces > 0) {
