@@ -1,4 +1,4 @@
-// The state of a VSA segmentation shared by its three parts: Lloyd iterations and seeding (vsa.cpp), tentative teleporting (vsa_teleport.cpp), splitting of non-disk regions (vsa_split.cpp) (paper Section 3).
+// The state of a VSA segmentation shared by its three parts: Lloyd iterations and seeding (vsa.cpp), tentative teleporting (vsa_teleport.cpp), splitting, smoothing and given labelings (vsa_split.cpp) (paper Section 3).
 #pragma once
 
 #include "bucket_queue.h"

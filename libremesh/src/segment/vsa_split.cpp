@@ -1,4 +1,4 @@
-// Splitting of VSA regions that are not topological disks (closed, or with a handle) so that each can be mapped to the plane (paper Section 3).
+// Reshaping VSA regions after relaxation: splitting regions that are not topological disks (closed, or with a handle) or too far from flat, smoothing zigzag boundaries, taking a given labeling (paper Section 3).
 #include "vsa_impl.h"
 
 #include "remesh/core/errors.h"

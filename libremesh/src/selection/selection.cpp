@@ -1,4 +1,4 @@
-// Combinatorial curve selection: greedy phase I, steepest-descent phase II, escape phase III (paper Section 6.1).
+// Combinatorial curve selection: greedy phase I, steepest-descent phase II, escape phase III (paper Section 6.1), and an optional annealing search (Section 9).
 #include "remesh/selection/selection.h"
 
 #include "configuration.h"
