@@ -259,7 +259,8 @@ private:
 
     // The turn angle (degrees) at the start of path[i]: between the chords to the path points a window
     // before and after it, the window being corner_window long (at least one edge; truncated at the path's
-    // ends) or, when that is 0, kCornerWindow edges each side (fewer, the same both sides, near the ends).
+    // ends) or, when that is 0, kCornerWindow edges each side (fewer, the same both sides, near the ends), more
+    // where those are shorter than min_corner_window.
     double turn_angle(const Path& path, int i) const
     {
         const int n = static_cast<int>(path.size());
@@ -272,6 +273,14 @@ private:
                 ++ahead;
         } else {
             back = ahead = std::min({kCornerWindow, i, n - i});
+            // On a fine mesh three edges are a short stretch: widen both sides alike up to min_corner_window.
+            const auto chord_back = [&] { return (p - point(from(path[i - back]))).norm(); };
+            const auto chord_ahead = [&] { return (point(to(path[i + ahead - 1])) - p).norm(); };
+            while (options_.min_corner_window > 0.0 && back < i && ahead < n - i &&
+                   std::min(chord_back(), chord_ahead()) < options_.min_corner_window) {
+                ++back;
+                ++ahead;
+            }
         }
         return turn_between(p - point(from(path[i - back])), point(to(path[i + ahead - 1])) - p);
     }

@@ -48,6 +48,8 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("the weights w_tri, w_pent and w_t must not be negative");
     if (!(o.corner_window_fraction >= 0.0) || !(o.arc_fit_fraction >= 0.0) || !(o.collapse_fraction >= 0.0) || !(o.collapse_fraction < 0.5))
         throw InvalidInput("corner_window_fraction and arc_fit_fraction must not be negative and collapse_fraction must be in [0, 0.5)");
+    if (!(o.min_corner_window_fraction >= 0.0))
+        throw InvalidInput("min_corner_window_fraction must not be negative");
     if (o.anneal_rounds < 0)
         throw InvalidInput("anneal_rounds must not be negative");
     if (!(o.max_angle_distortion > 0.0) || o.max_flatness_splits < 0)
@@ -263,6 +265,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         // angles and tangents.
         GraphOptions gopt;
         gopt.corner_window = options.corner_window_fraction * spacing;
+        gopt.min_corner_window = options.min_corner_window_fraction * spacing;
         gopt.fit_tolerance = options.arc_fit_fraction * spacing;
         ConstraintOptions copt;
         copt.delta = options.delta;

@@ -35,6 +35,9 @@ struct GraphOptions {
     double corner_window = 0.0;     ///< length (mesh units) of the chords each side over which the turn is measured;
                                     ///< 0 = three edges. Wiggles of the edge path shorter than the window are no
                                     ///< corners (RemeshOptions::corner_window_fraction sets it from the spacing).
+    double min_corner_window = 0.0; ///< with corner_window 0: the three edges each side are widened (alike) until both
+                                    ///< chords are at least this long, so a finer tessellation of the same surface
+                                    ///< does not turn its wiggles into corners (mesh units; 0 = three edges exactly)
     double fit_tolerance = 0.0;     ///< an arc whose cubic (equation 1) misses its edge path by more than this (mesh
                                     ///< units) is split at its worst vertex; 0 = no such split
     int min_arcs_per_loop = 3;      ///< loops with fewer arcs get extra anchors, so every arc can be fitted by a cubic

@@ -29,6 +29,8 @@ struct RemeshOptions {
     double feature_angle_deg = 40.0;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
     double corner_window_fraction = 0.0; ///< arcs are split where they turn by more than 60 degrees over this times the
                                          ///< sample spacing; 0 = over three mesh edges
+    double min_corner_window_fraction = 0.2; ///< with corner_window_fraction 0, the three-edge window is at least
+                                             ///< this times the spacing (GraphOptions::min_corner_window)
     double arc_fit_fraction = 0.25;    ///< an arc whose cubic misses its edge path by more than this times the spacing is
                                       ///< split (0 = never)
     bool paper_spacing = false;       ///< true: every arc gets the sample count of spacing closest to delta (none inside an
