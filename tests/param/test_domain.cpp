@@ -182,6 +182,39 @@ TEST(ParametrizeRegions, ResultsDoNotDependOnTheThreadCount)
     }
 }
 
+TEST(ParametrizeRegions, ReusedMapsGiveTheSameResult)
+{
+    // Maps of an earlier run are taken for regions with the same faces; a map of a region whose faces differ
+    // (here: offered under a shifted face list) is solved again. Either way the result is the fresh one.
+    auto grid = test::make_frame_with_hole(12, 4, 8, 3.0);
+    grid.mesh = test::lift_to_paraboloid(grid.mesh, 0.3);
+    const auto fresh = run(grid, 0.03);
+    std::vector<RegionParam> earlier = fresh.result.params;
+    ASSERT_GE(earlier.size(), 2u);
+    earlier.back().faces.pop_back(); // no longer the region's faces: must not be taken
+    earlier.back().uv.assign(earlier.back().uv.size(), Vec2::Zero());
+    ParamOptions options;
+    options.reuse = earlier;
+    const ParamResult again = parametrize_regions(fresh.mesh, fresh.grid.face_region, fresh.grid.graph, fresh.constraints, options);
+    ASSERT_EQ(again.params.size(), fresh.result.params.size());
+    for (std::size_t r = 0; r < again.params.size(); ++r) {
+        EXPECT_EQ(again.params[r].region, static_cast<int>(r));
+        EXPECT_EQ(again.params[r].faces, fresh.result.params[r].faces);
+        EXPECT_EQ(again.params[r].uv, fresh.result.params[r].uv) << "region " << r;
+        ASSERT_EQ(again.domains[r].loops.size(), fresh.result.domains[r].loops.size());
+        for (std::size_t l = 0; l < again.domains[r].loops.size(); ++l)
+            for (std::size_t i = 0; i < again.domains[r].loops[l].points.size(); ++i)
+                EXPECT_EQ(again.domains[r].loops[l].points[i].uv, fresh.result.domains[r].loops[l].points[i].uv);
+    }
+    // A map offered for the same faces is taken as it is (not solved again): a scaled copy comes back scaled.
+    std::vector<RegionParam> scaled = fresh.result.params;
+    for (Vec2& uv : scaled.front().uv)
+        uv *= 2.0;
+    options.reuse = scaled;
+    const ParamResult taken = parametrize_regions(fresh.mesh, fresh.grid.face_region, fresh.grid.graph, fresh.constraints, options);
+    EXPECT_EQ(taken.params.front().uv, scaled.front().uv);
+}
+
 TEST(ParametrizeRegions, InnerSampleTangentsAreTheInwardCurveNormals)
 {
     const auto p = run(test::make_two_halves(4, 6, 1.0, 1.5), 0.04);

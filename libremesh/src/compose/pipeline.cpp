@@ -301,7 +301,10 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             res.segmentation = split_regions(input, res.segmentation, bent, vsa);
             res.regions_split_for_flatness += static_cast<int>(bent.size());
             res.times.segmentation_s += seconds_since(t);
+            const std::vector<RegionParam> earlier = std::move(res.param.params); // regions left whole keep their map
+            popt.reuse = earlier;
             map_regions();
+            popt.reuse = {};
         }
 
         const int n = static_cast<int>(res.param.domains.size());

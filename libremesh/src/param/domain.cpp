@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <unordered_map>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -216,9 +217,20 @@ ParamResult parametrize_regions(const TriMesh& mesh, const std::vector<int>& fac
     result.domains.resize(num_regions);
     std::mutex progress_mutex;
     int done = 0;
+    // Earlier maps by their first face (a face is in one region of each run).
+    std::unordered_map<int, const RegionParam*> earlier;
+    for (const RegionParam& p : options.reuse)
+        if (!p.faces.empty())
+            earlier.emplace(p.faces.front(), &p);
     auto run_region = [&](int r) {
-        const auto local = param_detail::build_region_mesh(mesh, face_region, r, faces[r]);
-        result.params[r] = param_detail::parametrize_region_mesh(local, options.lscm);
+        const auto it = faces[r].empty() ? earlier.end() : earlier.find(faces[r].front());
+        if (it != earlier.end() && it->second->faces == faces[r]) {
+            result.params[r] = *it->second;
+            result.params[r].region = r;
+        } else {
+            const auto local = param_detail::build_region_mesh(mesh, face_region, r, faces[r]);
+            result.params[r] = param_detail::parametrize_region_mesh(local, options.lscm);
+        }
         result.domains[r] = RegionDomainBuilder(graph, constraints, options.domain, result.params[r]).build();
 #ifdef REMESH_CHECK_INVARIANTS
         check_invariants(result.params[r], result.domains[r], constraints);

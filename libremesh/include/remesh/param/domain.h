@@ -6,6 +6,7 @@
 #include "remesh/param/lscm.h"
 
 #include <numbers>
+#include <span>
 #include <vector>
 
 namespace remesh {
@@ -48,6 +49,8 @@ struct ParamOptions {
     DomainOptions domain;
     int threads = 0;          ///< worker threads over regions; 0 = hardware concurrency (results do not depend on it)
     ProgressCallback progress; ///< called with stage "parametrization"
+    std::span<const RegionParam> reuse; ///< maps of an earlier run on the same mesh: a region with exactly the faces of one
+                                        ///< of them takes that map instead of solving LSCM again (the result is the same)
 };
 
 struct ParamResult {
