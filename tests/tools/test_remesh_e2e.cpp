@@ -3,11 +3,15 @@
 #include "remesh/compose/stitch.h"
 #include "remesh/evaluation/projector.h"
 #include "remesh/io/io.h"
+#include "remesh/io/validate.h"
 
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -182,6 +186,51 @@ TEST(Tool, NonManifoldInputExitsOneAndWritesNothing)
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 1);
     EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Tool, EveryBrokenMeshOfTheDataIsRemeshedWithItsRepairsOrRefusedInOneLine)
+{
+    // Every bad_* mesh of MANIFEST.tsv through `quadmesh remesh` with defaults: exit 0 with a manifold output
+    // and, where validate() finds something repairable, a non-empty list of repairs in --stats; or exit 1 with
+    // one line on stderr and no output file. Nothing else (a crash is neither).
+    std::ifstream manifest(test::data_path("MANIFEST.tsv"));
+    ASSERT_TRUE(manifest) << "the shared data's MANIFEST.tsv";
+    std::vector<std::string> names;
+    for (std::string line; std::getline(manifest, line);)
+        if (line.rfind("bad_", 0) == 0)
+            names.push_back(line.substr(0, line.find('\t')));
+    ASSERT_GE(names.size(), 5u);
+    int remeshed = 0, refused = 0;
+    for (const std::string& name : names) {
+        SCOPED_TRACE(name);
+        const auto out = temp_path("bad.obj"), stats = temp_path("bad.json"), err = temp_path("bad.err");
+        const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path(name) + " -o " +
+                                out.string() + " --quiet --stats " + stats.string() + " 2>" + err.string();
+        const int status = std::system(cmd.c_str());
+        ASSERT_TRUE(WIFEXITED(status));
+        const int code = WEXITSTATUS(status);
+        if (code == 0) {
+            ++remeshed;
+            const PolygonMesh m = io::read_mesh(out.string());
+            EXPECT_FALSE(m.faces.empty());
+            EXPECT_EQ(count_non_manifold_edges(m), 0);
+            const io::MeshDiagnosis d = io::validate(io::read_mesh(test::data_path(name)));
+            const std::string json = read_file(stats.string());
+            if (d.duplicate_vertices + d.unreferenced_vertices + d.degenerate_faces > 0)
+                EXPECT_EQ(json.find("\"repairs\": []"), std::string::npos) << "repairs not listed: " << json.substr(0, 300);
+        } else {
+            ++refused;
+            EXPECT_EQ(code, 1);
+            EXPECT_FALSE(std::filesystem::exists(out));
+            const std::string message = read_file(err.string());
+            EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+            EXPECT_EQ(message.rfind("quadmesh remesh: ", 0), 0u) << message;
+        }
+        for (const auto& p : {out, stats, err})
+            std::filesystem::remove(p);
+    }
+    EXPECT_GT(remeshed, 0);
+    EXPECT_GT(refused, 0);
 }
 
 TEST(Tool, RemeshWritesStatsJson)
