@@ -98,17 +98,17 @@ void check_component_sizes(const TriMesh& input, double spacing, double delta)
             too_thin += width < spacing ? 1 : 0;
         }
     }
-    if (too_small == 0 && too_thin > 0)
-        throw InvalidInput(std::to_string(too_thin) + " of the input's " + std::to_string(count) +
-                           " components are thinner than the sample spacing (delta " + std::to_string(delta) + ", " +
-                           std::to_string(spacing) + "): the thinnest has an area over bounding-box diagonal (the width of a "
-                           "strip, the circumference of a tube) of " + std::to_string(thinnest) +
-                           ": use a smaller delta or --faces");
     if (too_small > 0)
         throw InvalidInput(std::to_string(too_small) + " of the input's " + std::to_string(count) +
                            " components are smaller than the sample spacing (delta " + std::to_string(delta) + ", " +
                            std::to_string(spacing) + "); the smallest has a bounding-box diagonal of " +
                            std::to_string(smallest) + ": use a smaller delta or --faces, or remove them");
+    if (too_thin > 0)
+        throw InvalidInput(std::to_string(too_thin) + " of the input's " + std::to_string(count) +
+                           " components are thinner than the sample spacing (delta " + std::to_string(delta) + ", " +
+                           std::to_string(spacing) + "): the thinnest has an area over bounding-box diagonal (the width of a "
+                           "strip, the circumference of a tube) of " + std::to_string(thinnest) +
+                           ": use a smaller delta or --faces");
 }
 
 /// Output faces whose normal (their area vector) points against the area-weighted normal of their region's

@@ -13,10 +13,10 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <unordered_map>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <unordered_map>
 
 namespace remesh {
 

@@ -94,20 +94,17 @@ int VsaSegmenter::Impl::smooth_boundaries()
         changed = false;
         for (int f = 0; f < faces_.size(); ++f) {
             const int a = labels_[f];
-            const auto& adj = faces_.adjacent[f];
-            int same = 0;
-            for (int g : adj)
-                same += g >= 0 && labels_[g] == a;
-            if (same != 1 || size[a] < 2)
-                continue;
-            int b = -1;
-            for (int i = 0; i < 3 && b < 0; ++i)
-                for (int j = i + 1; j < 3; ++j)
-                    if (adj[i] >= 0 && adj[j] >= 0 && labels_[adj[i]] != a && labels_[adj[i]] == labels_[adj[j]]) {
-                        b = labels_[adj[i]];
-                        break;
-                    }
-            if (b < 0)
+            // The labels across the three edges (-1 on the mesh boundary): one a, and twice the same b.
+            int same = 0, other[3] = {-1, -1, -1}, k = 0;
+            for (int g : faces_.adjacent[f]) {
+                const int l = g >= 0 ? labels_[g] : -1;
+                if (l == a)
+                    ++same;
+                else
+                    other[k++] = l;
+            }
+            const int b = other[0];
+            if (same != 1 || size[a] < 2 || b < 0 || other[1] != b)
                 continue;
             const Vec3& n = faces_.normal[f];
             if ((n - proxies_[b]).squaredNorm() > (n - proxies_[a]).squaredNorm() + slack)
