@@ -32,6 +32,7 @@ struct RemeshArgs {
            budget = defaults.selection_time_budget_s;
     double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
     bool paper_spacing = defaults.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
+    bool unpaired = !defaults.pair_irregular_faces;
     std::uint64_t seed = defaults.seed;
     bool quiet = false;
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
@@ -120,6 +121,7 @@ int run_remesh(const RemeshArgs& args)
     opt.corner_window_fraction = args.corner_window;
     opt.arc_fit_fraction = args.arc_fit;
     opt.paper_spacing = args.paper_spacing;
+    opt.pair_irregular_faces = !args.unpaired;
     opt.anneal_rounds = args.anneal;
     opt.vsa.smooth_boundaries = !args.rough_boundaries;
     opt.seed = args.seed;
@@ -179,6 +181,7 @@ int run_remesh(const RemeshArgs& args)
         row["input"] = args.input;
         row["repairs"] = in.repairs;
         row["folded_quads_split"] = res.folded_quads_split; // quads the lifting folded, split into two triangles
+        row["faces_paired"] = res.faces_paired; // pairs of triangles / pentagons replaced by quads
         row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
         row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
         // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).
@@ -225,6 +228,8 @@ Command register_remesh(CLI::App& parent)
                   "keep the segmentation's zigzag boundaries (no smoothing of faces that jut into a neighbour region)");
     app->add_flag("--paper-spacing", args->paper_spacing,
                   "sample every boundary arc at the spacing closest to delta, none inside arcs under 1.5 delta (default: one at least)");
+    app->add_flag("--unpaired", args->unpaired,
+                  "keep the selection's triangles and pentagons (default: two neighbouring ones whose union splits into quads of less energy become those quads)");
     app->add_option("--seed", args->seed, "random seed");
     app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
     app->add_option("--anneal", args->anneal,

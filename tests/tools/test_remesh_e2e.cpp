@@ -133,6 +133,31 @@ TEST(EndToEnd, RegionsTooFarFromFlatAreSplitOnce)
     EXPECT_EQ(count_boundary_edges(split.mesh), 0);
 }
 
+TEST(EndToEnd, PairingJoinsOddFacesOfTheSameSelection)
+{
+    // Pairing runs after the selection: it leaves every region's curves alone and removes two odd faces
+    // (triangles, pentagons) per pair it reports; the mesh stays closed and manifold.
+    RemeshOptions o = small_options();
+    o.pair_irregular_faces = false;
+    const RemeshResult off = remesh::remesh(fandisk().mesh, o);
+    const RemeshResult on = remesh::remesh(fandisk().mesh, small_options());
+    EXPECT_EQ(off.faces_paired, 0);
+    ASSERT_GT(on.faces_paired, 0);
+    ASSERT_EQ(on.selections.size(), off.selections.size());
+    const auto odd = [](const RegionMesh2D& m) {
+        return std::count_if(m.faces.begin(), m.faces.end(), [](const auto& f) { return f.size() == 3 || f.size() == 5; });
+    };
+    long removed = 0;
+    for (std::size_t r = 0; r < on.selections.size(); ++r) {
+        EXPECT_EQ(on.selections[r].selected, off.selections[r].selected) << r;
+        EXPECT_EQ(on.selections[r].mesh.points.size(), off.selections[r].mesh.points.size()) << r;
+        removed += odd(off.selections[r].mesh) - odd(on.selections[r].mesh);
+    }
+    EXPECT_EQ(removed, 2L * on.faces_paired);
+    EXPECT_EQ(count_non_manifold_edges(on.mesh), 0);
+    EXPECT_EQ(count_boundary_edges(on.mesh), 0);
+}
+
 TEST(EndToEnd, BoundarySamplesAreSharedByBothRegions)
 {
     const RemeshResult res = remesh::remesh(fandisk().mesh, small_options());

@@ -353,8 +353,15 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         std::vector<LiftedRegion> lifted(n);
         {
             StageProgress progress(options.progress, "compose", n);
+            std::vector<int> paired(n, 0);
+            PairingOptions pairing;
+            pairing.energy.w_tri = options.w_tri;
+            pairing.energy.w_pent = options.w_pent;
+            pairing.energy.w_t = options.w_t;
             for_each_region(n, [&](int r) {
                 RegionMesh2D& m = res.selections[r].mesh;
+                if (options.pair_irregular_faces)
+                    paired[r] = pair_irregular_faces(m, pairing).pairs;
                 relax(m);
                 const RegionLifter lifter(input, res.param.params[r]);
                 LiftedRegion& out = lifted[r];
@@ -368,6 +375,8 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
                 }
                 progress.step();
             });
+            for (int p : paired)
+                res.faces_paired += p;
         }
         StitchOptions stitch;
         stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);

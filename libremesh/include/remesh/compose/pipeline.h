@@ -35,6 +35,8 @@ struct RemeshOptions {
                                       ///< split (0 = never)
     bool paper_spacing = false;       ///< true: every arc gets the sample count of spacing closest to delta (none inside an
                                       ///< arc shorter than 1.5 delta); false: one inner sample at least on arcs over delta / 2
+    bool pair_irregular_faces = true; ///< beyond the paper: neighbouring triangles and pentagons of a region that split into
+                                      ///< well-shaped quads are replaced by them (pair_irregular_faces)
     double max_angle_distortion = 1.0; ///< a VSA region whose map has a larger angle distortion (RegionParam) is too far
                                        ///< from flat: it is split in two and remapped
     int max_flatness_splits = 3;      ///< rounds of such splits (0 = never split)
@@ -59,6 +61,7 @@ struct RemeshResult {
     std::vector<SelectionResult> selections; ///< per region
     StageTimes times;
     int folded_quads_split = 0; ///< quads that lifting folded in 3D (scaled Jacobian <= 0), split into two triangles
+    int faces_paired = 0;       ///< pairs of neighbouring triangles / pentagons replaced by quads (pair_irregular_faces)
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)

@@ -1,0 +1,195 @@
+// Neighbouring triangles and pentagons of a region's planar mesh joined and split into quads (beyond the paper's Section 7).
+#include "remesh/core/element_energy.h"
+#include "remesh/core/errors.h"
+#include "remesh/meshing/meshing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <unordered_map>
+
+namespace remesh {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Split {
+    double score = kInf;                 ///< sum of E_q of its quads
+    std::vector<std::vector<int>> quads; ///< as vertex ids
+};
+
+using EdgeMap = std::unordered_map<std::uint64_t, std::vector<int>>; ///< undirected edge -> faces that have it
+
+std::uint64_t edge_key(int a, int b)
+{
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+}
+
+class QuadSplitter {
+public:
+    QuadSplitter(const RegionMesh2D& mesh, const EdgeMap& edges, const PairingOptions& options)
+        : mesh_(mesh), edges_(edges), options_(options)
+    {
+    }
+
+    /// Energy of a quad (by vertex ids), infinity unless every interior angle lies in the allowed range.
+    double quad_score(const std::vector<int>& q) const
+    {
+        std::vector<Vec2> p;
+        for (int v : q)
+            p.push_back(mesh_.points[v].uv);
+        if (!(signed_area(std::span<const Vec2>(p)) > 0.0))
+            return kInf;
+        for (double a : interior_angles(std::span<const Vec2>(p)))
+            if (!(a >= options_.min_angle_deg * kDeg && a <= options_.max_angle_deg * kDeg))
+                return kInf;
+        return element_energy(std::span<const Vec2>(p), options_.energy).energy;
+    }
+
+    /// Equation (2)'s rating of a face (by vertex ids), T-joints recognized.
+    double face_energy(const std::vector<int>& f) const
+    {
+        std::vector<Vec2> p;
+        for (int v : f)
+            p.push_back(mesh_.points[v].uv);
+        return element_energy(std::span<const Vec2>(p), options_.energy).energy;
+    }
+
+    /// The split of an even polygon into quads (by diagonals) of least total energy.
+    Split best(const std::vector<int>& poly) const
+    {
+        const int n = static_cast<int>(poly.size());
+        Split s;
+        if (n == 4) {
+            s.score = quad_score(poly);
+            if (s.score < kInf)
+                s.quads.push_back(poly);
+            return s;
+        }
+        // Diagonal from corner 0 to corner j (odd), leaving two even parts of at least four corners.
+        for (int i = 0; i < n; ++i)
+            for (int j = 3; j <= n - 3; j += 2) {
+                if (edges_.count(edge_key(poly[i], poly[(i + j) % n])))
+                    continue; // the two corners are joined elsewhere already: no second edge between them
+                std::vector<int> a, b;
+                for (int k = 0; k <= j; ++k)
+                    a.push_back(poly[(i + k) % n]);
+                for (int k = j; k <= n; ++k)
+                    b.push_back(poly[(i + k) % n]);
+                const Split sa = best(a);
+                if (!(sa.score < s.score))
+                    continue;
+                const Split sb = best(b);
+                const double score = sa.score + sb.score;
+                if (score < s.score) {
+                    s.score = score;
+                    s.quads = sa.quads;
+                    s.quads.insert(s.quads.end(), sb.quads.begin(), sb.quads.end());
+                }
+            }
+        return s;
+    }
+
+private:
+    const RegionMesh2D& mesh_;
+    const EdgeMap& edges_;
+    const PairingOptions& options_;
+};
+
+/// The polygon of faces f and g (counter-clockwise) joined along their common edge a -> b of f; empty when the
+/// result is not a simple polygon.
+std::vector<int> join(const std::vector<int>& f, const std::vector<int>& g, int a, int b)
+{
+    const auto rotated = [](const std::vector<int>& face, int first) {
+        std::vector<int> r(face.size());
+        const auto it = std::find(face.begin(), face.end(), first);
+        std::rotate_copy(face.begin(), it, face.end(), r.begin());
+        return r;
+    };
+    const std::vector<int> fr = rotated(f, b); // b ... a
+    const std::vector<int> gr = rotated(g, a); // a ... b
+    std::vector<int> out(fr.begin(), fr.end());
+    out.insert(out.end(), gr.begin() + 1, gr.end() - 1);
+    std::vector<int> sorted = out;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        return {};
+    return out;
+}
+
+} // namespace
+
+PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& options)
+{
+    if (!(options.min_angle_deg >= 0.0 && options.min_angle_deg < options.max_angle_deg && options.max_angle_deg <= 180.0))
+        throw InvalidInput("pair_irregular_faces: the quad angle range must lie within [0, 180] degrees");
+    PairingResult result;
+    const int n = static_cast<int>(mesh.points.size());
+    EdgeMap edge_faces;
+    const auto key = edge_key;
+    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+        const auto& face = mesh.faces[f];
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int a = face[k], b = face[(k + 1) % face.size()];
+            if (a < 0 || a >= n || b < 0 || b >= n)
+                throw InvalidInput("pair_irregular_faces: face " + std::to_string(f) + " has a vertex index out of range");
+            edge_faces[key(a, b)].push_back(f);
+        }
+    }
+    const auto odd = [&](int f) { return mesh.faces[f].size() == 3 || mesh.faces[f].size() == 5; };
+
+    struct Candidate {
+        double score;
+        int f, g;
+        std::vector<std::vector<int>> quads;
+    };
+    std::vector<Candidate> candidates;
+    const QuadSplitter splitter(mesh, edge_faces, options);
+    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+        if (!odd(f))
+            continue;
+        const auto& face = mesh.faces[f];
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int a = face[k], b = face[(k + 1) % face.size()];
+            const std::vector<int>& both = edge_faces[key(a, b)];
+            if (both.size() != 2)
+                continue; // a boundary edge of the region (or a broken one): it stays
+            const int g = both[0] == f ? both[1] : both[0];
+            if (g <= f || !odd(g))
+                continue;
+            const std::vector<int> joined = join(face, mesh.faces[g], a, b);
+            if (joined.empty() || joined.size() > 8)
+                continue;
+            Split s = splitter.best(joined);
+            const double gain = s.score - splitter.face_energy(face) - splitter.face_energy(mesh.faces[g]);
+            if (gain < 0.0)
+                candidates.push_back({gain, f, g, std::move(s.quads)});
+        }
+    }
+    // Best pairs first; a face joins one pair at most.
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+        return x.score != y.score ? x.score < y.score : std::pair(x.f, x.g) < std::pair(y.f, y.g);
+    });
+    std::vector<char> used(mesh.faces.size(), 0);
+    std::vector<std::vector<int>> added;
+    for (Candidate& c : candidates) {
+        if (used[c.f] || used[c.g])
+            continue;
+        used[c.f] = used[c.g] = 1;
+        ++result.pairs;
+        for (auto& q : c.quads)
+            added.push_back(std::move(q));
+    }
+    if (result.pairs == 0)
+        return result;
+    std::vector<std::vector<int>> faces;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+        if (!used[f])
+            faces.push_back(std::move(mesh.faces[f]));
+    faces.insert(faces.end(), std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
+    mesh.faces = std::move(faces);
+    return result;
+}
+
+} // namespace remesh

@@ -1,0 +1,189 @@
+// Tests of the joining of neighbouring triangles and pentagons into quads (beyond the paper's Section 7).
+#include "remesh/core/element_energy.h"
+#include "remesh/core/errors.h"
+#include "remesh/meshing/meshing.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <map>
+#include <set>
+
+namespace remesh {
+namespace {
+
+RegionMesh2D make_mesh(const std::vector<Vec2>& uv, std::vector<std::vector<int>> faces, const std::set<int>& interior = {})
+{
+    RegionMesh2D m;
+    for (std::size_t i = 0; i < uv.size(); ++i) {
+        MeshPoint2D p;
+        p.uv = uv[i];
+        if (!interior.count(static_cast<int>(i)))
+            p.loop = 0, p.index = static_cast<int>(i);
+        m.points.push_back(p);
+    }
+    m.faces = std::move(faces);
+    return m;
+}
+
+double area(const RegionMesh2D& m)
+{
+    double a = 0.0;
+    for (const auto& f : m.faces) {
+        std::vector<Vec2> p;
+        for (int v : f)
+            p.push_back(m.points[v].uv);
+        a += signed_area(std::span<const Vec2>(p));
+    }
+    return a;
+}
+
+double energy(const RegionMesh2D& m, const ElementEnergyOptions& o)
+{
+    double e = 0.0;
+    for (const auto& f : m.faces) {
+        std::vector<Vec2> p;
+        for (int v : f)
+            p.push_back(m.points[v].uv);
+        e += element_energy(std::span<const Vec2>(p), o).energy;
+    }
+    return e;
+}
+
+/// Directed edges that only one face has: the region's boundary.
+std::set<std::pair<int, int>> boundary_edges(const RegionMesh2D& m)
+{
+    std::map<std::pair<int, int>, int> count;
+    for (const auto& f : m.faces)
+        for (std::size_t k = 0; k < f.size(); ++k)
+            ++count[{std::min(f[k], f[(k + 1) % f.size()]), std::max(f[k], f[(k + 1) % f.size()])}];
+    std::set<std::pair<int, int>> b;
+    for (const auto& f : m.faces)
+        for (std::size_t k = 0; k < f.size(); ++k) {
+            const std::pair<int, int> e{std::min(f[k], f[(k + 1) % f.size()]), std::max(f[k], f[(k + 1) % f.size()])};
+            if (count[e] == 1)
+                b.insert({f[k], f[(k + 1) % f.size()]});
+        }
+    return b;
+}
+
+/// Whether `face` is the cycle `cycle` (any rotation, same orientation).
+bool same_cycle(std::vector<int> face, const std::vector<int>& cycle)
+{
+    for (std::size_t r = 0; r < face.size(); ++r) {
+        if (face == cycle)
+            return true;
+        std::rotate(face.begin(), face.begin() + 1, face.end());
+    }
+    return false;
+}
+
+// A 2 x 1 rectangle with the midpoints of its long sides, cut from (1, 0) to (0, 1): a triangle and a pentagon.
+const std::vector<Vec2> kRectangle = {{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}};
+
+TEST(Pairing, TriangleAndPentagonBecomeTwoSquares)
+{
+    for (double s : {1e-3, 1.0, 1e3}) {
+        std::vector<Vec2> uv;
+        for (const Vec2& p : kRectangle)
+            uv.push_back(s * p);
+        RegionMesh2D m = make_mesh(uv, {{0, 1, 5}, {1, 2, 3, 4, 5}});
+        const RegionMesh2D before = m;
+        const PairingOptions opt;
+        const PairingResult r = pair_irregular_faces(m, opt);
+        EXPECT_EQ(r.pairs, 1);
+        ASSERT_EQ(m.faces.size(), 2u);
+        for (const auto& f : m.faces)
+            EXPECT_TRUE(same_cycle(f, {0, 1, 4, 5}) || same_cycle(f, {1, 2, 3, 4})) << s;
+        EXPECT_EQ(m.points.size(), before.points.size());
+        EXPECT_NEAR(area(m), area(before), 1e-12 * s * s);
+        EXPECT_EQ(boundary_edges(m), boundary_edges(before));
+        EXPECT_NEAR(energy(m, opt.energy), 0.0, 1e-9); // two squares
+        EXPECT_LT(energy(m, opt.energy), energy(before, opt.energy));
+    }
+}
+
+TEST(Pairing, TwoTrianglesOfASquareBecomeOneQuad)
+{
+    RegionMesh2D m = make_mesh({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 1, 2}, {0, 2, 3}});
+    EXPECT_EQ(pair_irregular_faces(m).pairs, 1);
+    ASSERT_EQ(m.faces.size(), 1u);
+    EXPECT_TRUE(same_cycle(m.faces[0], {0, 1, 2, 3}));
+}
+
+TEST(Pairing, TwoPentagonsOfARectangleBecomeThreeSquares)
+{
+    // A 3 x 1 rectangle with its long sides sampled at 1 and 2, cut from (1, 0) to (2, 1).
+    RegionMesh2D m = make_mesh({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {2, 1}, {1, 1}, {0, 1}},
+                               {{0, 1, 5, 6, 7}, {1, 2, 3, 4, 5}});
+    const RegionMesh2D before = m;
+    EXPECT_EQ(pair_irregular_faces(m).pairs, 1);
+    ASSERT_EQ(m.faces.size(), 3u);
+    for (const auto& f : m.faces)
+        EXPECT_EQ(f.size(), 4u);
+    EXPECT_NEAR(area(m), area(before), 1e-12);
+    EXPECT_EQ(boundary_edges(m), boundary_edges(before));
+}
+
+TEST(Pairing, PairWhoseQuadsWouldBeWorseIsKept)
+{
+    // A regular pentagon and the equilateral triangle on its bottom edge both rate 0: any quads rate more.
+    std::vector<Vec2> uv;
+    for (int k = 0; k < 5; ++k) {
+        const double a = (90.0 + 72.0 * k) * std::numbers::pi / 180.0;
+        uv.emplace_back(std::cos(a), std::sin(a));
+    }
+    const double edge = (uv[3] - uv[2]).norm();
+    uv.emplace_back(0.0, uv[2].y() - edge * std::sqrt(3.0) / 2.0);
+    RegionMesh2D m = make_mesh(uv, {{0, 1, 2, 3, 4}, {3, 2, 5}});
+    const RegionMesh2D before = m;
+    EXPECT_EQ(pair_irregular_faces(m).pairs, 0);
+    EXPECT_EQ(m.faces, before.faces);
+    // A triangle next to a quad is no pair.
+    RegionMesh2D tq = make_mesh({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 1.8}}, {{0, 1, 2, 3}, {3, 2, 4}});
+    EXPECT_EQ(pair_irregular_faces(tq).pairs, 0);
+}
+
+TEST(Pairing, EachFaceJoinsOnePairAtMost)
+{
+    // Pentagon A (its left side bent out to (-0.5, 0.5)), triangle T, pentagon B (a T-joint at (2, 1)). T pairs with
+    // B into two squares and with A into a parallelogram and a kite, both lower than the faces they replace; the
+    // better pair (B) wins and A stays.
+    RegionMesh2D m = make_mesh({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {2, 1}, {1, 1}, {0, 1}, {-0.5, 0.5}},
+                               {{0, 1, 6, 7, 8}, {1, 2, 6}, {2, 3, 4, 5, 6}});
+    const RegionMesh2D before = m;
+    EXPECT_EQ(pair_irregular_faces(m).pairs, 1);
+    ASSERT_EQ(m.faces.size(), 3u);
+    EXPECT_EQ(std::count(m.faces.begin(), m.faces.end(), before.faces[0]), 1);
+    int squares = 0;
+    for (const auto& f : m.faces)
+        squares += same_cycle(f, {1, 2, 5, 6}) || same_cycle(f, {2, 3, 4, 5});
+    EXPECT_EQ(squares, 2);
+    EXPECT_NEAR(area(m), area(before), 1e-12);
+    EXPECT_EQ(boundary_edges(m), boundary_edges(before));
+}
+
+TEST(Pairing, NoDiagonalWhereAnEdgeIsAlready)
+{
+    // The rectangle's pair splits well only along (1, 0) - (1, 1); with those two points joined by another face's
+    // edge, that split would make a double edge, and the other splits keep a corner of 180 degrees.
+    RegionMesh2D m = make_mesh({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {0, 1}, {1.5, 0.5}},
+                               {{0, 1, 5}, {1, 2, 3, 4, 5}, {4, 1, 6}}, {6});
+    EXPECT_EQ(pair_irregular_faces(m).pairs, 0);
+}
+
+TEST(Pairing, RejectsBadInput)
+{
+    RegionMesh2D m = make_mesh({{0, 0}, {1, 0}, {1, 1}}, {{0, 1, 3}});
+    EXPECT_THROW(pair_irregular_faces(m), InvalidInput);
+    RegionMesh2D ok = make_mesh({{0, 0}, {1, 0}, {1, 1}}, {{0, 1, 2}});
+    PairingOptions o;
+    o.min_angle_deg = 120.0;
+    o.max_angle_deg = 90.0;
+    EXPECT_THROW(pair_irregular_faces(ok, o), InvalidInput);
+}
+
+} // namespace
+} // namespace remesh
