@@ -1,4 +1,4 @@
-# libFuzzer targets for the mesh readers and the validation (clang only: -DREMESH_BUILD_FUZZ=ON, see scripts/fuzz).
+# libFuzzer targets for the mesh readers, the validation and the whole remesh path (clang only: -DREMESH_BUILD_FUZZ=ON, see scripts/fuzz).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "REMESH_BUILD_FUZZ needs clang with libFuzzer (configure with CC=clang CXX=clang++)")
 endif()
@@ -12,11 +12,17 @@ foreach(name ${REMESH_FUZZ_TARGETS})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
+# The whole remesh path on fuzzed OBJ input (slow per input: remesh runs every stage).
+add_executable(fuzz_remesh fuzz_remesh.cpp)
+target_include_directories(fuzz_remesh PRIVATE ${PROJECT_SOURCE_DIR}/libremesh/src)
+target_link_libraries(fuzz_remesh PRIVATE remesh remesh_io)
+target_link_options(fuzz_remesh PRIVATE -fsanitize=fuzzer)
+
 # Writes the seed corpora (every format) from the shared meshes: small ones whole, slices of large ones.
 add_executable(fuzz_make_corpus make_corpus.cpp)
 target_include_directories(fuzz_make_corpus PRIVATE ${PROJECT_SOURCE_DIR}/libremesh/src)
 target_link_libraries(fuzz_make_corpus PRIVATE remesh_io)
 add_custom_target(fuzz_all DEPENDS fuzz_make_corpus)
-foreach(name ${REMESH_FUZZ_TARGETS})
+foreach(name ${REMESH_FUZZ_TARGETS} remesh)
   add_dependencies(fuzz_all fuzz_${name})
 endforeach()

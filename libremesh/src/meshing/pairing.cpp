@@ -1,13 +1,17 @@
 // Neighbouring triangles and pentagons of a region's planar mesh joined and split into quads (beyond the paper's Section 7).
 #include "remesh/core/element_energy.h"
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 #include "remesh/meshing/meshing.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <string>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace remesh {
 namespace {
