@@ -1,4 +1,4 @@
-// libFuzzer target: the whole remesh path (quadmesh remesh) on any OBJ the reader accepts: only typed errors may escape, and a result is a manifold mesh.
+// libFuzzer target: the whole remesh path (quadmesh remesh, delta 20%) on any OBJ the reader accepts: only typed errors may escape, and a result is a manifold mesh.
 #include "fuzz_common.h"
 
 #include "remesh/compose/pipeline.h"
@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
     }
     // The checks of the tool's input path (tools/input.cpp), then repair, the half-edge mesh and remesh with the
-    // defaults, on one thread. Only remesh::Error may escape.
+    // defaults but a coarse spacing (20%: a few dozen faces, so the instrumented build takes well under a second
+    // per input), on one thread. Only remesh::Error may escape.
     const remesh::io::MeshDiagnosis d = remesh::io::validate(m);
     if (d.faces == 0 || d.non_finite_coordinates > 0 || d.out_of_range_indices > 0 || d.faces > 2000)
         return 0;
@@ -51,6 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const remesh::TriMesh mesh = remesh::build_trimesh(m);
         remesh::RemeshOptions o;
         o.threads = 1;
+        o.delta = 0.2;
         o.selection_time_budget_s = 2.0;
         check_result(mesh, remesh::remesh(mesh, o));
     } catch (const remesh::Error&) {
