@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         remesh::RemeshOptions o;
         o.threads = 1;
         o.delta = 0.2;
-        o.selection_time_budget_s = 2.0;
+        o.selection_time_budget_s = 0.5;
         check_result(mesh, remesh::remesh(mesh, o));
     } catch (const remesh::Error&) {
     }
