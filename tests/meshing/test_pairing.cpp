@@ -127,28 +127,6 @@ TEST(Pairing, TwoPentagonsOfARectangleBecomeThreeSquares)
     EXPECT_EQ(boundary_edges(m), boundary_edges(before));
 }
 
-TEST(Pairing, OddFacesWithAQuadBetweenBecomeSquares)
-{
-    // A 3 x 1 rectangle cut into a triangle, a parallelogram and a pentagon (a T-joint at (2, 1)): the two odd
-    // faces do not touch, the three faces together are three unit squares.
-    RegionMesh2D m = make_mesh({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {2, 1}, {1, 1}, {0, 1}},
-                               {{0, 1, 7}, {1, 2, 6, 7}, {2, 3, 4, 5, 6}});
-    const RegionMesh2D before = m;
-    PairingOptions direct_only;
-    direct_only.through_quads = false;
-    RegionMesh2D untouched = m;
-    EXPECT_EQ(pair_irregular_faces(untouched, direct_only).pairs, 0);
-    EXPECT_EQ(untouched.faces, before.faces);
-    EXPECT_EQ(pair_irregular_faces(m).pairs, 1);
-    ASSERT_EQ(m.faces.size(), 3u);
-    int squares = 0;
-    for (const auto& f : m.faces)
-        squares += same_cycle(f, {0, 1, 6, 7}) || same_cycle(f, {1, 2, 5, 6}) || same_cycle(f, {2, 3, 4, 5});
-    EXPECT_EQ(squares, 3);
-    EXPECT_NEAR(area(m), area(before), 1e-12);
-    EXPECT_EQ(boundary_edges(m), boundary_edges(before));
-}
-
 TEST(Pairing, PairWhoseQuadsWouldBeWorseIsKept)
 {
     // A regular pentagon and the equilateral triangle on its bottom edge both rate 0: any quads rate more.

@@ -144,68 +144,43 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
     const auto odd = [&](int f) { return mesh.faces[f].size() == 3 || mesh.faces[f].size() == 5; };
 
     struct Candidate {
-        double score;            ///< energy of the quads minus that of the faces they replace (negative)
-        std::vector<int> faces;  ///< the faces replaced: two odd ones, or two odd ones and the quad between
+        double score;
+        int f, g;
         std::vector<std::vector<int>> quads;
     };
     std::vector<Candidate> candidates;
     const QuadSplitter splitter(mesh, edge_faces, options);
-    const auto across = [&](int f, int a, int b) { // the other face at edge a-b of f, -1 on the region boundary
-        const std::vector<int>& both = edge_faces[key(a, b)];
-        return both.size() != 2 ? -1 : both[0] == f ? both[1] : both[0];
-    };
-    const auto consider = [&](std::vector<int> faces, const std::vector<int>& joined) {
-        if (joined.empty() || joined.size() > 10)
-            return;
-        Split s = splitter.best(joined);
-        double gain = s.score;
-        for (int f : faces)
-            gain -= splitter.face_energy(mesh.faces[f]);
-        if (gain < 0.0)
-            candidates.push_back({gain, std::move(faces), std::move(s.quads)});
-    };
     for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
         if (!odd(f))
             continue;
         const auto& face = mesh.faces[f];
         for (std::size_t k = 0; k < face.size(); ++k) {
             const int a = face[k], b = face[(k + 1) % face.size()];
-            const int g = across(f, a, b);
-            if (g < 0)
-                continue; // a boundary edge of the region stays
-            if (odd(g)) {
-                if (g > f)
-                    consider({f, g}, join(face, mesh.faces[g], a, b));
+            const std::vector<int>& both = edge_faces[key(a, b)];
+            if (both.size() != 2)
+                continue; // a boundary edge of the region (or a broken one): it stays
+            const int g = both[0] == f ? both[1] : both[0];
+            if (g <= f || !odd(g))
                 continue;
-            }
-            if (!options.through_quads || mesh.faces[g].size() != 4)
+            const std::vector<int> joined = join(face, mesh.faces[g], a, b);
+            if (joined.empty() || joined.size() > 8)
                 continue;
-            // f, the quad g, and an odd face h on another side of g.
-            const std::vector<int> fg = join(face, mesh.faces[g], a, b);
-            if (fg.empty())
-                continue;
-            const auto& quad = mesh.faces[g];
-            for (std::size_t j = 0; j < 4; ++j) {
-                const int c = quad[j], d = quad[(j + 1) % 4];
-                const int h = across(g, c, d);
-                if (h <= f || !odd(h) || std::find(face.begin(), face.end(), c) != face.end() ||
-                    std::find(face.begin(), face.end(), d) != face.end())
-                    continue; // h must lie beyond the quad, across an edge that f does not touch
-                consider({f, g, h}, join(fg, mesh.faces[h], c, d));
-            }
+            Split s = splitter.best(joined);
+            const double gain = s.score - splitter.face_energy(face) - splitter.face_energy(mesh.faces[g]);
+            if (gain < 0.0)
+                candidates.push_back({gain, f, g, std::move(s.quads)});
         }
     }
-    // Best first; a face is replaced once at most.
+    // Best pairs first; a face joins one pair at most.
     std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-        return x.score != y.score ? x.score < y.score : x.faces < y.faces;
+        return x.score != y.score ? x.score < y.score : std::pair(x.f, x.g) < std::pair(y.f, y.g);
     });
     std::vector<char> used(mesh.faces.size(), 0);
     std::vector<std::vector<int>> added;
     for (Candidate& c : candidates) {
-        if (std::any_of(c.faces.begin(), c.faces.end(), [&](int f) { return used[f] != 0; }))
+        if (used[c.f] || used[c.g])
             continue;
-        for (int f : c.faces)
-            used[f] = 1;
+        used[c.f] = used[c.g] = 1;
         ++result.pairs;
         for (auto& q : c.quads)
             added.push_back(std::move(q));

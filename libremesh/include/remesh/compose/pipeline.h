@@ -61,7 +61,7 @@ struct RemeshResult {
     std::vector<SelectionResult> selections; ///< per region
     StageTimes times;
     int folded_quads_split = 0; ///< quads that lifting folded in 3D (scaled Jacobian <= 0), split into two triangles
-    int faces_paired = 0;       ///< pairs of triangles / pentagons (side by side or with a quad between) replaced by quads
+    int faces_paired = 0;       ///< pairs of neighbouring triangles / pentagons replaced by quads (pair_irregular_faces)
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)

@@ -25,7 +25,7 @@ struct RelaxResult {
 /// face is ever flipped.
 RelaxResult relax(RegionMesh2D& mesh, const RelaxOptions& options = {});
 
-/// Beyond the paper: two odd faces (triangles, pentagons) that share an edge, or a quad between them, and whose
+/// Beyond the paper: neighbouring odd faces (a triangle next to a triangle or a pentagon, two pentagons) whose
 /// union splits by diagonals into quads of less energy (equation 2, the selection's rating) are replaced by those
 /// quads. No point moves or appears, the region's boundary edges stay, and a T-joint inside the union can become
 /// a corner. The selection cannot reach these quads: their diagonals are straight, not candidate curves, and a
@@ -34,16 +34,14 @@ struct PairingOptions {
     ElementEnergyOptions energy;   ///< the rating of faces (equation 2 and the triangle / pentagon measure)
     double min_angle_deg = 10.0;   ///< every interior angle of the quads lies in [min_angle_deg, max_angle_deg]
     double max_angle_deg = 170.0;
-    bool through_quads = true;     ///< also two odd faces with one quad between them (the three faces split into quads)
 };
 
 struct PairingResult {
-    int pairs = 0; ///< pairs of odd faces (with the quad between them, if any) replaced by quads
+    int pairs = 0; ///< pairs of faces replaced by quads
 };
 
-/// Replaces pairs of odd faces of `mesh` (with the quad between them, if any) by quads, the one whose split lowers
-/// the energy most first, each face replaced once at most. Throws InvalidInput for a face index out of range or an
-/// empty angle range.
+/// Replaces pairs of odd faces of `mesh` by quads, the pair whose split lowers the energy most first, each face in
+/// one pair at most. Throws InvalidInput for a face index out of range or an empty angle range.
 PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& options = {});
 
 /// Locates parameter positions in a region's parameter triangles and maps them to 3D.
