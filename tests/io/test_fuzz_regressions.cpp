@@ -62,9 +62,10 @@ TEST(FuzzRegressions, SavedInputsAreHandled)
     for (const auto& entry : std::filesystem::recursive_directory_iterator(fuzz_inputs())) {
         if (!entry.is_regular_file() || entry.path().extension() == ".md")
             continue;
-        // The folder names the reader: tests/data/fuzz/<obj|off|ply|stl|check>/<input>; check inputs are OBJ.
+        // The folder names the reader: tests/data/fuzz/<obj|off|ply|stl|check|remesh>/<input>; check and remesh
+        // inputs are OBJ (tests/robustness also runs the remesh ones through the pipeline).
         std::string format = entry.path().parent_path().filename().string();
-        if (format == "check")
+        if (format == "check" || format == "remesh")
             format = "obj";
         expect_handled(read_bytes(entry.path()), format, entry.path().filename().string());
         ++count;

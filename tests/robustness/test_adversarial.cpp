@@ -1,7 +1,10 @@
 // Adversarial geometry through the whole pipeline (paper Sections 3-7 with default options): each input remeshes with the output invariants or is refused with a typed error naming the problem.
 #include "adversarial_meshes.h"
 
+#include "remesh/io/io.h"
+
 #include <cmath>
+#include <filesystem>
 
 using namespace remesh;
 using namespace remesh::test;
@@ -46,6 +49,67 @@ TEST(Adversarial, TinyCoordinatesScaleTheResult) { expect_scales_with_input(std:
 TEST(Adversarial, HugeCoordinates) { expect_valid_remesh(remesh_input(transformed(unit_sphere(), 1e8))); }
 
 TEST(Adversarial, TinyCoordinates) { expect_valid_remesh(remesh_input(transformed(unit_sphere(), 1e-8))); }
+
+TEST(Adversarial, SizesWhoseAreasOverflowAreRefused)
+{
+    // Fuzzing found a cube with one coordinate of 1e308: every face area was infinite and VSA left faces without a
+    // region. Sizes outside [1e-50, 1e50] are refused naming the diagonal; 1e45 and 1e-45 remesh.
+    for (double s : {1e300, 1e-300, 1e55, 1e-55}) {
+        EXPECT_THROW(
+            {
+                try {
+                    remesh::remesh(build_trimesh(transformed(unit_sphere(), s)), RemeshOptions{});
+                } catch (const InvalidInput& e) {
+                    EXPECT_NE(std::string(e.what()).find("diagonal"), std::string::npos) << e.what();
+                    throw;
+                }
+            },
+            InvalidInput)
+            << s;
+    }
+    PolygonMesh spike = make_cube(1);
+    spike.points[1].z() = 1e308; // the fuzzed input: one far vertex
+    EXPECT_THROW(remesh::remesh(build_trimesh(spike), RemeshOptions{}), InvalidInput);
+    for (double s : {1e45, 1e-45}) {
+        const Outcome scaled = remesh_input(transformed(unit_sphere(), s));
+        expect_valid_remesh(scaled);
+        // Not the unit sphere's faces (rounding changes the ties of the symmetric sphere), but as many within 10%:
+        // no step gives up at this size (a floor of 1e-12 on the candidates' chord had made 1e-12 give 97 of 510).
+        const Outcome unit = remesh_input(unit_sphere());
+        ASSERT_TRUE(scaled.result && unit.result);
+        EXPECT_NEAR(static_cast<double>(scaled.result->mesh.faces.size()), static_cast<double>(unit.result->mesh.faces.size()),
+                    0.1 * unit.result->mesh.faces.size())
+            << s;
+    }
+}
+
+TEST(Adversarial, SavedInputsOfTheRemeshFuzzTargetAreHandled)
+{
+    // tests/data/fuzz/remesh: what fuzz/fuzz_remesh.cpp found, run as it runs them (delta 20%, one thread).
+    const auto dir = std::filesystem::path(__FILE__).parent_path().parent_path() / "data" / "fuzz" / "remesh";
+    int count = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        SCOPED_TRACE(entry.path().filename().string());
+        ++count;
+        PolygonMesh m;
+        try {
+            m = io::read_mesh(entry.path().string());
+            io::repair(m);
+        } catch (const Error&) {
+            continue;
+        }
+        RemeshOptions o;
+        o.delta = 0.2;
+        o.threads = 1;
+        o.selection_time_budget_s = 0.5;
+        const Outcome out = remesh_input(m, o);
+        if (out.result)
+            expect_valid_remesh(out, 1.0); // fuzzed shapes: the invariants, not the distance bound
+        else
+            EXPECT_FALSE(out.error.empty()) << out.error_type; // refused with a typed error that says why
+    }
+    EXPECT_GT(count, 0);
+}
 
 TEST(Adversarial, FarFromTheOrigin)
 {

@@ -297,7 +297,7 @@ bool min_bending_cubic(const Vec2& c_a, const Vec2& q_a, const Vec2& c_b, const 
     if (!(options.max_tangent_scale > options.min_tangent_scale) || !(options.min_tangent_scale > 0))
         throw InvalidInput("min_bending_cubic: need 0 < min_tangent_scale < max_tangent_scale");
     const double dist = (c_b - c_a).norm();
-    if (dist <= 1e-12 * std::max({1.0, c_a.norm(), c_b.norm()}))
+    if (dist <= 1e-12 * std::max(c_a.norm(), c_b.norm())) // relative: coincident points at any scale
         return false;
     const CubicProblem problem(q_a.normalized(), (c_b - c_a) / dist, q_b.normalized(), options.min_tangent_scale,
                                options.max_tangent_scale);

@@ -10,6 +10,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -34,6 +35,8 @@ double seconds_since(Clock::time_point t0)
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+constexpr double kMinDiagonal = 1e-50, kMaxDiagonal = 1e50;
+
 void check_options(const TriMesh& input, const RemeshOptions& o)
 {
     if (input.n_faces() == 0)
@@ -54,6 +57,16 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("anneal_rounds must not be negative");
     if (!(o.max_angle_distortion > 0.0) || o.max_flatness_splits < 0)
         throw InvalidInput("max_angle_distortion must be positive and max_flatness_splits not negative");
+    // Squared lengths and areas reach the fourth power of the size and more: outside [1e-50, 1e50] they overflow or
+    // lose all precision (a coordinate of 1e308 made every face's area infinite and left faces unlabelled).
+    const double diagonal = bounding_box_diagonal(input);
+    if (!(diagonal >= kMinDiagonal && diagonal <= kMaxDiagonal)) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.3g", diagonal);
+        throw InvalidInput(std::string("the input's bounding-box diagonal is ") + text +
+                           ": sizes outside [1e-50, 1e50] overflow the squared lengths and areas the method computes;"
+                           " scale the mesh");
+    }
     if (o.segmentation && o.segmentation->size() != input.n_faces())
         throw InvalidInput("the given segmentation has " + std::to_string(o.segmentation->size()) + " labels for " +
                            std::to_string(input.n_faces()) + " faces");

@@ -126,7 +126,9 @@ void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
                 continue;
             FloodFace& face = flood_[g];
             const float dot = face.normal[0] * n[0] + face.normal[1] * n[1] + face.normal[2] * n[2];
-            const float cost = face.area * std::max(0.0f, 2.0f - 2.0f * dot);
+            float cost = face.area * std::max(0.0f, 2.0f - 2.0f * dot);
+            if (!(cost <= std::numeric_limits<float>::max())) // infinite or NaN: queued last, but every face is reached
+                cost = std::numeric_limits<float>::max();
             if (cost < face.pending) {
                 face.pending = cost;
                 queue_.push(cost, {g, r});

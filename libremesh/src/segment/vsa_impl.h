@@ -7,6 +7,7 @@
 #include "remesh/segment/vsa.h"
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <span>
 #include <utility>
@@ -33,12 +34,17 @@ struct FloodFace {
     float pending; ///< lowest cost at which the face is queued in the current flood
 };
 
+/// Areas are packed relative to the mean face area, rounded to a power of two: the flood only compares costs, an
+/// absolute area of a mesh at 1e20 overflows a float (one at 1e-20 underflows), and a power of two keeps every
+/// cost's mantissa, so the flood's order (and the segmentation) is that of the unscaled areas.
 inline std::vector<FloodFace> pack_flood_faces(const FaceData& faces)
 {
     std::vector<FloodFace> packed(faces.size());
+    const double mean = faces.size() > 0 ? faces.total_area / faces.size() : 0.0;
+    const double scale = mean > 0.0 && std::isfinite(mean) ? std::ldexp(1.0, -std::ilogb(mean)) : 1.0;
     for (int f = 0; f < faces.size(); ++f) {
         const Vec3& n = faces.normal[f];
-        packed[f] = {{float(n.x()), float(n.y()), float(n.z())}, float(faces.area[f]), faces.adjacent[f], 0.0f};
+        packed[f] = {{float(n.x()), float(n.y()), float(n.z())}, float(faces.area[f] * scale), faces.adjacent[f], 0.0f};
     }
     return packed;
 }

@@ -74,7 +74,8 @@ double surface_area(const TriMesh& mesh);
 /// area over 8 squares of side delta, so each region carries about 8 output faces or more.
 int region_cap(const TriMesh& mesh, double delta);
 
-/// Remeshes a manifold triangle mesh. Throws InvalidInput for bad options or an empty mesh.
+/// Remeshes a manifold triangle mesh. Throws InvalidInput for bad options, an empty mesh or one whose bounding-box
+/// diagonal lies outside [1e-50, 1e50] (its squared lengths and areas would overflow or underflow).
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options = {});
 
 } // namespace remesh
