@@ -51,7 +51,8 @@ public:
         return element_energy(std::span<const Vec2>(p), options_.energy).energy;
     }
 
-    /// Equation (2)'s rating of a face (by vertex ids), T-joints recognized.
+    /// The selection's rating of a face (by vertex ids): equation (2) for a quad, the angle measure for a triangle
+    /// or pentagon, T-joints recognized.
     double face_energy(const std::vector<int>& f) const
     {
         std::vector<Vec2> p;
@@ -71,7 +72,7 @@ public:
                 s.quads.push_back(poly);
             return s;
         }
-        // Diagonal from corner 0 to corner j (odd), leaving two even parts of at least four corners.
+        // A diagonal from corner i to corner i + j (j odd) leaves two even parts of at least four corners.
         for (int i = 0; i < n; ++i)
             for (int j = 3; j <= n - 3; j += 2) {
                 if (edges_.count(edge_key(poly[i], poly[(i + j) % n])))
@@ -101,8 +102,8 @@ private:
     const PairingOptions& options_;
 };
 
-/// The polygon of faces f and g (counter-clockwise) joined along their common edge a -> b of f; empty when the
-/// result is not a simple polygon.
+/// The polygon of faces f and g (counter-clockwise) joined along their common edge a -> b of f; empty when it
+/// would repeat a vertex (the faces share more than that edge).
 std::vector<int> join(const std::vector<int>& f, const std::vector<int>& g, int a, int b)
 {
     const auto rotated = [](const std::vector<int>& face, int first) {
