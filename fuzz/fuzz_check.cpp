@@ -28,12 +28,10 @@ void check_diagnosis(const remesh::PolygonMesh& m, const remesh::io::MeshDiagnos
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-    remesh::PolygonMesh m;
-    try {
-        m = remesh::io::read_mesh_from_bytes(std::string_view(reinterpret_cast<const char*>(data), size), "obj", "fuzz");
-    } catch (const remesh::IoError&) {
+    const std::optional<remesh::PolygonMesh> read = remesh::fuzz::read_fuzzed(remesh::fuzz::as_bytes(data, size), "obj");
+    if (!read)
         return 0;
-    }
+    const remesh::PolygonMesh& m = *read;
     const remesh::io::MeshDiagnosis d = remesh::io::validate(m);
     check_diagnosis(m, d);
 

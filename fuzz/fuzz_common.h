@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -94,15 +95,28 @@ inline void check_round_trip(const PolygonMesh& m, int which)
     }
 }
 
+/// The mesh of fuzzer bytes in the format of the extension, or nothing when the reader refuses them (IoError).
+inline std::optional<PolygonMesh> read_fuzzed(std::string_view bytes, std::string_view extension)
+{
+    try {
+        return io::read_mesh_from_bytes(bytes, extension, "fuzz");
+    } catch (const IoError&) {
+        return std::nullopt;
+    }
+}
+
+inline std::string_view as_bytes(const std::uint8_t* data, std::size_t size)
+{
+    return {reinterpret_cast<const char*>(data), size};
+}
+
 /// Parses the bytes in the format of the extension; a success must give a consistent, round-trippable mesh.
 inline void check_reader(std::string_view bytes, std::string_view extension)
 {
-    PolygonMesh m;
-    try {
-        m = io::read_mesh_from_bytes(bytes, extension, "fuzz");
-    } catch (const IoError&) {
+    const std::optional<PolygonMesh> read = read_fuzzed(bytes, extension);
+    if (!read)
         return;
-    }
+    const PolygonMesh& m = *read;
     check_consistent(m);
     check_round_trip(m, static_cast<int>(bytes.size() % 3)); // one format per input keeps the target fast
 }

@@ -35,12 +35,10 @@ void check_result(const remesh::TriMesh& input, const remesh::RemeshResult& r)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-    remesh::PolygonMesh m;
-    try {
-        m = remesh::io::read_mesh_from_bytes(std::string_view(reinterpret_cast<const char*>(data), size), "obj", "fuzz");
-    } catch (const remesh::IoError&) {
+    std::optional<remesh::PolygonMesh> read = remesh::fuzz::read_fuzzed(remesh::fuzz::as_bytes(data, size), "obj");
+    if (!read)
         return 0;
-    }
+    remesh::PolygonMesh& m = *read;
     // The checks of the tool's input path (tools/input.cpp), then repair, the half-edge mesh and remesh with the
     // defaults but a coarse spacing (20%: a few dozen faces, so the instrumented build takes well under a second
     // per input), on one thread. Only remesh::Error may escape.

@@ -94,9 +94,8 @@ TEST(Adversarial, SavedInputsOfTheRemeshFuzzTargetAreHandled)
         PolygonMesh m;
         try {
             m = io::read_mesh(entry.path().string());
-            io::repair(m);
         } catch (const Error&) {
-            continue;
+            continue; // remesh_input below repairs what was read
         }
         RemeshOptions o;
         o.delta = 0.2;

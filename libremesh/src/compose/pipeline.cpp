@@ -10,10 +10,10 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <numbers>
@@ -338,15 +338,17 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         }
         res.times.candidates_s = seconds_since(t0);
 
-        // Section 6: curve selection.
+        // Section 6: curve selection; pairing rates faces the same way.
+        ElementEnergyOptions energy;
+        energy.w_tri = options.w_tri;
+        energy.w_pent = options.w_pent;
+        energy.w_t = options.w_t;
         t0 = Clock::now();
         res.selections.resize(n);
         {
             StageProgress progress(options.progress, "selection", n);
             SelectionOptions sopt;
-            sopt.energy.w_tri = options.w_tri;
-            sopt.energy.w_pent = options.w_pent;
-            sopt.energy.w_t = options.w_t;
+            sopt.energy = energy;
             sopt.seed = options.seed;
             sopt.time_budget_s = options.selection_time_budget_s;
             sopt.anneal_rounds = options.anneal_rounds;
@@ -368,9 +370,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             StageProgress progress(options.progress, "compose", n);
             std::vector<int> paired(n, 0);
             PairingOptions pairing;
-            pairing.energy.w_tri = options.w_tri;
-            pairing.energy.w_pent = options.w_pent;
-            pairing.energy.w_t = options.w_t;
+            pairing.energy = energy;
             for_each_region(n, [&](int r) {
                 RegionMesh2D& m = res.selections[r].mesh;
                 if (options.pair_irregular_faces)

@@ -40,9 +40,7 @@ public:
     /// Energy of a quad (by vertex ids), infinity unless every interior angle lies in the allowed range.
     double quad_score(const std::vector<int>& q) const
     {
-        std::vector<Vec2> p;
-        for (int v : q)
-            p.push_back(mesh_.points[v].uv);
+        const std::vector<Vec2> p = positions(q);
         if (!(signed_area(std::span<const Vec2>(p)) > 0.0))
             return kInf;
         for (double a : interior_angles(std::span<const Vec2>(p)))
@@ -55,9 +53,7 @@ public:
     /// or pentagon, T-joints recognized.
     double face_energy(const std::vector<int>& f) const
     {
-        std::vector<Vec2> p;
-        for (int v : f)
-            p.push_back(mesh_.points[v].uv);
+        const std::vector<Vec2> p = positions(f);
         return element_energy(std::span<const Vec2>(p), options_.energy).energy;
     }
 
@@ -97,6 +93,15 @@ public:
     }
 
 private:
+    std::vector<Vec2> positions(const std::vector<int>& ids) const
+    {
+        std::vector<Vec2> p;
+        p.reserve(ids.size());
+        for (int v : ids)
+            p.push_back(mesh_.points[v].uv);
+        return p;
+    }
+
     const RegionMesh2D& mesh_;
     const EdgeMap& edges_;
     const PairingOptions& options_;
@@ -132,14 +137,13 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
     PairingResult result;
     const int n = static_cast<int>(mesh.points.size());
     EdgeMap edge_faces;
-    const auto key = edge_key;
     for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
         const auto& face = mesh.faces[f];
         for (std::size_t k = 0; k < face.size(); ++k) {
             const int a = face[k], b = face[(k + 1) % face.size()];
             if (a < 0 || a >= n || b < 0 || b >= n)
                 throw InvalidInput("pair_irregular_faces: face " + std::to_string(f) + " has a vertex index out of range");
-            edge_faces[key(a, b)].push_back(f);
+            edge_faces[edge_key(a, b)].push_back(f);
         }
     }
     const auto odd = [&](int f) { return mesh.faces[f].size() == 3 || mesh.faces[f].size() == 5; };
@@ -157,7 +161,7 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
         const auto& face = mesh.faces[f];
         for (std::size_t k = 0; k < face.size(); ++k) {
             const int a = face[k], b = face[(k + 1) % face.size()];
-            const std::vector<int>& both = edge_faces[key(a, b)];
+            const std::vector<int>& both = edge_faces[edge_key(a, b)];
             if (both.size() != 2)
                 continue; // a boundary edge of the region (or a broken one): it stays
             const int g = both[0] == f ? both[1] : both[0];

@@ -35,8 +35,8 @@ struct RemeshOptions {
                                       ///< split (0 = never)
     bool paper_spacing = false;       ///< true: every arc gets the sample count of spacing closest to delta (none inside an
                                       ///< arc shorter than 1.5 delta); false: one inner sample at least on arcs over delta / 2
-    bool pair_irregular_faces = true; ///< beyond the paper: neighbouring triangles and pentagons of a region that split into
-                                      ///< well-shaped quads are replaced by them (pair_irregular_faces)
+    bool pair_irregular_faces = true; ///< beyond the paper: two neighbouring triangles / pentagons of a region whose union
+                                      ///< splits into quads of less energy are replaced by them (pair_irregular_faces)
     double max_angle_distortion = 1.0; ///< a VSA region whose map has a larger angle distortion (RegionParam) is too far
                                        ///< from flat: it is split in two and remapped
     int max_flatness_splits = 3;      ///< rounds of such splits (0 = never split)
