@@ -29,6 +29,7 @@ struct RemeshArgs {
     static inline const remesh::RemeshOptions defaults{};
     int regions = defaults.regions, faces = 0, threads = defaults.threads, anneal = defaults.anneal_rounds;
     double w_tri = defaults.w_tri, w_pent = defaults.w_pent, w_t = defaults.w_t, psi = defaults.psi_deg,
+           odd_offset = defaults.odd_face_offset,
            budget = defaults.selection_time_budget_s;
     double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
     bool paper_spacing = defaults.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
@@ -117,6 +118,7 @@ int run_remesh(const RemeshArgs& args)
     opt.w_tri = args.w_tri;
     opt.w_pent = args.w_pent;
     opt.w_t = args.w_t;
+    opt.odd_face_offset = args.odd_offset;
     opt.psi_deg = args.psi;
     opt.corner_window_fraction = args.corner_window;
     opt.arc_fit_fraction = args.arc_fit;
@@ -182,6 +184,7 @@ int run_remesh(const RemeshArgs& args)
         row["repairs"] = in.repairs;
         row["folded_quads_split"] = res.folded_quads_split; // quads the lifting folded, split into two triangles
         row["faces_paired"] = res.faces_paired; // pairs of triangles / pentagons replaced by quads
+        row["faces_split"] = res.faces_split;   // faces of 6 or 8 vertices split into quads
         row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
         row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
         // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).
@@ -217,6 +220,9 @@ Command register_remesh(CLI::App& parent)
     app->add_option("--w-tri", args->w_tri, "w_Delta: weight of triangles");
     app->add_option("--w-pent", args->w_pent, "w_PT: weight of pentagons");
     app->add_option("--w-t", args->w_t, "w_T: weight of a T-joint");
+    app->add_option("--odd-offset", args->odd_offset,
+                    "radians added to a triangle's or pentagon's angle deviation before its weight (0 = the paper's measure as printed)")
+        ->check(CLI::Range(0.0, 10.0));
     app->add_option("--psi", args->psi, "psi: smallest boundary angle (degrees) that takes a curve");
     app->add_option("--corner-window", args->corner_window,
                     "split region boundaries where they turn by over 60 degrees measured over this times delta (0 = three edges)")

@@ -57,6 +57,26 @@ TEST(ElementEnergy, TriangleWeight)
     EXPECT_NEAR(element_energy(std::span<const Vec2>(t), opt).energy, 7.0 * kPi / 3, 1e-12);
 }
 
+TEST(ElementEnergy, OddFaceOffsetIsAddedToTheAngleDeviationOfTrianglesAndPentagonsOnly)
+{
+    ElementEnergyOptions opt;
+    opt.w_tri = 7.0;
+    opt.w_pent = 3.0;
+    opt.odd_face_offset = 0.5;
+    // Isometric faces deviate by 0: they cost w * offset.
+    const auto t = regular_polygon(3), p = regular_polygon(5);
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(t), opt).energy, 7.0 * 0.5, 1e-12);
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(p), opt).energy, 3.0 * 0.5, 1e-12);
+    // The right isosceles triangle deviates by pi/3 (see TriangleWeight).
+    const std::vector<Vec2> right = {{0, 0}, {1, 0}, {0, 1}};
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(right), opt).energy, 7.0 * (0.5 + kPi / 3), 1e-12);
+    // Quads, with or without T-joints, are rated as before.
+    const std::vector<Vec2> r = {{0, 0}, {2, 0}, {2, 1}, {0, 1}};
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(r), opt).energy, 1.25, 1e-12);
+    const std::vector<Vec2> tj = {{0, 0}, {0.5, 0}, {1, 0}, {1, 1}, {0.5, 1}, {0, 1}};
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(tj), opt).energy, 2 * opt.w_t, 1e-12);
+}
+
 TEST(ElementEnergy, SquareWithTJointsRatedAsSquarePlusWt)
 {
     // A unit square with one extra vertex in the middle of its bottom side and one on its top: valence 6,

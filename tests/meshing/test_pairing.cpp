@@ -105,6 +105,41 @@ TEST(Pairing, TriangleAndPentagonBecomeTwoSquares)
     }
 }
 
+TEST(Pairing, QuadWithTwoOppositeTJointsIsSplitAlongThem)
+{
+    // The 2 x 1 rectangle as one face: a quad with T-joints at (1, 0) and (1, 1). Its split into two squares rates 0
+    // against 2 w_t; the diagonal joins the T-joints.
+    RegionMesh2D m = make_mesh(kRectangle, {{0, 1, 2, 3, 4, 5}});
+    const RegionMesh2D before = m;
+    const PairingOptions opt;
+    const PairingResult r = pair_irregular_faces(m, opt);
+    EXPECT_EQ(r.pairs, 0);
+    EXPECT_EQ(r.splits, 1);
+    ASSERT_EQ(m.faces.size(), 2u);
+    for (const auto& f : m.faces)
+        EXPECT_TRUE(same_cycle(f, {0, 1, 4, 5}) || same_cycle(f, {1, 2, 3, 4}));
+    EXPECT_NEAR(area(m), area(before), 1e-12);
+    EXPECT_EQ(boundary_edges(m), boundary_edges(before));
+    EXPECT_LT(energy(m, opt.energy), energy(before, opt.energy));
+}
+
+TEST(Pairing, HexagonWithoutTJointsIsSplitIntoTwoQuads)
+{
+    // A regular hexagon has no T-joint: it is rated with the high-valence penalty, and either long diagonal splits
+    // it into two trapezoids of far less energy.
+    std::vector<Vec2> uv;
+    for (int k = 0; k < 6; ++k)
+        uv.emplace_back(std::cos(k * std::numbers::pi / 3), std::sin(k * std::numbers::pi / 3));
+    RegionMesh2D m = make_mesh(uv, {{0, 1, 2, 3, 4, 5}});
+    const RegionMesh2D before = m;
+    EXPECT_EQ(pair_irregular_faces(m).splits, 1);
+    ASSERT_EQ(m.faces.size(), 2u);
+    for (const auto& f : m.faces)
+        EXPECT_EQ(f.size(), 4u);
+    EXPECT_NEAR(area(m), area(before), 1e-12);
+    EXPECT_EQ(boundary_edges(m), boundary_edges(before));
+}
+
 TEST(Pairing, TwoTrianglesOfASquareBecomeOneQuad)
 {
     RegionMesh2D m = make_mesh({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 1, 2}, {0, 2, 3}});

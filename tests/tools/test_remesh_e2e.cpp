@@ -135,25 +135,32 @@ TEST(EndToEnd, RegionsTooFarFromFlatAreSplitOnce)
 
 TEST(EndToEnd, PairingJoinsOddFacesOfTheSameSelection)
 {
-    // Pairing runs after the selection: it leaves every region's curves alone and removes two odd faces
-    // (triangles, pentagons) per pair it reports; the mesh stays closed and manifold.
+    // Pairing runs after the selection: it leaves every region's curves alone, removes two odd faces
+    // (triangles, pentagons) per pair it reports and one face of 6 or 8 vertices per split; the mesh stays closed
+    // and manifold.
     RemeshOptions o = small_options();
     o.pair_irregular_faces = false;
     const RemeshResult off = remesh::remesh(fandisk().mesh, o);
     const RemeshResult on = remesh::remesh(fandisk().mesh, small_options());
     EXPECT_EQ(off.faces_paired, 0);
+    EXPECT_EQ(off.faces_split, 0);
     ASSERT_GT(on.faces_paired, 0);
     ASSERT_EQ(on.selections.size(), off.selections.size());
     const auto odd = [](const RegionMesh2D& m) {
         return std::count_if(m.faces.begin(), m.faces.end(), [](const auto& f) { return f.size() == 3 || f.size() == 5; });
     };
-    long removed = 0;
+    const auto even = [](const RegionMesh2D& m) {
+        return std::count_if(m.faces.begin(), m.faces.end(), [](const auto& f) { return f.size() == 6 || f.size() == 8; });
+    };
+    long removed = 0, removed_even = 0;
     for (std::size_t r = 0; r < on.selections.size(); ++r) {
         EXPECT_EQ(on.selections[r].selected, off.selections[r].selected) << r;
         EXPECT_EQ(on.selections[r].mesh.points.size(), off.selections[r].mesh.points.size()) << r;
         removed += odd(off.selections[r].mesh) - odd(on.selections[r].mesh);
+        removed_even += even(off.selections[r].mesh) - even(on.selections[r].mesh);
     }
     EXPECT_EQ(removed, 2L * on.faces_paired);
+    EXPECT_EQ(removed_even, on.faces_split);
     EXPECT_EQ(count_non_manifold_edges(on.mesh), 0);
     EXPECT_EQ(count_boundary_edges(on.mesh), 0);
 }

@@ -49,6 +49,8 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("psi must be in (0, 180) degrees, got " + std::to_string(o.psi_deg));
     if (o.w_tri < 0 || o.w_pent < 0 || o.w_t < 0)
         throw InvalidInput("the weights w_tri, w_pent and w_t must not be negative");
+    if (!(o.odd_face_offset >= 0 && o.odd_face_offset <= 10))
+        throw InvalidInput("odd_face_offset must lie in [0, 10] radians");
     if (!(o.corner_window_fraction >= 0.0) || !(o.arc_fit_fraction >= 0.0) || !(o.collapse_fraction >= 0.0) || !(o.collapse_fraction < 0.5))
         throw InvalidInput("corner_window_fraction and arc_fit_fraction must not be negative and collapse_fraction must be in [0, 0.5)");
     if (!(o.min_corner_window_fraction >= 0.0))
@@ -343,6 +345,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         energy.w_tri = options.w_tri;
         energy.w_pent = options.w_pent;
         energy.w_t = options.w_t;
+        energy.odd_face_offset = options.odd_face_offset;
         t0 = Clock::now();
         res.selections.resize(n);
         {
@@ -368,13 +371,13 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         std::vector<LiftedRegion> lifted(n);
         {
             StageProgress progress(options.progress, "compose", n);
-            std::vector<int> paired(n, 0);
+            std::vector<PairingResult> paired(n);
             PairingOptions pairing;
             pairing.energy = energy;
             for_each_region(n, [&](int r) {
                 RegionMesh2D& m = res.selections[r].mesh;
                 if (options.pair_irregular_faces)
-                    paired[r] = pair_irregular_faces(m, pairing).pairs;
+                    paired[r] = pair_irregular_faces(m, pairing);
                 relax(m);
                 const RegionLifter lifter(input, res.param.params[r]);
                 LiftedRegion& out = lifted[r];
@@ -388,8 +391,10 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
                 }
                 progress.step();
             });
-            for (int p : paired)
-                res.faces_paired += p;
+            for (const PairingResult& p : paired) {
+                res.faces_paired += p.pairs;
+                res.faces_split += p.splits;
+            }
         }
         StitchOptions stitch;
         stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);

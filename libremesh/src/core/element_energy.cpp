@@ -119,13 +119,13 @@ ElementEnergy element_energy(std::span<const Vec2> poly, const ElementEnergyOpti
     double e = 0.0;
     switch (m) {
     case 3:
-        e = opt.w_tri * angle_deviation(g, kPi / 3);
+        e = opt.w_tri * (opt.odd_face_offset + angle_deviation(g, kPi / 3));
         break;
     case 4:
         e = quad_energy({g[0], g[1], g[2], g[3]}, {l[0], l[1], l[2], l[3]});
         break;
     case 5:
-        e = opt.w_pent * angle_deviation(g, 3 * kPi / 5);
+        e = opt.w_pent * (opt.odd_face_offset + angle_deviation(g, 3 * kPi / 5));
         break;
     default: {
         const double beta = kPi * (m - 2) / m;

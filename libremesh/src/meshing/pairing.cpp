@@ -156,9 +156,17 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
     std::vector<Candidate> candidates;
     const QuadSplitter splitter(mesh, edge_faces, options);
     for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+        const auto& face = mesh.faces[f];
+        if (face.size() >= 6 && face.size() <= 8 && face.size() % 2 == 0) {
+            // An even face of T-joints (a quad with two, a pentagon with one and its neighbour's) splits alone.
+            Split s = splitter.best(face);
+            const double gain = s.score - splitter.face_energy(face);
+            if (gain < 0.0)
+                candidates.push_back({gain, f, -1, std::move(s.quads)});
+            continue;
+        }
         if (!odd(f))
             continue;
-        const auto& face = mesh.faces[f];
         for (std::size_t k = 0; k < face.size(); ++k) {
             const int a = face[k], b = face[(k + 1) % face.size()];
             const std::vector<int>& both = edge_faces[edge_key(a, b)];
@@ -183,14 +191,16 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
     std::vector<char> used(mesh.faces.size(), 0);
     std::vector<std::vector<int>> added;
     for (Candidate& c : candidates) {
-        if (used[c.f] || used[c.g])
+        if (used[c.f] || (c.g >= 0 && used[c.g]))
             continue;
-        used[c.f] = used[c.g] = 1;
-        ++result.pairs;
+        used[c.f] = 1;
+        if (c.g >= 0)
+            used[c.g] = 1;
+        ++(c.g >= 0 ? result.pairs : result.splits);
         for (auto& q : c.quads)
             added.push_back(std::move(q));
     }
-    if (result.pairs == 0)
+    if (result.pairs == 0 && result.splits == 0)
         return result;
     std::vector<std::vector<int>> faces;
     for (std::size_t f = 0; f < mesh.faces.size(); ++f)

@@ -21,6 +21,10 @@ struct RemeshOptions {
     double w_tri = 40.0;              ///< w_Delta of Section 6
     double w_pent = 40.0;             ///< w_PT of Section 6
     double w_t = 100.0;               ///< w_T of Section 6
+    double odd_face_offset = 0.5;     ///< radians added to a triangle's / pentagon's angle deviation before w_Delta / w_PT
+                                      ///< apply (ElementEnergyOptions): Section 6 says high weights make the selection
+                                      ///< prefer distorted quads even to isometric triangles, which the printed measure
+                                      ///< rates 0 at any weight; 0 = the measure as printed
     double psi_deg = 100.0;           ///< psi of Section 5, degrees
     std::uint64_t seed = 1;           ///< seeds every randomized step
     int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)
@@ -62,6 +66,7 @@ struct RemeshResult {
     StageTimes times;
     int folded_quads_split = 0; ///< quads that lifting folded in 3D (scaled Jacobian <= 0), split into two triangles
     int faces_paired = 0;       ///< pairs of neighbouring triangles / pentagons replaced by quads (pair_irregular_faces)
+    int faces_split = 0;        ///< faces of 6 or 8 vertices (T-joints included) split into quads (pair_irregular_faces)
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)

@@ -37,11 +37,13 @@ struct PairingOptions {
 };
 
 struct PairingResult {
-    int pairs = 0; ///< pairs of faces replaced by quads
+    int pairs = 0;  ///< pairs of odd faces replaced by quads
+    int splits = 0; ///< single faces of 6 or 8 vertices (T-joints included) split into quads
 };
 
 /// Replaces pairs of odd faces of `mesh` by quads, the pair whose split lowers the energy most first, each face in
-/// one pair at most. Throws InvalidInput for a face index out of range or an empty angle range.
+/// one pair at most; a face of 6 or 8 vertices (a quad with two T-joints, say) is split into quads on its own when
+/// that lowers the energy. Throws InvalidInput for a face index out of range or an empty angle range.
 PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& options = {});
 
 /// Locates parameter positions in a region's parameter triangles and maps them to 3D.
