@@ -140,6 +140,78 @@ TEST(Pairing, HexagonWithoutTJointsIsSplitIntoTwoQuads)
     EXPECT_EQ(boundary_edges(m), boundary_edges(before));
 }
 
+// Three rows of a 2 x 3 grid (y from -1 to 2): squares below and above, and in the middle row a triangle of region 0
+// and a pentagon of region 1, cut from (1, 0) to (0, 1). `lift` raises the middle row's top right vertices (7, 8) in z,
+// which tilts the pentagon against the triangle.
+PolygonMesh two_region_strip(double lift = 0.0, bool with_top_row = true)
+{
+    PolygonMesh m;
+    for (int y = -1; y <= 2; ++y)
+        for (int x = 0; x <= 2; ++x)
+            m.points.emplace_back(x, y, 0.0);
+    m.points[7].z() = m.points[8].z() = lift;
+    m.faces = {{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 6}, {4, 5, 8, 7, 6}};
+    m.face_region = {0, 1, 0, 1};
+    if (with_top_row) {
+        m.faces.push_back({6, 7, 10, 9});
+        m.faces.push_back({7, 8, 11, 10});
+        m.face_region.push_back(0);
+        m.face_region.push_back(1);
+    }
+    return m;
+}
+
+TEST(PairingAcrossRegions, TriangleAndPentagonOfTwoRegionsBecomeTwoSquares)
+{
+    PolygonMesh m = two_region_strip();
+    const PolygonMesh before = m;
+    EXPECT_EQ(pair_odd_faces_across_regions(m).pairs, 1);
+    ASSERT_EQ(m.faces.size(), before.faces.size());
+    ASSERT_EQ(m.face_region.size(), m.faces.size());
+    EXPECT_EQ(m.points, before.points);
+    int squares = 0;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        EXPECT_EQ(m.faces[f].size(), 4u);
+        if (same_cycle(m.faces[f], {3, 4, 7, 6}) || same_cycle(m.faces[f], {4, 5, 8, 7})) {
+            ++squares;
+            EXPECT_EQ(m.face_region[f], 0); // the first face's region
+        }
+    }
+    EXPECT_EQ(squares, 2);
+}
+
+TEST(PairingAcrossRegions, FeatureEdgesSameRegionsAndSharpBendsStay)
+{
+    PolygonMesh feature = two_region_strip();
+    feature.feature_edges.push_back({6, 4});
+    EXPECT_EQ(pair_odd_faces_across_regions(feature).pairs, 0);
+
+    PolygonMesh same = two_region_strip();
+    same.face_region.assign(same.faces.size(), 0); // within a region the planar pass decides
+    EXPECT_EQ(pair_odd_faces_across_regions(same).pairs, 0);
+
+    PolygonMesh unlabelled = two_region_strip();
+    unlabelled.face_region.clear();
+    EXPECT_EQ(pair_odd_faces_across_regions(unlabelled).pairs, 0);
+
+    // Raising 7 and 8 by 2 tilts the pentagon by far more than 40 degrees against the triangle; by 0.1, by less.
+    PairingOptions opt;
+    opt.max_dihedral_deg = 40.0;
+    PolygonMesh sharp = two_region_strip(2.0);
+    const PolygonMesh before = sharp;
+    EXPECT_EQ(pair_odd_faces_across_regions(sharp, opt).pairs, 0);
+    EXPECT_EQ(sharp.faces, before.faces);
+    PolygonMesh gentle = two_region_strip(0.1);
+    EXPECT_EQ(pair_odd_faces_across_regions(gentle, opt).pairs, 1);
+}
+
+TEST(PairingAcrossRegions, AnEndOfTheSharedEdgeKeepsThreeEdges)
+{
+    // Without the top row, (0, 1) has three edges; removing the shared edge would leave it two.
+    PolygonMesh m = two_region_strip(0.0, false);
+    EXPECT_EQ(pair_odd_faces_across_regions(m).pairs, 0);
+}
+
 TEST(Pairing, TwoTrianglesOfASquareBecomeOneQuad)
 {
     RegionMesh2D m = make_mesh({{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {{0, 1, 2}, {0, 2, 3}});

@@ -44,6 +44,13 @@ const Sample& fandisk()
     return s;
 }
 
+/// The paper's rocker arm (40k vertices), from the shared data.
+const Sample& rocker_arm()
+{
+    static const Sample s(test::data_path("rockerarm_40k.obj"));
+    return s;
+}
+
 RemeshOptions small_options()
 {
     RemeshOptions o;
@@ -165,10 +172,45 @@ TEST(EndToEnd, PairingJoinsOddFacesOfTheSameSelection)
     EXPECT_EQ(count_boundary_edges(on.mesh), 0);
 }
 
+TEST(EndToEnd, PairingAcrossRegionsRemovesTwoOddFacesPerPairAndKeepsFeatures)
+{
+    // The rocker arm at 6% has odd faces on both sides of smooth arcs. With pairing across regions, the output has
+    // two odd faces fewer per reported pair and the same vertices; every feature edge is still an edge; the mesh
+    // stays closed and manifold.
+    RemeshOptions o;
+    o.regions = 41;
+    o.delta = 0.06;
+    o.threads = 1;
+    o.pair_across_regions = false;
+    const TriMesh& input = rocker_arm().mesh;
+    const RemeshResult off = remesh::remesh(input, o);
+    o.pair_across_regions = true;
+    const RemeshResult on = remesh::remesh(input, o);
+    EXPECT_EQ(off.faces_paired_across, 0);
+    ASSERT_GT(on.faces_paired_across, 0);
+    const auto odd = [](const PolygonMesh& m) {
+        return std::count_if(m.faces.begin(), m.faces.end(), [](const auto& f) { return f.size() == 3 || f.size() == 5; });
+    };
+    EXPECT_EQ(odd(off.mesh) - odd(on.mesh), 2L * on.faces_paired_across);
+    EXPECT_EQ(on.mesh.points, off.mesh.points);
+    std::set<std::pair<int, int>> edges;
+    for (const auto& f : on.mesh.faces)
+        for (std::size_t k = 0; k < f.size(); ++k)
+            edges.insert(std::minmax(f[k], f[(k + 1) % f.size()]));
+    ASSERT_FALSE(on.mesh.feature_edges.empty());
+    for (const auto& [a, b] : on.mesh.feature_edges)
+        EXPECT_TRUE(edges.count(std::minmax(a, b))) << a << " " << b;
+    EXPECT_EQ(count_non_manifold_edges(on.mesh), 0);
+    EXPECT_EQ(count_boundary_edges(on.mesh), 0);
+}
+
 TEST(EndToEnd, BoundarySamplesAreSharedByBothRegions)
 {
-    const RemeshResult res = remesh::remesh(fandisk().mesh, small_options());
-    // Every inner sample of an arc between two regions is a vertex of faces of both regions.
+    // Stitching: every inner sample of an arc between two regions is a vertex of faces of both regions. Pairing
+    // across regions afterwards replaces faces of two regions by quads of one (see the next test), so it is off.
+    RemeshOptions o = small_options();
+    o.pair_across_regions = false;
+    const RemeshResult res = remesh::remesh(fandisk().mesh, o);
     std::vector<std::set<int>> regions_at(res.mesh.points.size());
     for (std::size_t f = 0; f < res.mesh.faces.size(); ++f)
         for (int v : res.mesh.faces[f])

@@ -369,11 +369,12 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         // Section 7: relaxation in the parameter domain, lifting, stitching.
         t0 = Clock::now();
         std::vector<LiftedRegion> lifted(n);
+        PairingOptions pairing;
+        pairing.energy = energy;
+        pairing.max_dihedral_deg = options.feature_angle_deg; // a sharper bend is a feature: no quad across it
         {
             StageProgress progress(options.progress, "compose", n);
             std::vector<PairingResult> paired(n);
-            PairingOptions pairing;
-            pairing.energy = energy;
             for_each_region(n, [&](int r) {
                 RegionMesh2D& m = res.selections[r].mesh;
                 if (options.pair_irregular_faces)
@@ -400,6 +401,8 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
         stitch.collapse_length = options.collapse_fraction * spacing;
         res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
+        if (options.pair_irregular_faces && options.pair_across_regions)
+            res.faces_paired_across = pair_odd_faces_across_regions(res.mesh, pairing).pairs;
         res.folded_quads_split = split_folded_quads(res.mesh);
         res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
         res.times.compose_s = seconds_since(t0);

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <numbers>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -30,10 +32,13 @@ std::uint64_t edge_key(int a, int b)
     return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
 }
 
+/// Splits polygons (given by vertex ids) into quads by diagonals; `uv` gives the planar position of an id.
 class QuadSplitter {
 public:
-    QuadSplitter(const RegionMesh2D& mesh, const EdgeMap& edges, const PairingOptions& options)
-        : mesh_(mesh), edges_(edges), options_(options)
+    using Positions = std::function<Vec2(int)>;
+
+    QuadSplitter(Positions uv, const EdgeMap& edges, const PairingOptions& options)
+        : uv_(std::move(uv)), edges_(edges), options_(options)
     {
     }
 
@@ -98,11 +103,11 @@ private:
         std::vector<Vec2> p;
         p.reserve(ids.size());
         for (int v : ids)
-            p.push_back(mesh_.points[v].uv);
+            p.push_back(uv_(v));
         return p;
     }
 
-    const RegionMesh2D& mesh_;
+    Positions uv_;
     const EdgeMap& edges_;
     const PairingOptions& options_;
 };
@@ -128,12 +133,34 @@ std::vector<int> join(const std::vector<int>& f, const std::vector<int>& g, int 
     return out;
 }
 
+Vec3 newell_normal(const PolygonMesh& mesh, const std::vector<int>& face)
+{
+    Vec3 normal = Vec3::Zero();
+    for (std::size_t i = 0; i < face.size(); ++i)
+        normal += mesh.points[face[i]].cross(mesh.points[face[(i + 1) % face.size()]]);
+    return normal;
+}
+
+/// Angle between two vectors in [0, pi]; pi when either is zero.
+double angle_between(const Vec3& u, const Vec3& v)
+{
+    const double nu = u.norm(), nv = v.norm();
+    if (!(nu > 0.0 && nv > 0.0))
+        return kPi;
+    return std::atan2(u.cross(v).norm(), u.dot(v));
+}
+
+void check_options(const PairingOptions& options, const char* who)
+{
+    if (!(options.min_angle_deg >= 0.0 && options.min_angle_deg < options.max_angle_deg && options.max_angle_deg <= 180.0))
+        throw InvalidInput(std::string(who) + ": the quad angle range must lie within [0, 180] degrees");
+}
+
 } // namespace
 
 PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& options)
 {
-    if (!(options.min_angle_deg >= 0.0 && options.min_angle_deg < options.max_angle_deg && options.max_angle_deg <= 180.0))
-        throw InvalidInput("pair_irregular_faces: the quad angle range must lie within [0, 180] degrees");
+    check_options(options, "pair_irregular_faces");
     PairingResult result;
     const int n = static_cast<int>(mesh.points.size());
     EdgeMap edge_faces;
@@ -154,7 +181,7 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
         std::vector<std::vector<int>> quads;
     };
     std::vector<Candidate> candidates;
-    const QuadSplitter splitter(mesh, edge_faces, options);
+    const QuadSplitter splitter([&mesh](int v) { return mesh.points[v].uv; }, edge_faces, options);
     for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
         const auto& face = mesh.faces[f];
         if (face.size() >= 6 && face.size() <= 8 && face.size() % 2 == 0) {
@@ -208,6 +235,128 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
             faces.push_back(std::move(mesh.faces[f]));
     faces.insert(faces.end(), std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
     mesh.faces = std::move(faces);
+    return result;
+}
+
+PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOptions& options)
+{
+    check_options(options, "pair_odd_faces_across_regions");
+    PairingResult result;
+    if (mesh.face_region.size() != mesh.faces.size())
+        return result; // no regions: nothing is "across"
+    const int n = static_cast<int>(mesh.points.size());
+    EdgeMap edge_faces;
+    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+        const auto& face = mesh.faces[f];
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int a = face[k], b = face[(k + 1) % face.size()];
+            if (a < 0 || a >= n || b < 0 || b >= n)
+                throw InvalidInput("pair_odd_faces_across_regions: face " + std::to_string(f) +
+                                   " has a vertex index out of range");
+            edge_faces[edge_key(a, b)].push_back(f);
+        }
+    }
+    std::unordered_set<std::uint64_t> features;
+    for (const auto& [a, b] : mesh.feature_edges)
+        features.insert(edge_key(a, b));
+    std::vector<int> valence(n, 0);
+    for (const auto& entry : edge_faces) {
+        ++valence[static_cast<int>(entry.first >> 32)];
+        ++valence[static_cast<int>(entry.first & 0xffffffffu)];
+    }
+    const auto odd = [&](int f) { return mesh.faces[f].size() == 3 || mesh.faces[f].size() == 5; };
+
+    struct Candidate {
+        double score;
+        int f, g;
+        std::vector<std::vector<int>> quads;
+    };
+    std::vector<Candidate> candidates;
+    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+        if (!odd(f))
+            continue;
+        const auto& face = mesh.faces[f];
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int a = face[k], b = face[(k + 1) % face.size()];
+            const std::uint64_t key = edge_key(a, b);
+            const std::vector<int>& both = edge_faces[key];
+            if (both.size() != 2 || features.count(key))
+                continue; // a boundary or broken edge, or a sharp feature: it stays
+            const int g = both[0] == f ? both[1] : both[0];
+            if (g <= f || !odd(g) || mesh.face_region[g] == mesh.face_region[f])
+                continue;
+            if (!(angle_between(newell_normal(mesh, face), newell_normal(mesh, mesh.faces[g])) <=
+                  options.max_dihedral_deg * kDeg))
+                continue; // the union is too far from flat for quads across it
+            const std::vector<int> joined = join(face, mesh.faces[g], a, b);
+            if (joined.empty() || joined.size() > 8)
+                continue;
+            // Both faces and the quads are rated in the plane that fits the union best.
+            std::vector<Vec3> corners;
+            for (int v : joined)
+                corners.push_back(mesh.points[v]);
+            const std::vector<Vec2> flat = project_to_plane(std::span<const Vec3>(corners));
+            std::unordered_map<int, Vec2> uv;
+            for (std::size_t i = 0; i < joined.size(); ++i)
+                uv[joined[i]] = flat[i];
+            const QuadSplitter splitter([&uv](int v) { return uv.at(v); }, edge_faces, options);
+            Split s = splitter.best(joined);
+            if (!(s.score < kInf))
+                continue;
+            // The two ends of the removed edge keep three edges at least.
+            bool keeps_valence = true;
+            for (int end : {a, b}) {
+                int in_quads = 0;
+                for (const auto& q : s.quads)
+                    in_quads += std::count(q.begin(), q.end(), end) > 0;
+                keeps_valence = keeps_valence && valence[end] - 1 + (in_quads - 1) >= 3;
+            }
+            const double gain = s.score - splitter.face_energy(face) - splitter.face_energy(mesh.faces[g]);
+            if (keeps_valence && gain < 0.0)
+                candidates.push_back({gain, f, g, std::move(s.quads)});
+        }
+    }
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+        return x.score != y.score ? x.score < y.score : std::pair(x.f, x.g) < std::pair(y.f, y.g);
+    });
+    // Best pairs first; a face joins one pair at most, and no two pairs add the same diagonal.
+    std::vector<char> used(mesh.faces.size(), 0);
+    std::unordered_set<std::uint64_t> added_edges;
+    std::vector<std::vector<int>> added;
+    std::vector<int> added_region;
+    for (Candidate& c : candidates) {
+        if (used[c.f] || used[c.g])
+            continue;
+        std::vector<std::uint64_t> diagonals;
+        for (const auto& q : c.quads)
+            for (std::size_t k = 0; k < q.size(); ++k) {
+                const std::uint64_t key = edge_key(q[k], q[(k + 1) % q.size()]);
+                if (!edge_faces.count(key))
+                    diagonals.push_back(key);
+            }
+        if (std::any_of(diagonals.begin(), diagonals.end(), [&](std::uint64_t d) { return added_edges.count(d) > 0; }))
+            continue;
+        added_edges.insert(diagonals.begin(), diagonals.end());
+        used[c.f] = used[c.g] = 1;
+        ++result.pairs;
+        for (auto& q : c.quads) {
+            added.push_back(std::move(q));
+            added_region.push_back(mesh.face_region[c.f]);
+        }
+    }
+    if (result.pairs == 0)
+        return result;
+    std::vector<std::vector<int>> faces;
+    std::vector<int> regions;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+        if (!used[f]) {
+            faces.push_back(std::move(mesh.faces[f]));
+            regions.push_back(mesh.face_region[f]);
+        }
+    faces.insert(faces.end(), std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
+    regions.insert(regions.end(), added_region.begin(), added_region.end());
+    mesh.faces = std::move(faces);
+    mesh.face_region = std::move(regions);
     return result;
 }
 

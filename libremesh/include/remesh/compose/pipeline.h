@@ -41,6 +41,9 @@ struct RemeshOptions {
                                       ///< arc shorter than 1.5 delta); false: one inner sample at least on arcs over delta / 2
     bool pair_irregular_faces = true; ///< beyond the paper: two neighbouring triangles / pentagons of a region whose union
                                       ///< splits into quads of less energy are replaced by them (pair_irregular_faces)
+    bool pair_across_regions = true;  ///< with pair_irregular_faces: also such pairs of two regions, across an arc that is
+                                      ///< no feature, after stitching (pair_odd_faces_across_regions); the quads' face_region
+                                      ///< then no longer follows that arc
     double max_angle_distortion = 1.0; ///< a VSA region whose map has a larger angle distortion (RegionParam) is too far
                                        ///< from flat: it is split in two and remapped
     int max_flatness_splits = 3;      ///< rounds of such splits (0 = never split)
@@ -67,6 +70,8 @@ struct RemeshResult {
     int folded_quads_split = 0; ///< quads that lifting folded in 3D (scaled Jacobian <= 0), split into two triangles
     int faces_paired = 0;       ///< pairs of neighbouring triangles / pentagons replaced by quads (pair_irregular_faces)
     int faces_split = 0;        ///< faces of 6 or 8 vertices (T-joints included) split into quads (pair_irregular_faces)
+    int faces_paired_across = 0; ///< pairs of odd faces of two regions, across a non-feature arc, replaced by quads
+                                 ///< (pair_odd_faces_across_regions)
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)

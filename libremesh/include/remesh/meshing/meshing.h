@@ -2,6 +2,7 @@
 #pragma once
 
 #include "remesh/core/element_energy.h"
+#include "remesh/core/mesh.h"
 #include "remesh/param/lscm.h"
 #include "remesh/selection/selection.h"
 
@@ -34,6 +35,7 @@ struct PairingOptions {
     ElementEnergyOptions energy;   ///< the rating of faces (equation 2 and the triangle / pentagon measure)
     double min_angle_deg = 10.0;   ///< every interior angle of the quads lies in [min_angle_deg, max_angle_deg]
     double max_angle_deg = 170.0;
+    double max_dihedral_deg = 40.0; ///< across regions: the normals of the two faces differ by at most this
 };
 
 struct PairingResult {
@@ -45,6 +47,13 @@ struct PairingResult {
 /// one pair at most; a face of 6 or 8 vertices (a quad with two T-joints, say) is split into quads on its own when
 /// that lowers the energy. Throws InvalidInput for a face index out of range or an empty angle range.
 PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& options = {});
+
+/// The same for a stitched mesh, across region boundaries: two odd faces of different regions (face_region) that
+/// share an edge which is not a feature edge, and whose normals differ by max_dihedral_deg at most, are replaced by the quads of least energy their union splits into,
+/// rated in the plane that fits the union best, when that lowers the energy and both ends of the shared edge keep
+/// three edges. The quads take the first face's region. Without face_region nothing changes. Throws InvalidInput
+/// for a face index out of range or an empty angle range.
+PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOptions& options = {});
 
 /// Locates parameter positions in a region's parameter triangles and maps them to 3D.
 class RegionLifter {
