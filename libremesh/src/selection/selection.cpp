@@ -47,7 +47,7 @@ double unsigned_angle(const Vec2& a, const Vec2& b)
 class CurveSelector::Impl {
 public:
     Impl(const RegionDomain& domain, const CandidateSet& candidates, const SelectionOptions& options)
-        : options_(options), candidates_(candidates), geometry_(domain, candidates, options.flatten_segments),
+        : options_(options), geometry_(domain, candidates, options.flatten_segments),
           config_(geometry_, options_), start_(Clock::now())
     {
         port_curves_.resize(geometry_.port_count());
@@ -372,7 +372,6 @@ private:
     }
 
     SelectionOptions options_;
-    const CandidateSet& candidates_;
     CurveGeometry geometry_;
     Configuration config_;
     Clock::time_point start_;
