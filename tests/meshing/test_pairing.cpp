@@ -69,6 +69,16 @@ std::set<std::pair<int, int>> boundary_edges(const RegionMesh2D& m)
     return b;
 }
 
+/// `m` consists of `count` quads with the area and the boundary edges of `before`.
+void expect_quads_covering(const RegionMesh2D& m, const RegionMesh2D& before, std::size_t count)
+{
+    ASSERT_EQ(m.faces.size(), count);
+    for (const auto& f : m.faces)
+        EXPECT_EQ(f.size(), 4u);
+    EXPECT_NEAR(area(m), area(before), 1e-12);
+    EXPECT_EQ(boundary_edges(m), boundary_edges(before));
+}
+
 /// Whether `face` is the cycle `cycle` (any rotation, same orientation).
 bool same_cycle(std::vector<int> face, const std::vector<int>& cycle)
 {
@@ -133,11 +143,7 @@ TEST(Pairing, HexagonWithoutTJointsIsSplitIntoTwoQuads)
     RegionMesh2D m = make_mesh(uv, {{0, 1, 2, 3, 4, 5}});
     const RegionMesh2D before = m;
     EXPECT_EQ(pair_irregular_faces(m).splits, 1);
-    ASSERT_EQ(m.faces.size(), 2u);
-    for (const auto& f : m.faces)
-        EXPECT_EQ(f.size(), 4u);
-    EXPECT_NEAR(area(m), area(before), 1e-12);
-    EXPECT_EQ(boundary_edges(m), boundary_edges(before));
+    expect_quads_covering(m, before, 2);
 }
 
 // Three rows of a 2 x 3 grid (y from -1 to 2): squares below and above, and in the middle row a triangle of region 0
@@ -227,11 +233,7 @@ TEST(Pairing, TwoPentagonsOfARectangleBecomeThreeSquares)
                                {{0, 1, 5, 6, 7}, {1, 2, 3, 4, 5}});
     const RegionMesh2D before = m;
     EXPECT_EQ(pair_irregular_faces(m).pairs, 1);
-    ASSERT_EQ(m.faces.size(), 3u);
-    for (const auto& f : m.faces)
-        EXPECT_EQ(f.size(), 4u);
-    EXPECT_NEAR(area(m), area(before), 1e-12);
-    EXPECT_EQ(boundary_edges(m), boundary_edges(before));
+    expect_quads_covering(m, before, 3);
 }
 
 TEST(Pairing, PairWhoseQuadsWouldBeWorseIsKept)

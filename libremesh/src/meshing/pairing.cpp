@@ -1,4 +1,4 @@
-// Neighbouring triangles and pentagons of a region's planar mesh joined and split into quads (beyond the paper's Section 7).
+// Neighbouring triangles and pentagons joined and split into quads, in a region's planar mesh and across regions in the stitched mesh (beyond the paper's Section 7).
 #include "remesh/core/element_energy.h"
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
@@ -156,32 +156,99 @@ void check_options(const PairingOptions& options, const char* who)
         throw InvalidInput(std::string(who) + ": the quad angle range must lie within [0, 180] degrees");
 }
 
+/// Undirected edge -> the faces that have it. Throws InvalidInput for a vertex index outside [0, point_count).
+EdgeMap edge_map(const std::vector<std::vector<int>>& faces, int point_count, const char* who)
+{
+    EdgeMap edges;
+    for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+        for (std::size_t k = 0; k < faces[f].size(); ++k) {
+            const int a = faces[f][k], b = faces[f][(k + 1) % faces[f].size()];
+            if (a < 0 || a >= point_count || b < 0 || b >= point_count)
+                throw InvalidInput(std::string(who) + ": face " + std::to_string(f) + " has a vertex index out of range");
+            edges[edge_key(a, b)].push_back(f);
+        }
+    return edges;
+}
+
+bool is_odd(const std::vector<int>& face) { return face.size() == 3 || face.size() == 5; }
+
+/// Calls visit(f, g, a, b) for every two odd faces f < g that share the edge a -> b of f, and no other face.
+template <class Visit>
+void for_each_odd_pair(const std::vector<std::vector<int>>& faces, const EdgeMap& edges, Visit&& visit)
+{
+    for (int f = 0; f < static_cast<int>(faces.size()); ++f) {
+        if (!is_odd(faces[f]))
+            continue;
+        for (std::size_t k = 0; k < faces[f].size(); ++k) {
+            const int a = faces[f][k], b = faces[f][(k + 1) % faces[f].size()];
+            const std::vector<int>& both = edges.at(edge_key(a, b));
+            if (both.size() != 2)
+                continue; // a boundary edge (or a broken one): it stays
+            const int g = both[0] == f ? both[1] : both[0];
+            if (g > f && is_odd(faces[g]))
+                visit(f, g, a, b);
+        }
+    }
+}
+
+/// A replacement of face f (and g, unless g < 0) by quads, and its energy change.
+struct Candidate {
+    double score;
+    int f, g;
+    std::vector<std::vector<int>> quads;
+};
+
+/// Applies the candidates, the largest energy drop first, each face in one at most, those `accept` lets through;
+/// counts them in `result`. With `regions` (one per face), the quads take the region of their candidate's f.
+void apply_best_first(std::vector<std::vector<int>>& faces, std::vector<int>* regions, std::vector<Candidate>& candidates,
+                      const std::function<bool(const Candidate&)>& accept, PairingResult& result)
+{
+    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+        return x.score != y.score ? x.score < y.score : std::pair(x.f, x.g) < std::pair(y.f, y.g);
+    });
+    std::vector<char> used(faces.size(), 0);
+    std::vector<std::vector<int>> added;
+    std::vector<int> added_regions;
+    for (Candidate& c : candidates) {
+        if (used[c.f] || (c.g >= 0 && used[c.g]) || !accept(c))
+            continue;
+        used[c.f] = 1;
+        if (c.g >= 0)
+            used[c.g] = 1;
+        ++(c.g >= 0 ? result.pairs : result.splits);
+        for (auto& q : c.quads) {
+            added.push_back(std::move(q));
+            if (regions)
+                added_regions.push_back((*regions)[c.f]);
+        }
+    }
+    if (added.empty())
+        return;
+    std::vector<std::vector<int>> kept;
+    std::vector<int> kept_regions;
+    for (std::size_t f = 0; f < faces.size(); ++f)
+        if (!used[f]) {
+            kept.push_back(std::move(faces[f]));
+            if (regions)
+                kept_regions.push_back((*regions)[f]);
+        }
+    kept.insert(kept.end(), std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
+    faces = std::move(kept);
+    if (regions) {
+        kept_regions.insert(kept_regions.end(), added_regions.begin(), added_regions.end());
+        *regions = std::move(kept_regions);
+    }
+}
+
 } // namespace
 
 PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& options)
 {
     check_options(options, "pair_irregular_faces");
     PairingResult result;
-    const int n = static_cast<int>(mesh.points.size());
-    EdgeMap edge_faces;
-    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
-        const auto& face = mesh.faces[f];
-        for (std::size_t k = 0; k < face.size(); ++k) {
-            const int a = face[k], b = face[(k + 1) % face.size()];
-            if (a < 0 || a >= n || b < 0 || b >= n)
-                throw InvalidInput("pair_irregular_faces: face " + std::to_string(f) + " has a vertex index out of range");
-            edge_faces[edge_key(a, b)].push_back(f);
-        }
-    }
-    const auto odd = [&](int f) { return mesh.faces[f].size() == 3 || mesh.faces[f].size() == 5; };
-
-    struct Candidate {
-        double score;
-        int f, g;
-        std::vector<std::vector<int>> quads;
-    };
-    std::vector<Candidate> candidates;
+    const EdgeMap edge_faces = edge_map(mesh.faces, static_cast<int>(mesh.points.size()), "pair_irregular_faces");
     const QuadSplitter splitter([&mesh](int v) { return mesh.points[v].uv; }, edge_faces, options);
+    std::vector<Candidate> candidates;
     for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
         const auto& face = mesh.faces[f];
         if (face.size() >= 6 && face.size() <= 8 && face.size() % 2 == 0) {
@@ -190,51 +257,18 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
             const double gain = s.score - splitter.face_energy(face);
             if (gain < 0.0)
                 candidates.push_back({gain, f, -1, std::move(s.quads)});
-            continue;
-        }
-        if (!odd(f))
-            continue;
-        for (std::size_t k = 0; k < face.size(); ++k) {
-            const int a = face[k], b = face[(k + 1) % face.size()];
-            const std::vector<int>& both = edge_faces[edge_key(a, b)];
-            if (both.size() != 2)
-                continue; // a boundary edge of the region (or a broken one): it stays
-            const int g = both[0] == f ? both[1] : both[0];
-            if (g <= f || !odd(g))
-                continue;
-            const std::vector<int> joined = join(face, mesh.faces[g], a, b);
-            if (joined.empty() || joined.size() > 8)
-                continue;
-            Split s = splitter.best(joined);
-            const double gain = s.score - splitter.face_energy(face) - splitter.face_energy(mesh.faces[g]);
-            if (gain < 0.0)
-                candidates.push_back({gain, f, g, std::move(s.quads)});
         }
     }
-    // Best pairs first; a face joins one pair at most.
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-        return x.score != y.score ? x.score < y.score : std::pair(x.f, x.g) < std::pair(y.f, y.g);
+    for_each_odd_pair(mesh.faces, edge_faces, [&](int f, int g, int a, int b) {
+        const std::vector<int> joined = join(mesh.faces[f], mesh.faces[g], a, b);
+        if (joined.empty() || joined.size() > 8)
+            return;
+        Split s = splitter.best(joined);
+        const double gain = s.score - splitter.face_energy(mesh.faces[f]) - splitter.face_energy(mesh.faces[g]);
+        if (gain < 0.0)
+            candidates.push_back({gain, f, g, std::move(s.quads)});
     });
-    std::vector<char> used(mesh.faces.size(), 0);
-    std::vector<std::vector<int>> added;
-    for (Candidate& c : candidates) {
-        if (used[c.f] || (c.g >= 0 && used[c.g]))
-            continue;
-        used[c.f] = 1;
-        if (c.g >= 0)
-            used[c.g] = 1;
-        ++(c.g >= 0 ? result.pairs : result.splits);
-        for (auto& q : c.quads)
-            added.push_back(std::move(q));
-    }
-    if (result.pairs == 0 && result.splits == 0)
-        return result;
-    std::vector<std::vector<int>> faces;
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-        if (!used[f])
-            faces.push_back(std::move(mesh.faces[f]));
-    faces.insert(faces.end(), std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
-    mesh.faces = std::move(faces);
+    apply_best_first(mesh.faces, nullptr, candidates, [](const Candidate&) { return true; }, result);
     return result;
 }
 
@@ -245,17 +279,7 @@ PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOpti
     if (mesh.face_region.size() != mesh.faces.size())
         return result; // no regions: nothing is "across"
     const int n = static_cast<int>(mesh.points.size());
-    EdgeMap edge_faces;
-    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
-        const auto& face = mesh.faces[f];
-        for (std::size_t k = 0; k < face.size(); ++k) {
-            const int a = face[k], b = face[(k + 1) % face.size()];
-            if (a < 0 || a >= n || b < 0 || b >= n)
-                throw InvalidInput("pair_odd_faces_across_regions: face " + std::to_string(f) +
-                                   " has a vertex index out of range");
-            edge_faces[edge_key(a, b)].push_back(f);
-        }
-    }
+    const EdgeMap edge_faces = edge_map(mesh.faces, n, "pair_odd_faces_across_regions");
     std::unordered_set<std::uint64_t> features;
     for (const auto& [a, b] : mesh.feature_edges)
         features.insert(edge_key(a, b));
@@ -264,69 +288,44 @@ PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOpti
         ++valence[static_cast<int>(entry.first >> 32)];
         ++valence[static_cast<int>(entry.first & 0xffffffffu)];
     }
-    const auto odd = [&](int f) { return mesh.faces[f].size() == 3 || mesh.faces[f].size() == 5; };
 
-    struct Candidate {
-        double score;
-        int f, g;
-        std::vector<std::vector<int>> quads;
-    };
     std::vector<Candidate> candidates;
-    for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
-        if (!odd(f))
-            continue;
-        const auto& face = mesh.faces[f];
-        for (std::size_t k = 0; k < face.size(); ++k) {
-            const int a = face[k], b = face[(k + 1) % face.size()];
-            const std::uint64_t key = edge_key(a, b);
-            const std::vector<int>& both = edge_faces[key];
-            if (both.size() != 2 || features.count(key))
-                continue; // a boundary or broken edge, or a sharp feature: it stays
-            const int g = both[0] == f ? both[1] : both[0];
-            if (g <= f || !odd(g) || mesh.face_region[g] == mesh.face_region[f])
-                continue;
-            if (!(angle_between(newell_normal(mesh, face), newell_normal(mesh, mesh.faces[g])) <=
-                  options.max_dihedral_deg * kDeg))
-                continue; // the union is too far from flat for quads across it
-            const std::vector<int> joined = join(face, mesh.faces[g], a, b);
-            if (joined.empty() || joined.size() > 8)
-                continue;
-            // Both faces and the quads are rated in the plane that fits the union best.
-            std::vector<Vec3> corners;
-            for (int v : joined)
-                corners.push_back(mesh.points[v]);
-            const std::vector<Vec2> flat = project_to_plane(std::span<const Vec3>(corners));
-            std::unordered_map<int, Vec2> uv;
-            for (std::size_t i = 0; i < joined.size(); ++i)
-                uv[joined[i]] = flat[i];
-            const QuadSplitter splitter([&uv](int v) { return uv.at(v); }, edge_faces, options);
-            Split s = splitter.best(joined);
-            if (!(s.score < kInf))
-                continue;
-            // The two ends of the removed edge keep three edges at least.
-            bool keeps_valence = true;
-            for (int end : {a, b}) {
-                int in_quads = 0;
-                for (const auto& q : s.quads)
-                    in_quads += std::count(q.begin(), q.end(), end) > 0;
-                keeps_valence = keeps_valence && valence[end] - 1 + (in_quads - 1) >= 3;
-            }
-            const double gain = s.score - splitter.face_energy(face) - splitter.face_energy(mesh.faces[g]);
-            if (keeps_valence && gain < 0.0)
-                candidates.push_back({gain, f, g, std::move(s.quads)});
+    for_each_odd_pair(mesh.faces, edge_faces, [&](int f, int g, int a, int b) {
+        const std::vector<int>& face = mesh.faces[f];
+        if (mesh.face_region[g] == mesh.face_region[f] || features.count(edge_key(a, b)))
+            return; // one region (the planar pass decides) or a sharp feature (it stays)
+        if (!(angle_between(newell_normal(mesh, face), newell_normal(mesh, mesh.faces[g])) <= options.max_dihedral_deg * kDeg))
+            return; // the union is too far from flat for quads across it
+        const std::vector<int> joined = join(face, mesh.faces[g], a, b);
+        if (joined.empty() || joined.size() > 8)
+            return;
+        // Both faces and the quads are rated in the plane that fits the union best.
+        std::vector<Vec3> corners;
+        for (int v : joined)
+            corners.push_back(mesh.points[v]);
+        const std::vector<Vec2> flat = project_to_plane(std::span<const Vec3>(corners));
+        std::unordered_map<int, Vec2> uv;
+        for (std::size_t i = 0; i < joined.size(); ++i)
+            uv[joined[i]] = flat[i];
+        const QuadSplitter splitter([&uv](int v) { return uv.at(v); }, edge_faces, options);
+        Split s = splitter.best(joined);
+        if (!(s.score < kInf))
+            return;
+        // The two ends of the removed edge keep three edges at least.
+        for (int end : {a, b}) {
+            int in_quads = 0;
+            for (const auto& q : s.quads)
+                in_quads += std::count(q.begin(), q.end(), end) > 0;
+            if (valence[end] - 1 + (in_quads - 1) < 3)
+                return;
         }
-    }
-    std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
-        return x.score != y.score ? x.score < y.score : std::pair(x.f, x.g) < std::pair(y.f, y.g);
+        const double gain = s.score - splitter.face_energy(face) - splitter.face_energy(mesh.faces[g]);
+        if (gain < 0.0)
+            candidates.push_back({gain, f, g, std::move(s.quads)});
     });
-    // Best pairs first; a face joins one pair at most, and no two pairs add the same diagonal.
-    std::vector<char> used(mesh.faces.size(), 0);
+    // No two pairs may add the same diagonal.
     std::unordered_set<std::uint64_t> added_edges;
-    std::vector<std::vector<int>> added;
-    std::vector<int> added_region;
-    for (Candidate& c : candidates) {
-        if (used[c.f] || used[c.g])
-            continue;
+    const auto new_diagonals_only = [&](const Candidate& c) {
         std::vector<std::uint64_t> diagonals;
         for (const auto& q : c.quads)
             for (std::size_t k = 0; k < q.size(); ++k) {
@@ -335,28 +334,11 @@ PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOpti
                     diagonals.push_back(key);
             }
         if (std::any_of(diagonals.begin(), diagonals.end(), [&](std::uint64_t d) { return added_edges.count(d) > 0; }))
-            continue;
+            return false;
         added_edges.insert(diagonals.begin(), diagonals.end());
-        used[c.f] = used[c.g] = 1;
-        ++result.pairs;
-        for (auto& q : c.quads) {
-            added.push_back(std::move(q));
-            added_region.push_back(mesh.face_region[c.f]);
-        }
-    }
-    if (result.pairs == 0)
-        return result;
-    std::vector<std::vector<int>> faces;
-    std::vector<int> regions;
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-        if (!used[f]) {
-            faces.push_back(std::move(mesh.faces[f]));
-            regions.push_back(mesh.face_region[f]);
-        }
-    faces.insert(faces.end(), std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
-    regions.insert(regions.end(), added_region.begin(), added_region.end());
-    mesh.faces = std::move(faces);
-    mesh.face_region = std::move(regions);
+        return true;
+    };
+    apply_best_first(mesh.faces, &mesh.face_region, candidates, new_diagonals_only, result);
     return result;
 }
 

@@ -1,4 +1,4 @@
-// Post-processing of a region's planar mesh: Laplacian relaxation in the parameter domain and lifting to 3D (paper Section 7).
+// Post-processing of a region's planar mesh (pairing of odd faces, Laplacian relaxation in the parameter domain, lifting to 3D) and pairing across regions of the stitched mesh (paper Section 7).
 #pragma once
 
 #include "remesh/core/element_energy.h"
