@@ -309,9 +309,21 @@ private:
     {
         const int n = static_cast<int>(curves.size());
         const double end = g_.segments();
-        std::vector<std::vector<std::pair<double, int>>> stops(n);
-        for (int i = 0; i < n; ++i)
-            stops[i] = {{0.0, boundary_vertex(g_.curve_vertex(curves[i], 0))}, {end, boundary_vertex(g_.curve_vertex(curves[i], 1))}};
+        struct Stop {
+            int curve; ///< index into `curves`
+            double s;
+            int vertex;
+            bool operator<(const Stop& o) const
+            {
+                return curve != o.curve ? curve < o.curve : (s != o.s ? s < o.s : vertex < o.vertex);
+            }
+        };
+        std::vector<Stop> stops; // every curve's end points and crossings, in one array
+        stops.reserve(4 * static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) {
+            stops.push_back({i, 0.0, boundary_vertex(g_.curve_vertex(curves[i], 0))});
+            stops.push_back({i, end, boundary_vertex(g_.curve_vertex(curves[i], 1))});
+        }
         const auto nc = static_cast<std::uint64_t>(g_.curve_count());
         for (int i = 0; i < n; ++i)
             for (int j = i + 1; j < n; ++j) {
@@ -324,21 +336,21 @@ private:
                     const int v = static_cast<int>(a_.vertices.size());
                     const std::uint64_t key = (1ULL << 63) | ((static_cast<std::uint64_t>(lo) * nc + hi) << 10) | k;
                     a_.vertices.push_back({hits[k].p, key, -1});
-                    stops[i].emplace_back(ordered ? hits[k].sa : hits[k].sb, v);
-                    stops[j].emplace_back(ordered ? hits[k].sb : hits[k].sa, v);
+                    stops.push_back({i, ordered ? hits[k].sa : hits[k].sb, v});
+                    stops.push_back({j, ordered ? hits[k].sb : hits[k].sa, v});
                 }
             }
-        for (int i = 0; i < n; ++i) {
-            std::sort(stops[i].begin(), stops[i].end());
-            for (std::size_t k = 0; k + 1 < stops[i].size(); ++k) {
-                Arrangement::Edge e;
-                e.u = stops[i][k].second;
-                e.v = stops[i][k + 1].second;
-                e.curve = curves[i];
-                e.s0 = stops[i][k].first;
-                e.s1 = stops[i][k + 1].first;
-                a_.edges.push_back(e);
-            }
+        std::sort(stops.begin(), stops.end());
+        for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+            if (stops[k].curve != stops[k + 1].curve)
+                continue; // the last stop of one curve and the first of the next
+            Arrangement::Edge e;
+            e.u = stops[k].vertex;
+            e.v = stops[k + 1].vertex;
+            e.curve = curves[stops[k].curve];
+            e.s0 = stops[k].s;
+            e.s1 = stops[k + 1].s;
+            a_.edges.push_back(e);
         }
     }
 
@@ -362,20 +374,26 @@ private:
             double angle;
             int h;
         };
-        std::vector<Out> outs(nh);
-        for (int h = 0; h < nh; ++h) {
-            const Vec2 d = direction(h);
-            outs[h] = {a_.origin(h), pseudo_angle(d), h};
-        }
-        std::sort(outs.begin(), outs.end(), [](const Out& x, const Out& y) {
-            return x.vertex != y.vertex ? x.vertex < y.vertex : (x.angle != y.angle ? x.angle < y.angle : x.h < y.h);
-        });
-        std::vector<int> position(nh), first(a_.vertices.size() + 1, 0);
-        for (int k = 0; k < nh; ++k) {
-            position[outs[k].h] = k;
-            ++first[outs[k].vertex + 1];
-        }
+        // Bucket the outgoing half-edges by origin (counting sort), then order each vertex's few by angle.
+        std::vector<int> first(a_.vertices.size() + 1, 0);
+        for (int h = 0; h < nh; ++h)
+            ++first[a_.origin(h) + 1];
         std::partial_sum(first.begin(), first.end(), first.begin());
+        std::vector<Out> outs(nh);
+        {
+            std::vector<int> fill(first.begin(), first.end() - 1);
+            for (int h = 0; h < nh; ++h) {
+                const int v = a_.origin(h);
+                outs[fill[v]++] = {v, pseudo_angle(direction(h)), h};
+            }
+        }
+        for (std::size_t v = 0; v + 1 < first.size(); ++v)
+            std::sort(outs.begin() + first[v], outs.begin() + first[v + 1], [](const Out& x, const Out& y) {
+                return x.angle != y.angle ? x.angle < y.angle : x.h < y.h;
+            });
+        std::vector<int> position(nh);
+        for (int k = 0; k < nh; ++k)
+            position[outs[k].h] = k;
         a_.next.assign(nh, -1);
         for (int h = 0; h < nh; ++h) {
             const int twin = h ^ 1;
