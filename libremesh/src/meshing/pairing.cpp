@@ -27,10 +27,6 @@ struct Split {
 
 using EdgeMap = std::unordered_map<std::uint64_t, std::vector<int>>; ///< undirected edge -> faces that have it
 
-std::uint64_t edge_key(int a, int b)
-{
-    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
-}
 
 /// Splits polygons (given by vertex ids) into quads by diagonals; `uv` gives the planar position of an id.
 class QuadSplitter {
@@ -76,7 +72,7 @@ public:
         // A diagonal from corner i to corner i + j (j odd) leaves two even parts of at least four corners.
         for (int i = 0; i < n; ++i)
             for (int j = 3; j <= n - 3; j += 2) {
-                if (edges_.count(edge_key(poly[i], poly[(i + j) % n])))
+                if (edges_.count(undirected_edge_key(poly[i], poly[(i + j) % n])))
                     continue; // the two corners are joined elsewhere already: no second edge between them
                 std::vector<int> a, b;
                 for (int k = 0; k <= j; ++k)
@@ -133,14 +129,6 @@ std::vector<int> join(const std::vector<int>& f, const std::vector<int>& g, int 
     return out;
 }
 
-Vec3 newell_normal(const PolygonMesh& mesh, const std::vector<int>& face)
-{
-    Vec3 normal = Vec3::Zero();
-    for (std::size_t i = 0; i < face.size(); ++i)
-        normal += mesh.points[face[i]].cross(mesh.points[face[(i + 1) % face.size()]]);
-    return normal;
-}
-
 /// Angle between two vectors in [0, pi]; pi when either is zero.
 double angle_between(const Vec3& u, const Vec3& v)
 {
@@ -165,7 +153,7 @@ EdgeMap edge_map(const std::vector<std::vector<int>>& faces, int point_count, co
             const int a = faces[f][k], b = faces[f][(k + 1) % faces[f].size()];
             if (a < 0 || a >= point_count || b < 0 || b >= point_count)
                 throw InvalidInput(std::string(who) + ": face " + std::to_string(f) + " has a vertex index out of range");
-            edges[edge_key(a, b)].push_back(f);
+            edges[undirected_edge_key(a, b)].push_back(f);
         }
     return edges;
 }
@@ -181,7 +169,7 @@ void for_each_odd_pair(const std::vector<std::vector<int>>& faces, const EdgeMap
             continue;
         for (std::size_t k = 0; k < faces[f].size(); ++k) {
             const int a = faces[f][k], b = faces[f][(k + 1) % faces[f].size()];
-            const std::vector<int>& both = edges.at(edge_key(a, b));
+            const std::vector<int>& both = edges.at(undirected_edge_key(a, b));
             if (both.size() != 2)
                 continue; // a boundary edge (or a broken one): it stays
             const int g = both[0] == f ? both[1] : both[0];
@@ -282,19 +270,21 @@ PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOpti
     const EdgeMap edge_faces = edge_map(mesh.faces, n, "pair_odd_faces_across_regions");
     std::unordered_set<std::uint64_t> features;
     for (const auto& [a, b] : mesh.feature_edges)
-        features.insert(edge_key(a, b));
+        features.insert(undirected_edge_key(a, b));
     std::vector<int> valence(n, 0);
     for (const auto& entry : edge_faces) {
-        ++valence[static_cast<int>(entry.first >> 32)];
-        ++valence[static_cast<int>(entry.first & 0xffffffffu)];
+        const auto [a, b] = edge_key_vertices(entry.first);
+        ++valence[a];
+        ++valence[b];
     }
 
     std::vector<Candidate> candidates;
     for_each_odd_pair(mesh.faces, edge_faces, [&](int f, int g, int a, int b) {
         const std::vector<int>& face = mesh.faces[f];
-        if (mesh.face_region[g] == mesh.face_region[f] || features.count(edge_key(a, b)))
+        if (mesh.face_region[g] == mesh.face_region[f] || features.count(undirected_edge_key(a, b)))
             return; // one region (the planar pass decides) or a sharp feature (it stays)
-        if (!(angle_between(newell_normal(mesh, face), newell_normal(mesh, mesh.faces[g])) <= options.max_dihedral_deg * kDeg))
+        const double bend = angle_between(doubled_vector_area(mesh.points, face), doubled_vector_area(mesh.points, mesh.faces[g]));
+        if (!(bend <= options.max_dihedral_deg * kDeg))
             return; // the union is too far from flat for quads across it
         const std::vector<int> joined = join(face, mesh.faces[g], a, b);
         if (joined.empty() || joined.size() > 8)
@@ -329,7 +319,7 @@ PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOpti
         std::vector<std::uint64_t> diagonals;
         for (const auto& q : c.quads)
             for (std::size_t k = 0; k < q.size(); ++k) {
-                const std::uint64_t key = edge_key(q[k], q[(k + 1) % q.size()]);
+                const std::uint64_t key = undirected_edge_key(q[k], q[(k + 1) % q.size()]);
                 if (!edge_faces.count(key))
                     diagonals.push_back(key);
             }
