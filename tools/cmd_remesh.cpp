@@ -34,6 +34,7 @@ struct RemeshArgs {
     double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
     bool paper_spacing = defaults.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
     bool unpaired = !defaults.pair_irregular_faces, no_cross_pairing = !defaults.pair_across_regions;
+    bool keep_defects = !defaults.reduce_defects;
     std::uint64_t seed = defaults.seed;
     bool quiet = false;
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
@@ -125,6 +126,7 @@ int run_remesh(const RemeshArgs& args)
     opt.paper_spacing = args.paper_spacing;
     opt.pair_irregular_faces = !args.unpaired;
     opt.pair_across_regions = !args.no_cross_pairing;
+    opt.reduce_defects = !args.keep_defects;
     opt.anneal_rounds = args.anneal;
     opt.vsa.smooth_boundaries = !args.rough_boundaries;
     opt.seed = args.seed;
@@ -187,6 +189,8 @@ int run_remesh(const RemeshArgs& args)
         row["faces_paired"] = res.faces_paired; // pairs of triangles / pentagons replaced by quads
         row["faces_split"] = res.faces_split;   // faces of 6 or 8 vertices split into quads
         row["faces_paired_across"] = res.faces_paired_across; // pairs of odd faces of two regions replaced by quads
+        row["defect_merges"] = res.defect_merges;             // edges removed to lower the count of irregular elements
+        row["defect_splits"] = res.defect_splits;             // diagonals added to lower it
         row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
         row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
         // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).
@@ -240,6 +244,8 @@ Command register_remesh(CLI::App& parent)
                   "keep the selection's triangles and pentagons (default: two neighbouring ones whose union splits into quads of less energy become those quads)");
     app->add_flag("--no-cross-pairing", args->no_cross_pairing,
                   "pair triangles and pentagons only within a region (default: also across region boundaries that are no sharp feature)");
+    app->add_flag("--keep-defects", args->keep_defects,
+                  "no merges and diagonal splits after pairing (default: those that lower the count of faces and vertices of valence other than 4)");
     app->add_option("--seed", args->seed, "random seed");
     app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
     app->add_option("--anneal", args->anneal,

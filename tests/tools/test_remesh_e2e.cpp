@@ -4,6 +4,7 @@
 #include "remesh/evaluation/projector.h"
 #include "remesh/io/io.h"
 #include "remesh/io/validate.h"
+#include "remesh/meshing/meshing.h"
 
 #include "test_meshes.h"
 
@@ -182,6 +183,7 @@ TEST(EndToEnd, PairingAcrossRegionsRemovesTwoOddFacesPerPairAndKeepsFeatures)
     o.delta = 0.06;
     o.threads = 1;
     o.pair_across_regions = false;
+    o.reduce_defects = false; // it would merge and split faces after the pairing (tested below)
     const TriMesh& input = rocker_arm().mesh;
     const RemeshResult off = remesh::remesh(input, o);
     o.pair_across_regions = true;
@@ -204,12 +206,73 @@ TEST(EndToEnd, PairingAcrossRegionsRemovesTwoOddFacesPerPairAndKeepsFeatures)
     EXPECT_EQ(count_boundary_edges(on.mesh), 0);
 }
 
+TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshValid)
+{
+    // The rocker arm at 6%: the pipeline with the defect reduction equals the pipeline without it followed by
+    // reduce_defects. Counted from scratch, the irregular faces plus vertices fall by what it reports; no vertex
+    // moves; the largest valences do not grow beyond 5 (or what they were); feature edges stay edges; the mesh
+    // stays closed and manifold.
+    RemeshOptions o;
+    o.regions = 41;
+    o.delta = 0.06;
+    o.threads = 1;
+    o.reduce_defects = false;
+    const TriMesh& input = rocker_arm().mesh;
+    const RemeshResult off = remesh::remesh(input, o);
+    o.reduce_defects = true;
+    const RemeshResult on = remesh::remesh(input, o);
+    PolygonMesh m = off.mesh;
+    DefectOptions d;
+    d.max_dihedral_deg = o.feature_angle_deg;
+    const DefectResult r = reduce_defects(m, d);
+    EXPECT_EQ(m.faces, on.mesh.faces);
+    EXPECT_EQ(r.merges, on.defect_merges);
+    EXPECT_EQ(r.splits, on.defect_splits);
+    ASSERT_GT(r.merges + r.splits, 0);
+    EXPECT_EQ(m.points, off.mesh.points);
+    EXPECT_EQ(m.faces.size(), off.mesh.faces.size() + r.splits - r.merges);
+
+    struct Counts { int defects = 0, max_face = 0, max_vertex = 0; };
+    const auto count = [](const PolygonMesh& mesh) {
+        std::vector<std::set<int>> neighbours(mesh.points.size());
+        Counts c;
+        for (const auto& f : mesh.faces) {
+            c.defects += f.size() != 4;
+            c.max_face = std::max(c.max_face, static_cast<int>(f.size()));
+            for (std::size_t k = 0; k < f.size(); ++k) {
+                neighbours[f[k]].insert(f[(k + 1) % f.size()]);
+                neighbours[f[(k + 1) % f.size()]].insert(f[k]);
+            }
+        }
+        for (const auto& n : neighbours) {
+            c.defects += n.size() != 4;
+            c.max_vertex = std::max(c.max_vertex, static_cast<int>(n.size()));
+        }
+        return c;
+    };
+    const Counts before = count(off.mesh), after = count(m);
+    EXPECT_EQ(before.defects - after.defects, r.defects_removed);
+    EXPECT_LE(after.max_face, std::max(before.max_face, d.max_face_size));
+    EXPECT_LE(after.max_vertex, std::max(before.max_vertex, d.max_valence));
+    std::set<std::pair<int, int>> edges;
+    for (const auto& f : m.faces)
+        for (std::size_t k = 0; k < f.size(); ++k)
+            edges.insert(std::minmax(f[k], f[(k + 1) % f.size()]));
+    ASSERT_FALSE(m.feature_edges.empty());
+    for (const auto& [a, b] : m.feature_edges)
+        EXPECT_TRUE(edges.count(std::minmax(a, b))) << a << " " << b;
+    EXPECT_EQ(count_non_manifold_edges(m), 0);
+    EXPECT_EQ(count_boundary_edges(m), 0);
+}
+
 TEST(EndToEnd, BoundarySamplesAreSharedByBothRegions)
 {
     // Stitching: every inner sample of an arc between two regions is a vertex of faces of both regions. Pairing
-    // across regions afterwards replaces faces of two regions by quads of one (see the next test), so it is off.
+    // across regions afterwards replaces faces of two regions by quads of one (see the next test), and the defect
+    // reduction merges faces of two regions, so both are off.
     RemeshOptions o = small_options();
     o.pair_across_regions = false;
+    o.reduce_defects = false;
     const RemeshResult res = remesh::remesh(fandisk().mesh, o);
     std::vector<std::set<int>> regions_at(res.mesh.points.size());
     for (std::size_t f = 0; f < res.mesh.faces.size(); ++f)

@@ -404,6 +404,13 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         if (options.pair_irregular_faces && options.pair_across_regions)
             res.faces_paired_across = pair_odd_faces_across_regions(res.mesh, pairing).pairs;
         res.folded_quads_split = split_folded_quads(res.mesh);
+        if (options.reduce_defects) { // it makes no folded quad (its corners all turn the same way in 3D)
+            DefectOptions defects;
+            defects.max_dihedral_deg = options.feature_angle_deg;
+            const DefectResult reduced = reduce_defects(res.mesh, defects);
+            res.defect_merges = reduced.merges;
+            res.defect_splits = reduced.splits;
+        }
         res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
         res.times.compose_s = seconds_since(t0);
         // Never hand back an empty mesh as a result: say why instead (regions thinner than the sample spacing).

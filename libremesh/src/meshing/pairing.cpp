@@ -18,7 +18,6 @@
 namespace remesh {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Split {
     double score = kInf;                 ///< sum of E_q of its quads
@@ -45,7 +44,7 @@ public:
         if (!(signed_area(std::span<const Vec2>(p)) > 0.0))
             return kInf;
         for (double a : interior_angles(std::span<const Vec2>(p)))
-            if (!(a >= options_.min_angle_deg * kDeg && a <= options_.max_angle_deg * kDeg))
+            if (!(a >= options_.min_angle_deg * kRadPerDeg && a <= options_.max_angle_deg * kRadPerDeg))
                 return kInf;
         return element_energy(std::span<const Vec2>(p), options_.energy).energy;
     }
@@ -107,36 +106,6 @@ private:
     const EdgeMap& edges_;
     const PairingOptions& options_;
 };
-
-/// The polygon of faces f and g (counter-clockwise) joined along their common edge a -> b of f; empty when it
-/// would repeat a vertex (the faces share more than that edge).
-std::vector<int> join(const std::vector<int>& f, const std::vector<int>& g, int a, int b)
-{
-    const auto rotated = [](const std::vector<int>& face, int first) {
-        std::vector<int> r(face.size());
-        const auto it = std::find(face.begin(), face.end(), first);
-        std::rotate_copy(face.begin(), it, face.end(), r.begin());
-        return r;
-    };
-    const std::vector<int> fr = rotated(f, b); // b ... a
-    const std::vector<int> gr = rotated(g, a); // a ... b
-    std::vector<int> out(fr.begin(), fr.end());
-    out.insert(out.end(), gr.begin() + 1, gr.end() - 1);
-    std::vector<int> sorted = out;
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-        return {};
-    return out;
-}
-
-/// Angle between two vectors in [0, pi]; pi when either is zero.
-double angle_between(const Vec3& u, const Vec3& v)
-{
-    const double nu = u.norm(), nv = v.norm();
-    if (!(nu > 0.0 && nv > 0.0))
-        return kPi;
-    return std::atan2(u.cross(v).norm(), u.dot(v));
-}
 
 void check_options(const PairingOptions& options, const char* who)
 {
@@ -248,7 +217,7 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
         }
     }
     for_each_odd_pair(mesh.faces, edge_faces, [&](int f, int g, int a, int b) {
-        const std::vector<int> joined = join(mesh.faces[f], mesh.faces[g], a, b);
+        const std::vector<int> joined = join_faces(mesh.faces[f], mesh.faces[g], a, b);
         if (joined.empty() || joined.size() > 8)
             return;
         Split s = splitter.best(joined);
@@ -284,9 +253,9 @@ PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOpti
         if (mesh.face_region[g] == mesh.face_region[f] || features.count(undirected_edge_key(a, b)))
             return; // one region (the planar pass decides) or a sharp feature (it stays)
         const double bend = angle_between(doubled_vector_area(mesh.points, face), doubled_vector_area(mesh.points, mesh.faces[g]));
-        if (!(bend <= options.max_dihedral_deg * kDeg))
+        if (!(bend <= options.max_dihedral_deg * kRadPerDeg))
             return; // the union is too far from flat for quads across it
-        const std::vector<int> joined = join(face, mesh.faces[g], a, b);
+        const std::vector<int> joined = join_faces(face, mesh.faces[g], a, b);
         if (joined.empty() || joined.size() > 8)
             return;
         // Both faces and the quads are rated in the plane that fits the union best.

@@ -44,6 +44,8 @@ struct RemeshOptions {
     bool pair_across_regions = true;  ///< with pair_irregular_faces: also such pairs of two regions, across an arc that is
                                       ///< no feature, after stitching (pair_odd_faces_across_regions); the quads' face_region
                                       ///< then no longer follows that arc
+    bool reduce_defects = true;       ///< beyond the paper: after pairing, merges and diagonal splits that lower the count
+                                      ///< of irregular faces and vertices (reduce_defects); false keeps the faces as selected
     double max_angle_distortion = 1.0; ///< a VSA region whose map has a larger angle distortion (RegionParam) is too far
                                        ///< from flat: it is split in two and remapped
     int max_flatness_splits = 3;      ///< rounds of such splits (0 = never split)
@@ -72,6 +74,8 @@ struct RemeshResult {
     int faces_split = 0;        ///< faces of 6 or 8 vertices (T-joints included) split into quads (pair_irregular_faces)
     int faces_paired_across = 0; ///< pairs of odd faces of two regions, across a non-feature arc, replaced by quads
                                  ///< (pair_odd_faces_across_regions)
+    int defect_merges = 0;      ///< edges removed by reduce_defects
+    int defect_splits = 0;      ///< diagonals added by reduce_defects
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)

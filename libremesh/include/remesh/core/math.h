@@ -1,9 +1,10 @@
-// Small numeric helpers shared by every stage: constants, the 2D cross product, hash keys of mesh edges, polygon area vectors.
+// Small numeric helpers shared by every stage: constants, the 2D cross product, hash keys of mesh edges, polygon area vectors, joining two faces.
 #pragma once
 
 #include "remesh/core/mesh.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numbers>
@@ -16,6 +17,8 @@ inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Degrees per radian.
 inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+/// Radians per degree.
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 /// The z component of the cross product of two plane vectors: positive when b is counter-clockwise of a.
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -57,6 +60,40 @@ inline Vec3 doubled_vector_area(const std::vector<Vec3>& points, const std::vect
     for (int k = 1; k + 1 < n; ++k)
         sum += (at(k) - o).cross(at(k + 1) - o);
     return dir > 0 ? sum : Vec3(-sum);
+}
+
+/// Angle between two vectors in [0, pi]; pi when either is zero.
+inline double angle_between(const Vec3& u, const Vec3& v)
+{
+    const double nu = u.norm(), nv = v.norm();
+    if (!(nu > 0.0 && nv > 0.0))
+        return std::numbers::pi;
+    return std::acos(std::clamp(u.dot(v) / (nu * nv), -1.0, 1.0));
+}
+
+/// The polygon of two consistently oriented faces f and g joined along their common edge a -> b of f (b -> a of g):
+/// b ... a of f, then g's vertices between a and b. Empty when g does not walk b -> a or the result would repeat a
+/// vertex (the faces share more than that edge).
+inline std::vector<int> join_faces(const std::vector<int>& f, const std::vector<int>& g, int a, int b)
+{
+    const auto rotated = [](const std::vector<int>& face, int first) {
+        std::vector<int> r(face.size());
+        const auto it = std::find(face.begin(), face.end(), first);
+        if (it != face.end())
+            std::rotate_copy(face.begin(), it, face.end(), r.begin());
+        return r;
+    };
+    const std::vector<int> fr = rotated(f, b); // b ... a
+    const std::vector<int> gr = rotated(g, a); // a ... b
+    if (fr.empty() || gr.empty() || fr.front() != b || fr.back() != a || gr.front() != a || gr.back() != b)
+        return {};
+    std::vector<int> out(fr.begin(), fr.end());
+    out.insert(out.end(), gr.begin() + 1, gr.end() - 1);
+    std::vector<int> sorted = out;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        return {};
+    return out;
 }
 
 } // namespace remesh

@@ -55,6 +55,40 @@ PairingResult pair_irregular_faces(RegionMesh2D& mesh, const PairingOptions& opt
 /// for a face index out of range or an empty angle range.
 PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOptions& options = {});
 
+/// Beyond the paper: local moves on the stitched mesh that lower the number of faces and vertices of valence other
+/// than 4 (the irregular elements Table 1 counts). A merge removes an edge between two faces (a triangle beside a quad
+/// whose shared edge ends at two vertices of valence 5 becomes a pentagon with two regular vertices); a rotation
+/// replaces the edge between two faces by another diagonal of their union (two quads whose shared edge ends at
+/// vertices of valence 5 and whose opposite corners have valence 3); a split adds a diagonal to a face of five or
+/// more vertices (a quad with two T-joints on neighbouring sides loses both). No vertex moves, appears or goes;
+/// feature edges stay, and so does the valence of every vertex on the mesh boundary.
+struct DefectOptions {
+    double min_angle_deg = 10.0;    ///< every corner of a face a move makes, in the face's best-fit plane, lies in
+    double max_angle_deg = 170.0;   ///< [min_angle_deg, max_angle_deg] for triangles and quads (convex quads, as pairing)
+    double max_t_joint_angle_deg = 190.0; ///< ... and in [min_angle_deg, this] for larger faces (a T-joint is near 180)
+    double max_dihedral_deg = 40.0; ///< a merge or rotation: the two faces' normals differ by at most this
+    int max_face_size = 5;          ///< no move makes a face of more vertices; larger faces are split first
+    int max_valence = 5;            ///< no move raises a vertex to more edges than this; vertices of more edges lose them first
+    int max_rounds = 20;            ///< rounds of non-overlapping moves, best first
+};
+
+struct DefectResult {
+    int merges = 0;          ///< edges removed between two faces
+    int rotations = 0;       ///< edges between two faces replaced by another diagonal of their union
+    int splits = 0;          ///< diagonals added
+    int defects_removed = 0; ///< irregular faces plus irregular vertices fewer than before
+    int excess_removed = 0;  ///< edges beyond max_valence plus vertices beyond max_face_size fewer than before
+};
+
+/// Merges, rotations and splits: first those that lower the excess valence (edges beyond max_valence, vertices beyond
+/// max_face_size) at the cost of one defect at most, then those that remove defects without raising it; the best
+/// first (then the one whose new faces have corners closest to their regular polygon's), in rounds of moves on
+/// disjoint faces and vertices, until none is left. Every face a move makes is a simple polygon in its best-fit
+/// plane with corners in the allowed range, and its corners turn the same way in 3D (no folded quad). The merged
+/// face takes the region of the lower face index; a split's new face takes its face's region. Throws InvalidInput
+/// for an empty corner range, max_face_size below 3 or a vertex index out of range.
+DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options = {});
+
 /// Locates parameter positions in a region's parameter triangles and maps them to 3D.
 class RegionLifter {
 public:

@@ -1,0 +1,348 @@
+// Defect reduction of the stitched mesh: merges, rotations and diagonal splits that lower the count of irregular faces and vertices (beyond the paper; its Table 1 counts them, Section 7).
+//
+// No move changes a vertex's position. A merge removes an edge between two faces, a rotation replaces it by another
+// diagonal of their union, a split adds a diagonal to a face of five or more vertices. The count that matters is
+// Table 1's: faces with other than 4 vertices plus vertices with other than 4 edges. Each move changes it by the
+// sizes of the faces it replaces and makes and by the valences of at most four vertices, so it is rated exactly
+// and locally; a move is made only when it lowers that count (or the excess valence, see DefectOptions), and every
+// face it makes is a simple, convex (up to T-joints) polygon that is not folded in 3D.
+#include "remesh/meshing/meshing.h"
+
+#include "remesh/core/errors.h"
+#include "remesh/core/math.h"
+
+#include <algorithm>
+#include <array>
+#include <initializer_list>
+#include <cmath>
+#include <numbers>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace remesh {
+
+namespace {
+
+int irregular(int valence) { return valence != 4 ? 1 : 0; }
+
+struct Move {
+    int excess = 0;         ///< change of the excess valence (edges beyond max_valence, vertices beyond max_face_size)
+    int delta = 0;          ///< change of the defect count
+    double deviation = 0.0; ///< largest deviation of a new face's corner from its regular polygon's angle
+    int f = -1, g = -1;     ///< the faces replaced (g = -1 for a split)
+    std::array<int, 4> vertices{-1, -1, -1, -1}; ///< the ends of the removed edge and of the added diagonal (-1: none)
+    std::vector<std::vector<int>> faces; ///< what replaces f and g: one face (merge) or two (split, rotation)
+};
+
+class DefectReducer {
+public:
+    DefectReducer(PolygonMesh& mesh, const DefectOptions& options) : mesh_(mesh), options_(options)
+    {
+        for (const auto& [a, b] : mesh.feature_edges)
+            features_.insert(undirected_edge_key(a, b));
+    }
+
+    /// One round: every improving move of the current mesh, best first, each on faces and vertices that no
+    /// earlier move of the round touched. Returns whether any was applied.
+    bool round(DefectResult& result)
+    {
+        index();
+        std::vector<Move> moves;
+        for (const auto& [key, faces] : edge_faces_)
+            if (faces.size() == 2)
+                consider_edge(key, faces[0], faces[1], moves);
+        for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f)
+            consider_splits(f, moves);
+        std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) {
+            if (x.excess != y.excess)
+                return x.excess < y.excess;
+            if (x.delta != y.delta)
+                return x.delta < y.delta;
+            if (x.deviation != y.deviation)
+                return x.deviation < y.deviation;
+            return std::tie(x.f, x.g, x.vertices) < std::tie(y.f, y.g, y.vertices);
+        });
+        std::vector<char> face_used(mesh_.faces.size(), 0), vertex_used(mesh_.points.size(), 0);
+        bool applied = false;
+        for (Move& m : moves) {
+            if (face_used[m.f] || (m.g >= 0 && face_used[m.g]) ||
+                std::any_of(m.vertices.begin(), m.vertices.end(), [&](int v) { return v >= 0 && vertex_used[v]; }))
+                continue;
+            face_used[m.f] = 1;
+            for (int v : m.vertices)
+                if (v >= 0)
+                    vertex_used[v] = 1;
+            mesh_.faces[m.f] = std::move(m.faces[0]);
+            if (m.g < 0) {
+                mesh_.faces.push_back(std::move(m.faces[1]));
+                if (!mesh_.face_region.empty())
+                    mesh_.face_region.push_back(mesh_.face_region[m.f]);
+                ++result.splits;
+            } else {
+                face_used[m.g] = 1;
+                if (m.faces.size() == 2) {
+                    mesh_.faces[m.g] = std::move(m.faces[1]);
+                    ++result.rotations;
+                } else {
+                    mesh_.faces[m.g].clear(); // removed below
+                    ++result.merges;
+                }
+            }
+            result.defects_removed -= m.delta;
+            result.excess_removed -= m.excess;
+            applied = true;
+        }
+        drop_empty_faces();
+        return applied;
+    }
+
+private:
+    void index()
+    {
+        edge_faces_.clear();
+        valence_.assign(mesh_.points.size(), 0);
+        on_boundary_.assign(mesh_.points.size(), 0);
+        for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f) {
+            const auto& face = mesh_.faces[f];
+            for (std::size_t i = 0; i < face.size(); ++i) {
+                const int u = face[i], v = face[(i + 1) % face.size()];
+                if (u < 0 || v < 0 || u >= static_cast<int>(mesh_.points.size()) || v >= static_cast<int>(mesh_.points.size()))
+                    throw InvalidInput("reduce_defects: face " + std::to_string(f) + " has a vertex index out of range");
+                auto& list = edge_faces_[undirected_edge_key(u, v)];
+                if (list.empty()) {
+                    ++valence_[u];
+                    ++valence_[v];
+                }
+                list.push_back(f);
+            }
+        }
+        for (const auto& [key, faces] : edge_faces_)
+            if (faces.size() == 1) {
+                const auto [u, v] = edge_key_vertices(key);
+                on_boundary_[u] = on_boundary_[v] = 1;
+            }
+    }
+
+    /// The largest deviation of a corner of `face` from the regular polygon's angle, in its best-fit plane; +inf
+    /// when the face is not a simple counter-clockwise polygon with every corner in the allowed range.
+    double deviation(const std::vector<int>& face) const
+    {
+        std::vector<Vec3> corners;
+        corners.reserve(face.size());
+        for (int v : face)
+            corners.push_back(mesh_.points[v]);
+        const std::vector<Vec2> flat = project_to_plane(std::span<const Vec3>(corners));
+        if (!(signed_area(std::span<const Vec2>(flat)) > 0.0))
+            return kInf;
+        const std::vector<double> angles = interior_angles(std::span<const Vec2>(flat));
+        const double n = static_cast<double>(face.size());
+        const double regular = std::numbers::pi * (n - 2.0) / n;
+        const double largest = (face.size() > 4 ? options_.max_t_joint_angle_deg : options_.max_angle_deg) * kRadPerDeg;
+        double turning = 0.0, worst = 0.0;
+        for (double g : angles) {
+            if (!(g >= options_.min_angle_deg * kRadPerDeg && g <= largest))
+                return kInf;
+            turning += std::numbers::pi - g;
+            worst = std::max(worst, std::abs(g - regular));
+        }
+        if (std::abs(turning - 2.0 * std::numbers::pi) > 1e-6) // winds more than once: not simple
+            return kInf;
+        // In 3D every corner turns the same way about the face's normal (the bimedians' cross product for a quad, as
+        // split_folded_quads measures it): a face flat in its plane can still be folded across a diagonal.
+        const std::size_t m = corners.size();
+        const Vec3 normal = m == 4 ? ((corners[1] - corners[0]) + (corners[2] - corners[3]))
+                                         .cross((corners[2] - corners[1]) + (corners[3] - corners[0]))
+                                   : doubled_vector_area(mesh_.points, face);
+        if (!(normal.norm() > 0.0))
+            return kInf;
+        const double least_sine =
+            m > 4 ? std::sin((180.0 - options_.max_t_joint_angle_deg) * kRadPerDeg) : std::sin(options_.min_angle_deg * kRadPerDeg);
+        for (std::size_t k = 0; k < m; ++k) {
+            const Vec3 in = corners[(k + m - 1) % m] - corners[k], out = corners[(k + 1) % m] - corners[k];
+            const double l = in.norm() * out.norm() * normal.norm();
+            if (!(l > 0.0) || out.cross(in).dot(normal) / l < least_sine)
+                return kInf;
+        }
+        return worst;
+    }
+
+    int vertex_excess(int valence) const { return std::max(0, valence - options_.max_valence); }
+    int face_excess(int size) const { return std::max(0, size - options_.max_face_size); }
+    /// A move is made when it lowers the excess valence at the cost of one defect at most, or removes defects
+    /// without raising the excess.
+    static bool improves(int excess, int delta) { return (excess < 0 && delta <= 1) || (excess == 0 && delta < 0); }
+
+    /// The change of (excess, defects) when the vertices of `changes` gain or lose that many edges (a vertex may
+    /// be listed twice); false when a vertex would keep fewer than three edges or a gain would pass max_valence.
+    bool valence_change(std::initializer_list<std::pair<int, int>> changes, int& excess, int& delta) const
+    {
+        std::array<std::pair<int, int>, 4> net{};
+        int n = 0;
+        for (const auto& [v, d] : changes) {
+            int k = 0;
+            while (k < n && net[k].first != v)
+                ++k;
+            if (k == n)
+                net[n++] = {v, 0};
+            net[k].second += d;
+        }
+        for (int k = 0; k < n; ++k) {
+            const auto [v, d] = net[k];
+            const int before = valence_[v], after = before + d;
+            if (d == 0)
+                continue;
+            if (on_boundary_[v])
+                return false; // its regular valence is not 4: left as it is
+            if (after < 3 || (d > 0 && after > options_.max_valence))
+                return false;
+            excess += vertex_excess(after) - vertex_excess(before);
+            delta += irregular(after) - irregular(before);
+        }
+        return true;
+    }
+
+    /// For the edge a - b between faces f and g: the merge of the two faces, or a rotation (the edge replaced by
+    /// another diagonal of their union); the best one that improves, if any.
+    void consider_edge(std::uint64_t key, int f, int g, std::vector<Move>& moves) const
+    {
+        if (features_.count(key))
+            return; // a sharp feature stays an edge
+        const auto [a, b] = edge_key_vertices(key);
+        const std::vector<int>& face = mesh_.faces[f];
+        const std::vector<int>& other = mesh_.faces[g];
+        // The edge as f walks it.
+        const auto ia = std::find(face.begin(), face.end(), a) - face.begin();
+        const bool forward = face[(ia + 1) % face.size()] == b;
+        const int from = forward ? a : b, to = forward ? b : a;
+        const std::vector<int> joined = join_faces(face, other, from, to); // to ... from, then other's
+        if (joined.empty())
+            return;
+        if (!(angle_between(doubled_vector_area(mesh_.points, face), doubled_vector_area(mesh_.points, other)) <=
+              options_.max_dihedral_deg * kRadPerDeg))
+            return;
+        const int n = static_cast<int>(joined.size());
+        const int faces_before = irregular(static_cast<int>(face.size())) + irregular(static_cast<int>(other.size()));
+        const int faces_excess_before = face_excess(static_cast<int>(face.size())) + face_excess(static_cast<int>(other.size()));
+        Move best;
+        const auto offer = [&](Move&& m) {
+            if (!improves(m.excess, m.delta) ||
+                (best.f >= 0 && std::tie(m.excess, m.delta, m.deviation) >= std::tie(best.excess, best.delta, best.deviation)))
+                return;
+            m.deviation = 0.0;
+            for (const auto& part : m.faces)
+                m.deviation = std::max(m.deviation, deviation(part));
+            if (m.deviation < kInf && (best.f < 0 || std::tie(m.excess, m.delta, m.deviation) <
+                                                         std::tie(best.excess, best.delta, best.deviation)))
+                best = std::move(m);
+        };
+        if (n <= options_.max_face_size) {
+            Move m{face_excess(n) - faces_excess_before, irregular(n) - faces_before, 0.0, std::min(f, g), std::max(f, g),
+                   {a, b, -1, -1}, {joined}};
+            if (valence_change({{a, -1}, {b, -1}}, m.excess, m.delta))
+                offer(std::move(m));
+        }
+        const int end = static_cast<int>(face.size()) - 1; // joined[0] and joined[end] are the edge's ends
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 2; j < n; ++j) {
+                if ((i == 0 && j == n - 1) || (i == 0 && j == end))
+                    continue; // neighbours, or the edge itself
+                const int size1 = j - i + 1, size2 = n - (j - i) + 1;
+                if (size1 > options_.max_face_size || size2 > options_.max_face_size ||
+                    edge_faces_.count(undirected_edge_key(joined[i], joined[j])))
+                    continue;
+                Move m{face_excess(size1) + face_excess(size2) - faces_excess_before,
+                       irregular(size1) + irregular(size2) - faces_before, 0.0, f, g,
+                       {a, b, joined[i], joined[j]}, {}};
+                if (!valence_change({{a, -1}, {b, -1}, {joined[i], 1}, {joined[j], 1}}, m.excess, m.delta))
+                    continue;
+                std::vector<int> part1(joined.begin() + i, joined.begin() + j + 1);
+                std::vector<int> part2(joined.begin() + j, joined.end());
+                part2.insert(part2.end(), joined.begin(), joined.begin() + i + 1);
+                m.faces = {std::move(part1), std::move(part2)};
+                offer(std::move(m));
+            }
+        if (best.f >= 0)
+            moves.push_back(std::move(best));
+    }
+
+    /// The diagonal of face f (five or more vertices) that improves most, if any.
+    void consider_splits(int f, std::vector<Move>& moves) const
+    {
+        const std::vector<int>& face = mesh_.faces[f];
+        const int n = static_cast<int>(face.size());
+        if (n < 5)
+            return;
+        Move best;
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 2; j < n; ++j) {
+                if (i == 0 && j == n - 1)
+                    continue; // neighbours
+                const int a = face[i], b = face[j];
+                const int size1 = j - i + 1, size2 = n - (j - i) + 1;
+                if (size1 > options_.max_face_size || size2 > options_.max_face_size ||
+                    edge_faces_.count(undirected_edge_key(a, b)))
+                    continue;
+                Move m{face_excess(size1) + face_excess(size2) - face_excess(n), irregular(size1) + irregular(size2) - irregular(n),
+                       0.0, f, -1, {a, b, -1, -1}, {}};
+                if (!valence_change({{a, 1}, {b, 1}}, m.excess, m.delta) || !improves(m.excess, m.delta) ||
+                    (best.f >= 0 && std::tie(m.excess, m.delta) > std::tie(best.excess, best.delta)))
+                    continue;
+                std::vector<int> part1(face.begin() + i, face.begin() + j + 1);
+                std::vector<int> part2(face.begin() + j, face.end());
+                part2.insert(part2.end(), face.begin(), face.begin() + i + 1);
+                m.deviation = std::max(deviation(part1), deviation(part2));
+                if (!(m.deviation < kInf) ||
+                    (best.f >= 0 && std::tie(m.excess, m.delta, m.deviation) >= std::tie(best.excess, best.delta, best.deviation)))
+                    continue;
+                m.faces = {std::move(part1), std::move(part2)};
+                best = std::move(m);
+            }
+        if (best.f >= 0)
+            moves.push_back(std::move(best));
+    }
+
+    void drop_empty_faces()
+    {
+        std::size_t k = 0;
+        const bool regions = mesh_.face_region.size() == mesh_.faces.size();
+        for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
+            if (mesh_.faces[f].empty())
+                continue;
+            if (k != f) { // a vector moved onto itself is left empty
+                if (regions)
+                    mesh_.face_region[k] = mesh_.face_region[f];
+                mesh_.faces[k] = std::move(mesh_.faces[f]);
+            }
+            ++k;
+        }
+        mesh_.faces.resize(k);
+        if (regions)
+            mesh_.face_region.resize(k);
+    }
+
+    PolygonMesh& mesh_;
+    const DefectOptions& options_;
+    std::unordered_set<std::uint64_t> features_;
+    std::unordered_map<std::uint64_t, std::vector<int>> edge_faces_;
+    std::vector<int> valence_;
+    std::vector<char> on_boundary_; ///< vertices of an edge with one face (the mesh boundary)
+};
+
+} // namespace
+
+DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
+{
+    if (!(options.min_angle_deg >= 0.0 && options.min_angle_deg < options.max_angle_deg && options.max_angle_deg < 360.0 &&
+          options.min_angle_deg < options.max_t_joint_angle_deg && options.max_t_joint_angle_deg < 360.0))
+        throw InvalidInput("reduce_defects: the corner ranges must satisfy 0 <= min_angle_deg < max_angle_deg, "
+                           "max_t_joint_angle_deg < 360");
+    if (options.max_face_size < 3)
+        throw InvalidInput("reduce_defects: max_face_size must be at least 3");
+    DefectResult result;
+    DefectReducer reducer(mesh, options);
+    for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
+    }
+    return result;
+}
+
+} // namespace remesh

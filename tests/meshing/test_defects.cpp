@@ -1,0 +1,161 @@
+// Tests of the defect reduction of a stitched mesh: merges and diagonal splits that lower the count of irregular faces and vertices (beyond the paper).
+#include "remesh/core/errors.h"
+#include "remesh/core/math.h"
+#include "remesh/meshing/meshing.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace remesh {
+namespace {
+
+/// Faces of size other than 4 plus vertices of other than 4 distinct neighbours, counted from scratch.
+int count_defects(const PolygonMesh& m)
+{
+    std::map<int, std::set<int>> neighbours;
+    int faces = 0;
+    for (const auto& f : m.faces) {
+        faces += f.size() != 4;
+        for (std::size_t k = 0; k < f.size(); ++k) {
+            neighbours[f[k]].insert(f[(k + 1) % f.size()]);
+            neighbours[f[(k + 1) % f.size()]].insert(f[k]);
+        }
+    }
+    int vertices = 0;
+    for (const auto& [v, n] : neighbours)
+        vertices += n.size() != 4;
+    return faces + vertices;
+}
+
+std::set<std::pair<int, int>> edges_of(const PolygonMesh& m)
+{
+    std::set<std::pair<int, int>> edges;
+    for (const auto& f : m.faces)
+        for (std::size_t k = 0; k < f.size(); ++k)
+            edges.insert(std::minmax(f[k], f[(k + 1) % f.size()]));
+    return edges;
+}
+
+/// The (n + 1) x (n + 1) grid of unit squares in the plane z = 0; vertex (i, j) is j * (n + 1) + i.
+PolygonMesh grid(int n)
+{
+    PolygonMesh m;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+            m.points.emplace_back(i, j, 0.0);
+    const auto id = [n](int i, int j) { return j * (n + 1) + i; };
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+            m.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+    return m;
+}
+
+TEST(ReduceDefects, TwoTrianglesOfAGridSquareBecomeItsQuadAgain)
+{
+    // The middle square of a 3 x 3 grid cut along its diagonal: two triangles and two interior vertices of valence 5.
+    PolygonMesh m = grid(3);
+    m.faces[4] = {5, 6, 10};
+    m.faces.push_back({5, 10, 9});
+    const PolygonMesh before = m;
+    const DefectResult r = reduce_defects(m);
+    EXPECT_EQ(r.merges, 1);
+    EXPECT_EQ(r.splits, 0);
+    EXPECT_EQ(r.defects_removed, count_defects(before) - count_defects(m));
+    EXPECT_EQ(count_defects(before) - count_defects(m), 4); // two triangles, two vertices of valence 5
+    EXPECT_EQ(edges_of(m), edges_of(grid(3)));
+    EXPECT_EQ(m.points, before.points);
+}
+
+TEST(ReduceDefects, TwoQuadsJoinedAlongTheWrongDiagonalAreRotatedBack)
+{
+    // Squares (2, 2) and (3, 2) of a 5 x 5 grid replaced by the two quads that split their union, the hexagon
+    // (2,2) (3,2) (4,2) (4,3) (3,3) (2,3), along (2,2) - (4,3): its ends have 5 edges, (3,2) and (3,3) three. The
+    // rotation back to (3,2) - (3,3) makes all four regular.
+    PolygonMesh m = grid(5);
+    const auto id = [](int i, int j) { return j * 6 + i; };
+    m.faces[12] = {id(2, 2), id(3, 2), id(4, 2), id(4, 3)};
+    m.faces[13] = {id(4, 3), id(3, 3), id(2, 3), id(2, 2)};
+    const PolygonMesh before = m;
+    const DefectResult r = reduce_defects(m);
+    EXPECT_EQ(r.rotations, 1);
+    EXPECT_EQ(r.merges + r.splits, 0);
+    EXPECT_EQ(r.defects_removed, count_defects(before) - count_defects(m));
+    EXPECT_EQ(count_defects(before) - count_defects(m), 4);
+    EXPECT_EQ(edges_of(m), edges_of(grid(5)));
+}
+
+TEST(ReduceDefects, QuadWithTwoTJointsOnNeighbouringSidesLosesBoth)
+{
+    // The square (0,0)-(2,2) with T-joints at (1,0) and (2,1), which the quads below and to the right of it end at:
+    // a hexagon beside two vertices of valence 3. The diagonal between them leaves a triangle and a pentagon.
+    PolygonMesh m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {2, 2, 0}, {0, 2, 0},  // 0-5: the hexagon
+                {0, -1, 0}, {1, -1, 0}, {2, -1, 0}, {3, 0, 0}, {3, 1, 0}, {3, 2, 0}}; // 6-11
+    m.faces = {{0, 1, 2, 3, 4, 5}, {6, 7, 1, 0}, {7, 8, 2, 1}, {2, 9, 10, 3}, {3, 10, 11, 4}};
+    const PolygonMesh before = m;
+    const DefectResult r = reduce_defects(m);
+    EXPECT_EQ(r.splits, 1); // no move changes a vertex on the mesh boundary (of 2 or 3 edges there)
+    EXPECT_EQ(r.merges + r.rotations, 0);
+    EXPECT_EQ(r.defects_removed, count_defects(before) - count_defects(m));
+    EXPECT_GT(r.defects_removed, 0);
+    EXPECT_TRUE(edges_of(m).count({1, 3}));
+    for (const auto& f : m.faces)
+        EXPECT_LE(f.size(), 5u);
+    // Every quad the split makes is convex: no quad has the corner of 180 degrees at (1, 0) or (2, 1).
+    EXPECT_FALSE(edges_of(m).count({0, 3}));
+    EXPECT_FALSE(edges_of(m).count({1, 4}));
+}
+
+TEST(ReduceDefects, FeatureAndBoundaryEdgesStay)
+{
+    PolygonMesh m = grid(3);
+    m.faces[4] = {5, 6, 10};
+    m.faces.push_back({5, 10, 9});
+    m.feature_edges.push_back({10, 5});
+    const PolygonMesh before = m;
+    EXPECT_EQ(reduce_defects(m).merges, 0);
+    EXPECT_EQ(edges_of(m), edges_of(before));
+    // A boundary edge has one face: nothing to merge across. A corner square cut into two triangles has its
+    // diagonal's ends on the boundary with two and three edges; removing it would leave them fewer than three.
+    PolygonMesh corner = grid(2);
+    corner.faces[0] = {0, 1, 4};
+    corner.faces.push_back({0, 4, 3});
+    const PolygonMesh corner_before = corner;
+    EXPECT_EQ(reduce_defects(corner).merges, 0);
+    EXPECT_EQ(corner.faces, corner_before.faces);
+}
+
+TEST(ReduceDefects, SharpBendsAndFoldedResultsAreRefused)
+{
+    // The two triangles of the middle square, one of them folded up by 90 degrees around the diagonal.
+    PolygonMesh m = grid(3);
+    m.faces[4] = {5, 6, 10};
+    m.faces.push_back({5, 10, 9});
+    m.points[9] = Vec3(1.5, 1.5, 1.0);
+    DefectOptions o;
+    o.max_dihedral_deg = 40.0;
+    EXPECT_EQ(reduce_defects(m, o).merges, 0);
+    o.max_dihedral_deg = 179.0; // allowed by the bend, but the merged quad's corner at 9 is no longer convex
+    PolygonMesh n = m;
+    n.points[9] = Vec3(1.6, 1.4, 0.0); // the corner at 9 pushed across the diagonal: the union is not convex
+    EXPECT_EQ(reduce_defects(n, o).merges, 0);
+}
+
+TEST(ReduceDefects, RejectsBadOptionsAndIndices)
+{
+    PolygonMesh m = grid(1);
+    DefectOptions o;
+    o.min_angle_deg = 200.0;
+    EXPECT_THROW(reduce_defects(m, o), InvalidInput);
+    o = {};
+    o.max_face_size = 2;
+    EXPECT_THROW(reduce_defects(m, o), InvalidInput);
+    m.faces[0][2] = 99;
+    EXPECT_THROW(reduce_defects(m), InvalidInput);
+}
+
+} // namespace
+} // namespace remesh
