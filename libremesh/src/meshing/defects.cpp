@@ -217,8 +217,9 @@ private:
         const std::vector<int> joined = join_faces(face, other, from, to); // to ... from, then other's
         if (joined.empty())
             return;
-        if (!(angle_between(doubled_vector_area(mesh_.points, face), doubled_vector_area(mesh_.points, other)) <=
-              options_.max_dihedral_deg * kRadPerDeg))
+        const Vec3 normal_f = doubled_vector_area(mesh_.points, face), normal_g = doubled_vector_area(mesh_.points, other);
+        const double bend = options_.max_dihedral_deg * kRadPerDeg;
+        if (!(angle_between(normal_f, normal_g) <= bend))
             return;
         const int n = static_cast<int>(joined.size());
         const int faces_before = irregular(static_cast<int>(face.size())) + irregular(static_cast<int>(other.size()));
@@ -229,8 +230,13 @@ private:
                 (best.f >= 0 && std::tie(m.excess, m.delta, m.deviation) >= std::tie(best.excess, best.delta, best.deviation)))
                 return;
             m.deviation = 0.0;
-            for (const auto& part : m.faces)
+            for (const auto& part : m.faces) {
+                // A new face turns no further from either old face than they do from each other.
+                const Vec3 normal = doubled_vector_area(mesh_.points, part);
+                if (!(angle_between(normal, normal_f) <= bend && angle_between(normal, normal_g) <= bend))
+                    return;
                 m.deviation = std::max(m.deviation, deviation(part));
+            }
             if (m.deviation < kInf && (best.f < 0 || std::tie(m.excess, m.delta, m.deviation) <
                                                          std::tie(best.excess, best.delta, best.deviation)))
                 best = std::move(m);
