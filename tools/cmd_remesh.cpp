@@ -191,6 +191,8 @@ int run_remesh(const RemeshArgs& args)
         row["faces_paired_across"] = res.faces_paired_across; // pairs of odd faces of two regions replaced by quads
         row["defect_merges"] = res.defect_merges;             // edges removed to lower the count of irregular elements
         row["defect_splits"] = res.defect_splits;             // diagonals added to lower it
+        row["defect_rotations"] = res.defect_rotations;       // edges turned to another diagonal of their faces
+        row["defect_shifts"] = res.defect_shifts;             // T-joints moved on and dissolved
         row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
         row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
         // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).

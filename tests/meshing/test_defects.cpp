@@ -87,6 +87,56 @@ TEST(ReduceDefects, TwoQuadsJoinedAlongTheWrongDiagonalAreRotatedBack)
     EXPECT_EQ(edges_of(m), edges_of(grid(5)));
 }
 
+TEST(ReduceDefects, TJointShiftDissolvesTheTJointAndRestoresTheGrid)
+{
+    // A 4 x 4 grid with a T-joint v at the middle of the edge (1,2) - (2,2): the square below becomes a pentagon
+    // through v, the one above is cut from v to (2,3) into a triangle and a quad. Removing v - (2,3) and dissolving v
+    // gives the grid back: two odd faces, v (3 edges) and (2,3) (5 edges) fewer.
+    PolygonMesh m = grid(4);
+    const auto id = [](int i, int j) { return j * 5 + i; };
+    const int v = static_cast<int>(m.points.size());
+    m.points.emplace_back(1.5, 2.0, 0.0);
+    m.faces[1 * 4 + 1] = {id(1, 1), id(2, 1), id(2, 2), v, id(1, 2)};
+    m.faces[2 * 4 + 1] = {v, id(2, 2), id(2, 3)};
+    m.faces.push_back({id(2, 3), id(1, 3), id(1, 2), v});
+    m.feature_edges.push_back({id(0, 2), id(1, 2)}); // elsewhere: kept as it is
+    const PolygonMesh before = m;
+    const DefectResult r = reduce_defects(m);
+    EXPECT_EQ(r.shifts, 1);
+    EXPECT_EQ(r.vertices_removed, 1);
+    EXPECT_EQ(r.defects_removed, count_defects(before) - count_defects(m));
+    EXPECT_EQ(r.defects_removed, 4);
+    const PolygonMesh g = grid(4);
+    EXPECT_EQ(m.points, g.points);
+    EXPECT_EQ(edges_of(m), edges_of(g));
+    ASSERT_EQ(m.feature_edges.size(), 1u);
+    EXPECT_EQ(std::minmax(m.feature_edges[0][0], m.feature_edges[0][1]), std::minmax(id(0, 2), id(1, 2)));
+}
+
+TEST(ReduceDefects, TJointShiftJoinsTheFeatureThroughIt)
+{
+    // The same T-joint on a feature line (1,2) - v - (2,2): the feature becomes the edge (1,2) - (2,2).
+    PolygonMesh m = grid(4);
+    const auto id = [](int i, int j) { return j * 5 + i; };
+    const int v = static_cast<int>(m.points.size());
+    m.points.emplace_back(1.5, 2.0, 0.0);
+    m.faces[1 * 4 + 1] = {id(1, 1), id(2, 1), id(2, 2), v, id(1, 2)};
+    m.faces[2 * 4 + 1] = {v, id(2, 2), id(2, 3)};
+    m.faces.push_back({id(2, 3), id(1, 3), id(1, 2), v});
+    m.feature_edges = {{id(1, 2), v}, {v, id(2, 2)}};
+    EXPECT_EQ(reduce_defects(m).shifts, 1);
+    ASSERT_EQ(m.feature_edges.size(), 1u);
+    EXPECT_EQ(std::minmax(m.feature_edges[0][0], m.feature_edges[0][1]), std::minmax(id(1, 2), id(2, 2)));
+    // A feature on one side only would end at the dissolved vertex: no shift.
+    PolygonMesh half = grid(4);
+    half.points.emplace_back(1.5, 2.0, 0.0);
+    half.faces[1 * 4 + 1] = {id(1, 1), id(2, 1), id(2, 2), v, id(1, 2)};
+    half.faces[2 * 4 + 1] = {v, id(2, 2), id(2, 3)};
+    half.faces.push_back({id(2, 3), id(1, 3), id(1, 2), v});
+    half.feature_edges = {{id(1, 2), v}};
+    EXPECT_EQ(reduce_defects(half).shifts, 0);
+}
+
 TEST(ReduceDefects, QuadWithTwoTJointsOnNeighbouringSidesLosesBoth)
 {
     // The square (0,0)-(2,2) with T-joints at (1,0) and (2,1), which the quads below and to the right of it end at:

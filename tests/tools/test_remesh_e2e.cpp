@@ -210,7 +210,7 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
 {
     // The rocker arm at 6%: the pipeline with the defect reduction equals the pipeline without it followed by
     // reduce_defects. Counted from scratch, the irregular faces plus vertices fall by what it reports; no vertex
-    // moves; the largest valences do not grow beyond 5 (or what they were); feature edges stay edges; the mesh
+    // moves (dissolved T-joints go); the largest valences do not grow beyond 5 (or what they were); feature edges stay edges; the mesh
     // stays closed and manifold.
     RemeshOptions o;
     o.regions = 41;
@@ -228,9 +228,17 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
     EXPECT_EQ(m.faces, on.mesh.faces);
     EXPECT_EQ(r.merges, on.defect_merges);
     EXPECT_EQ(r.splits, on.defect_splits);
-    ASSERT_GT(r.merges + r.splits, 0);
-    EXPECT_EQ(m.points, off.mesh.points);
-    EXPECT_EQ(m.faces.size(), off.mesh.faces.size() + r.splits - r.merges);
+    EXPECT_EQ(r.rotations, on.defect_rotations);
+    EXPECT_EQ(r.shifts, on.defect_shifts);
+    ASSERT_GT(r.merges + r.splits + r.rotations + r.shifts, 0);
+    // The points are the old ones without the dissolved T-joints, in their order.
+    ASSERT_EQ(m.points.size() + r.vertices_removed, off.mesh.points.size());
+    std::size_t k = 0;
+    for (const Vec3& p : off.mesh.points)
+        if (k < m.points.size() && m.points[k] == p)
+            ++k;
+    EXPECT_EQ(k, m.points.size());
+    EXPECT_EQ(m.faces.size(), off.mesh.faces.size() + r.splits - r.merges - r.shifts);
 
     struct Counts { int defects = 0, max_face = 0, max_vertex = 0; };
     const auto count = [](const PolygonMesh& mesh) {

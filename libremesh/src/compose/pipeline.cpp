@@ -410,6 +410,8 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             const DefectResult reduced = reduce_defects(res.mesh, defects);
             res.defect_merges = reduced.merges;
             res.defect_splits = reduced.splits;
+            res.defect_rotations = reduced.rotations;
+            res.defect_shifts = reduced.shifts;
         }
         res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
         res.times.compose_s = seconds_since(t0);

@@ -1,11 +1,13 @@
-// Defect reduction of the stitched mesh: merges, rotations and diagonal splits that lower the count of irregular faces and vertices (beyond the paper; its Table 1 counts them, Section 7).
+// Defect reduction of the stitched mesh: merges, rotations, diagonal splits and T-joint shifts that lower the count of irregular faces and vertices (beyond the paper; its Table 1 counts them, Section 7).
 //
 // No move changes a vertex's position. A merge removes an edge between two faces, a rotation replaces it by another
-// diagonal of their union, a split adds a diagonal to a face of five or more vertices. The count that matters is
-// Table 1's: faces with other than 4 vertices plus vertices with other than 4 edges. Each move changes it by the
-// sizes of the faces it replaces and makes and by the valences of at most four vertices, so it is rated exactly
-// and locally; a move is made only when it lowers that count (or the excess valence, see DefectOptions), and every
-// face it makes is a simple, convex (up to T-joints) polygon that is not folded in 3D.
+// diagonal of their union, a split adds a diagonal to a face of five or more vertices, a shift removes the edge that
+// leaves a T-joint into the faces beside it and dissolves the T-joint. The count that matters is Table 1's: faces
+// with other than 4 vertices plus vertices with other than 4 edges. Each move changes it by the sizes of the faces it
+// replaces and makes and by the valences of at most four vertices, so it is rated exactly and locally; a move is made
+// only when it lowers that count (or the excess valence, see DefectOptions), and every face it makes is a simple,
+// convex (up to T-joints) polygon that is not folded in 3D and turns no further from the faces it replaces than
+// they do from each other.
 #include "remesh/meshing/meshing.h"
 
 #include "remesh/core/errors.h"
@@ -32,12 +34,15 @@ struct Move {
     int f = -1, g = -1;     ///< the faces replaced (g = -1 for a split)
     std::array<int, 4> vertices{-1, -1, -1, -1}; ///< the ends of the removed edge and of the added diagonal (-1: none)
     std::vector<std::vector<int>> faces; ///< what replaces f and g: one face (merge) or two (split, rotation)
+    int h = -1;             ///< a shift: the face across the T-joint, replaced by faces[1] (f and g by faces[0])
+    bool joined_features = false; ///< a shift: the T-joint's two other edges are feature edges, joined into one
 };
 
 class DefectReducer {
 public:
     DefectReducer(PolygonMesh& mesh, const DefectOptions& options) : mesh_(mesh), options_(options)
     {
+        removed_.assign(mesh.points.size(), 0);
         for (const auto& [a, b] : mesh.feature_edges)
             features_.insert(undirected_edge_key(a, b));
     }
@@ -53,6 +58,8 @@ public:
                 consider_edge(key, faces[0], faces[1], moves);
         for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f)
             consider_splits(f, moves);
+        for (int v = 0; v < static_cast<int>(mesh_.points.size()); ++v)
+            consider_shift(v, moves);
         std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) {
             if (x.excess != y.excess)
                 return x.excess < y.excess;
@@ -65,7 +72,7 @@ public:
         std::vector<char> face_used(mesh_.faces.size(), 0), vertex_used(mesh_.points.size(), 0);
         bool applied = false;
         for (Move& m : moves) {
-            if (face_used[m.f] || (m.g >= 0 && face_used[m.g]) ||
+            if (face_used[m.f] || (m.g >= 0 && face_used[m.g]) || (m.h >= 0 && face_used[m.h]) ||
                 std::any_of(m.vertices.begin(), m.vertices.end(), [&](int v) { return v >= 0 && vertex_used[v]; }))
                 continue;
             face_used[m.f] = 1;
@@ -73,7 +80,15 @@ public:
                 if (v >= 0)
                     vertex_used[v] = 1;
             mesh_.faces[m.f] = std::move(m.faces[0]);
-            if (m.g < 0) {
+            if (m.h >= 0) { // a shift: f and g merged, h and the merged face without the T-joint m.vertices[0]
+                face_used[m.g] = face_used[m.h] = 1;
+                mesh_.faces[m.g].clear();
+                mesh_.faces[m.h] = std::move(m.faces[1]);
+                removed_[m.vertices[0]] = 1;
+                if (m.joined_features)
+                    joined_.push_back({m.vertices[2], m.vertices[3]});
+                ++result.shifts;
+            } else if (m.g < 0) {
                 mesh_.faces.push_back(std::move(m.faces[1]));
                 if (!mesh_.face_region.empty())
                     mesh_.face_region.push_back(mesh_.face_region[m.f]);
@@ -102,6 +117,7 @@ private:
         edge_faces_.clear();
         valence_.assign(mesh_.points.size(), 0);
         on_boundary_.assign(mesh_.points.size(), 0);
+        vertex_faces_.assign(mesh_.points.size(), {});
         for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f) {
             const auto& face = mesh_.faces[f];
             for (std::size_t i = 0; i < face.size(); ++i) {
@@ -114,6 +130,7 @@ private:
                     ++valence_[v];
                 }
                 list.push_back(f);
+                vertex_faces_[u].push_back(f);
             }
         }
         for (const auto& [key, faces] : edge_faces_)
@@ -271,6 +288,90 @@ private:
             moves.push_back(std::move(best));
     }
 
+    /// A shift of the T-joint v (three edges: u - v - x along a face h, v - w into the faces f and g beside it): the
+    /// edge v - w goes and v is dissolved from h and from the union of f and g, which take the edge u - x instead.
+    void consider_shift(int v, std::vector<Move>& moves) const
+    {
+        if (valence_[v] != 3 || on_boundary_[v])
+            return;
+        Move best;
+        for (const auto& [key, faces] : vertex_edges(v)) {
+            if (faces.size() != 2 || features_.count(key))
+                continue;
+            const auto [p, q] = edge_key_vertices(key);
+            const int w = p == v ? q : p;
+            const int f = faces[0], g = faces[1];
+            int h = -1; // v's third face
+            for (int k : vertex_faces(v))
+                if (k != f && k != g)
+                    h = k;
+            if (h < 0)
+                continue;
+            const std::vector<int>& across = mesh_.faces[h];
+            const auto iv = std::find(across.begin(), across.end(), v) - across.begin();
+            const int n_h = static_cast<int>(across.size());
+            const int u = across[(iv + n_h - 1) % n_h], x = across[(iv + 1) % n_h];
+            const bool feature_u = features_.count(undirected_edge_key(u, v)) > 0, feature_x = features_.count(undirected_edge_key(v, x)) > 0;
+            if (feature_u != feature_x || u == w || x == w || edge_faces_.count(undirected_edge_key(u, x)))
+                continue; // a feature would end at nothing, or u - x exists already
+            const std::vector<int>& face = mesh_.faces[f];
+            const std::vector<int>& other = mesh_.faces[g];
+            const auto i = std::find(face.begin(), face.end(), v) - face.begin();
+            const bool forward = face[(i + 1) % face.size()] == w;
+            std::vector<int> merged = join_faces(face, other, forward ? v : w, forward ? w : v);
+            if (merged.empty())
+                continue;
+            merged.erase(std::find(merged.begin(), merged.end(), v));
+            std::vector<int> shortened(across);
+            shortened.erase(shortened.begin() + iv);
+            const int size_m = static_cast<int>(merged.size()), size_h = static_cast<int>(shortened.size());
+            if (size_m < 3 || size_m > options_.max_face_size || size_h < 3)
+                continue;
+            Move m{face_excess(size_m) + face_excess(size_h) - face_excess(static_cast<int>(face.size())) -
+                       face_excess(static_cast<int>(other.size())) - face_excess(n_h),
+                   irregular(size_m) + irregular(size_h) - irregular(static_cast<int>(face.size())) -
+                       irregular(static_cast<int>(other.size())) - irregular(n_h) - irregular(valence_[v]),
+                   0.0, std::min(f, g), std::max(f, g), {v, w, u, x}, {}, h, feature_u};
+            if (!valence_change({{w, -1}}, m.excess, m.delta) || !improves(m.excess, m.delta) ||
+                (best.f >= 0 && std::tie(m.excess, m.delta) > std::tie(best.excess, best.delta)))
+                continue;
+            const double bend = options_.max_dihedral_deg * kRadPerDeg;
+            const Vec3 normal_f = doubled_vector_area(mesh_.points, face), normal_g = doubled_vector_area(mesh_.points, other);
+            const Vec3 normal_m = doubled_vector_area(mesh_.points, merged);
+            if (!(angle_between(normal_f, normal_g) <= bend && angle_between(normal_m, normal_f) <= bend &&
+                  angle_between(normal_m, normal_g) <= bend &&
+                  angle_between(doubled_vector_area(mesh_.points, shortened), doubled_vector_area(mesh_.points, across)) <= bend))
+                continue;
+            m.deviation = std::max(deviation(merged), deviation(shortened));
+            if (!(m.deviation < kInf) ||
+                (best.f >= 0 && std::tie(m.excess, m.delta, m.deviation) >= std::tie(best.excess, best.delta, best.deviation)))
+                continue;
+            m.faces = {std::move(merged), std::move(shortened)};
+            best = std::move(m);
+        }
+        if (best.f >= 0)
+            moves.push_back(std::move(best));
+    }
+
+    /// The edges at v with their faces.
+    std::vector<std::pair<std::uint64_t, std::vector<int>>> vertex_edges(int v) const
+    {
+        std::vector<std::pair<std::uint64_t, std::vector<int>>> out;
+        for (int f : vertex_faces(v)) {
+            const auto& face = mesh_.faces[f];
+            const auto i = std::find(face.begin(), face.end(), v) - face.begin();
+            for (int neighbour : {face[(i + 1) % face.size()], face[(i + face.size() - 1) % face.size()]}) {
+                const std::uint64_t key = undirected_edge_key(v, neighbour);
+                if (std::none_of(out.begin(), out.end(), [&](const auto& e) { return e.first == key; }))
+                    out.emplace_back(key, edge_faces_.at(key));
+            }
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+
+    const std::vector<int>& vertex_faces(int v) const { return vertex_faces_[v]; }
+
     /// The diagonal of face f (five or more vertices) that improves most, if any.
     void consider_splits(int f, std::vector<Move>& moves) const
     {
@@ -332,6 +433,11 @@ private:
     std::unordered_map<std::uint64_t, std::vector<int>> edge_faces_;
     std::vector<int> valence_;
     std::vector<char> on_boundary_; ///< vertices of an edge with one face (the mesh boundary)
+    std::vector<std::vector<int>> vertex_faces_;
+
+public:
+    std::vector<char> removed_;                 ///< vertices dissolved by shifts
+    std::vector<std::array<int, 2>> joined_;    ///< feature edges u - x that replace u - v - x at a dissolved v
 };
 
 } // namespace
@@ -348,6 +454,33 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
     DefectReducer reducer(mesh, options);
     for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
     }
+    if (result.shifts == 0)
+        return result;
+    // Drop the dissolved T-joints: renumber the points, faces and feature edges (u - v - x becomes u - x).
+    std::vector<int> remap(mesh.points.size(), -1);
+    int next = 0;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+        if (!reducer.removed_[v]) {
+            remap[v] = next;
+            mesh.points[next] = mesh.points[v];
+            if (mesh.normals.size() == mesh.points.size())
+                mesh.normals[next] = mesh.normals[v];
+            ++next;
+        }
+    if (mesh.normals.size() == mesh.points.size())
+        mesh.normals.resize(next);
+    mesh.points.resize(next);
+    for (auto& face : mesh.faces)
+        for (int& v : face)
+            v = remap[v];
+    std::vector<std::array<int, 2>> features;
+    for (const auto& [a, b] : mesh.feature_edges)
+        if (remap[a] >= 0 && remap[b] >= 0)
+            features.push_back({remap[a], remap[b]});
+    for (const auto& [a, b] : reducer.joined_)
+        features.push_back({remap[a], remap[b]});
+    mesh.feature_edges = std::move(features);
+    result.vertices_removed = result.shifts;
     return result;
 }
 

@@ -60,8 +60,11 @@ PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOpti
 /// whose shared edge ends at two vertices of valence 5 becomes a pentagon with two regular vertices); a rotation
 /// replaces the edge between two faces by another diagonal of their union (two quads whose shared edge ends at
 /// vertices of valence 5 and whose opposite corners have valence 3); a split adds a diagonal to a face of five or
-/// more vertices (a quad with two T-joints on neighbouring sides loses both). No vertex moves, appears or goes;
-/// feature edges stay, and so does the valence of every vertex on the mesh boundary.
+/// more vertices (a quad with two T-joints on neighbouring sides loses both); a shift moves a T-joint on (a vertex
+/// of three edges u - v - x along one face and v - w into two faces beside it: v - w goes and v is dissolved, so a
+/// pentagon through v becomes a quad, and a triangle beside v a quad too). No vertex moves or appears, only dissolved
+/// T-joints go; feature edges stay (u - v - x on a feature becomes u - x), and so does the valence of every vertex on
+/// the mesh boundary.
 struct DefectOptions {
     double min_angle_deg = 10.0;    ///< every corner of a face a move makes, in the face's best-fit plane, lies in
     double max_angle_deg = 170.0;   ///< [min_angle_deg, max_angle_deg] for triangles and quads (convex quads, as pairing)
@@ -76,16 +79,19 @@ struct DefectResult {
     int merges = 0;          ///< edges removed between two faces
     int rotations = 0;       ///< edges between two faces replaced by another diagonal of their union
     int splits = 0;          ///< diagonals added
+    int shifts = 0;          ///< T-joints moved on: the edge into the faces beside it removed and the vertex dissolved
+    int vertices_removed = 0; ///< points dropped (the dissolved T-joints); the others keep their order
     int defects_removed = 0; ///< irregular faces plus irregular vertices fewer than before
     int excess_removed = 0;  ///< edges beyond max_valence plus vertices beyond max_face_size fewer than before
 };
 
-/// Merges, rotations and splits: first those that lower the excess valence (edges beyond max_valence, vertices beyond
+/// Merges, rotations, splits and shifts: first those that lower the excess valence (edges beyond max_valence, vertices beyond
 /// max_face_size) at the cost of one defect at most, then those that remove defects without raising it; the best
 /// first (then the one whose new faces have corners closest to their regular polygon's), in rounds of moves on
 /// disjoint faces and vertices, until none is left. Every face a move makes is a simple polygon in its best-fit
 /// plane with corners in the allowed range, and its corners turn the same way in 3D (no folded quad). The merged
-/// face takes the region of the lower face index; a split's new face takes its face's region. Throws InvalidInput
+/// face takes the region of the lower face index; a split's new face takes its face's region. Dissolved T-joints are
+/// dropped from `points` (and `normals`), the other points keep their order. Throws InvalidInput
 /// for an empty corner range, max_face_size below 3 or a vertex index out of range.
 DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options = {});
 
