@@ -193,6 +193,7 @@ int run_remesh(const RemeshArgs& args)
         row["defect_splits"] = res.defect_splits;             // diagonals added to lower it
         row["defect_rotations"] = res.defect_rotations;       // edges turned to another diagonal of their faces
         row["defect_shifts"] = res.defect_shifts;             // T-joints moved on and dissolved
+        row["defect_dissolved"] = res.defect_dissolved;       // vertices of two edges dissolved
         row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
         row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
         // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).

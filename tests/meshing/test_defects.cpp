@@ -137,6 +137,25 @@ TEST(ReduceDefects, TJointShiftJoinsTheFeatureThroughIt)
     EXPECT_EQ(reduce_defects(half).shifts, 0);
 }
 
+TEST(ReduceDefects, AVertexOfTwoEdgesIsDissolved)
+{
+    // A vertex v in the middle of the edge (1,1) - (2,1) of a 3 x 3 grid makes both squares beside it pentagons.
+    PolygonMesh m = grid(3);
+    const auto id = [](int i, int j) { return j * 4 + i; };
+    const int v = static_cast<int>(m.points.size());
+    m.points.emplace_back(1.5, 1.0, 0.0);
+    m.faces[0 * 3 + 1] = {id(1, 0), id(2, 0), id(2, 1), v, id(1, 1)};
+    m.faces[1 * 3 + 1] = {id(1, 1), v, id(2, 1), id(2, 2), id(1, 2)};
+    const PolygonMesh before = m;
+    const DefectResult r = reduce_defects(m);
+    EXPECT_EQ(r.dissolved, 1);
+    EXPECT_EQ(r.vertices_removed, 1);
+    EXPECT_EQ(r.defects_removed, 3);
+    EXPECT_EQ(r.defects_removed, count_defects(before) - count_defects(m));
+    EXPECT_EQ(m.points, grid(3).points);
+    EXPECT_EQ(edges_of(m), edges_of(grid(3)));
+}
+
 TEST(ReduceDefects, QuadWithTwoTJointsOnNeighbouringSidesLosesBoth)
 {
     // The square (0,0)-(2,2) with T-joints at (1,0) and (2,1), which the quads below and to the right of it end at:

@@ -230,6 +230,7 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
     EXPECT_EQ(r.splits, on.defect_splits);
     EXPECT_EQ(r.rotations, on.defect_rotations);
     EXPECT_EQ(r.shifts, on.defect_shifts);
+    EXPECT_EQ(r.dissolved, on.defect_dissolved);
     ASSERT_GT(r.merges + r.splits + r.rotations + r.shifts, 0);
     // The points are the old ones without the dissolved T-joints, in their order.
     ASSERT_EQ(m.points.size() + r.vertices_removed, off.mesh.points.size());
@@ -238,7 +239,7 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
         if (k < m.points.size() && m.points[k] == p)
             ++k;
     EXPECT_EQ(k, m.points.size());
-    EXPECT_EQ(m.faces.size(), off.mesh.faces.size() + r.splits - r.merges - r.shifts);
+    EXPECT_EQ(m.faces.size(), off.mesh.faces.size() + r.splits - r.merges - r.shifts); // a dissolve keeps both faces
 
     struct Counts { int defects = 0, max_face = 0, max_vertex = 0; };
     const auto count = [](const PolygonMesh& mesh) {

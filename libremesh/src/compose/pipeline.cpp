@@ -412,6 +412,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             res.defect_splits = reduced.splits;
             res.defect_rotations = reduced.rotations;
             res.defect_shifts = reduced.shifts;
+            res.defect_dissolved = reduced.dissolved;
         }
         res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
         res.times.compose_s = seconds_since(t0);

@@ -35,7 +35,8 @@ struct Move {
     std::array<int, 4> vertices{-1, -1, -1, -1}; ///< the ends of the removed edge and of the added diagonal (-1: none)
     std::vector<std::vector<int>> faces; ///< what replaces f and g: one face (merge) or two (split, rotation)
     int h = -1;             ///< a shift: the face across the T-joint, replaced by faces[1] (f and g by faces[0])
-    bool joined_features = false; ///< a shift: the T-joint's two other edges are feature edges, joined into one
+    bool joined_features = false; ///< a shift or dissolve: the vertex's two kept edges are feature edges, joined into one
+    bool dissolve = false;  ///< the vertex vertices[0] of two edges is removed from its faces f and g
 };
 
 class DefectReducer {
@@ -80,7 +81,14 @@ public:
                 if (v >= 0)
                     vertex_used[v] = 1;
             mesh_.faces[m.f] = std::move(m.faces[0]);
-            if (m.h >= 0) { // a shift: f and g merged, h and the merged face without the T-joint m.vertices[0]
+            if (m.dissolve) {
+                face_used[m.g] = 1;
+                mesh_.faces[m.g] = std::move(m.faces[1]);
+                removed_[m.vertices[0]] = 1;
+                if (m.joined_features)
+                    joined_.push_back({m.vertices[2], m.vertices[3]});
+                ++result.dissolved;
+            } else if (m.h >= 0) { // a shift: f and g merged, h and the merged face without the T-joint m.vertices[0]
                 face_used[m.g] = face_used[m.h] = 1;
                 mesh_.faces[m.g].clear();
                 mesh_.faces[m.h] = std::move(m.faces[1]);
@@ -292,6 +300,8 @@ private:
     /// edge v - w goes and v is dissolved from h and from the union of f and g, which take the edge u - x instead.
     void consider_shift(int v, std::vector<Move>& moves) const
     {
+        if (valence_[v] == 2 && !on_boundary_[v])
+            return consider_dissolve(v, moves);
         if (valence_[v] != 3 || on_boundary_[v])
             return;
         Move best;
@@ -351,6 +361,44 @@ private:
         }
         if (best.f >= 0)
             moves.push_back(std::move(best));
+    }
+
+    /// A vertex of two edges a - v - b (a boundary sample no curve left on either side, say) dissolved from its two
+    /// faces, which then share a - b.
+    void consider_dissolve(int v, std::vector<Move>& moves) const
+    {
+        const std::vector<int>& around = vertex_faces(v);
+        if (around.size() != 2)
+            return;
+        const int f = std::min(around[0], around[1]), g = std::max(around[0], around[1]);
+        const std::vector<int>& face = mesh_.faces[f];
+        const auto iv = std::find(face.begin(), face.end(), v) - face.begin();
+        const int n = static_cast<int>(face.size());
+        const int a = face[(iv + n - 1) % n], b = face[(iv + 1) % n];
+        const bool feature_a = features_.count(undirected_edge_key(a, v)) > 0, feature_b = features_.count(undirected_edge_key(v, b)) > 0;
+        if (a == b || feature_a != feature_b || edge_faces_.count(undirected_edge_key(a, b)))
+            return;
+        std::vector<int> first(face), second(mesh_.faces[g]);
+        first.erase(first.begin() + iv);
+        second.erase(std::find(second.begin(), second.end(), v));
+        const int size1 = static_cast<int>(first.size()), size2 = static_cast<int>(second.size());
+        const int n_g = static_cast<int>(mesh_.faces[g].size());
+        if (size1 < 3 || size2 < 3)
+            return;
+        Move m{face_excess(size1) + face_excess(size2) - face_excess(n) - face_excess(n_g),
+               irregular(size1) + irregular(size2) - irregular(n) - irregular(n_g) - irregular(valence_[v]),
+               0.0, f, g, {v, -1, a, b}, {}, -1, feature_a, true};
+        if (!improves(m.excess, m.delta))
+            return;
+        const double bend = options_.max_dihedral_deg * kRadPerDeg;
+        if (!(angle_between(doubled_vector_area(mesh_.points, first), doubled_vector_area(mesh_.points, face)) <= bend &&
+              angle_between(doubled_vector_area(mesh_.points, second), doubled_vector_area(mesh_.points, mesh_.faces[g])) <= bend))
+            return;
+        m.deviation = std::max(deviation(first), deviation(second));
+        if (!(m.deviation < kInf))
+            return;
+        m.faces = {std::move(first), std::move(second)};
+        moves.push_back(std::move(m));
     }
 
     /// The edges at v with their faces.
@@ -454,7 +502,7 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
     DefectReducer reducer(mesh, options);
     for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
     }
-    if (result.shifts == 0)
+    if (result.shifts + result.dissolved == 0)
         return result;
     // Drop the dissolved T-joints: renumber the points, faces and feature edges (u - v - x becomes u - x).
     std::vector<int> remap(mesh.points.size(), -1);
@@ -480,7 +528,7 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
     for (const auto& [a, b] : reducer.joined_)
         features.push_back({remap[a], remap[b]});
     mesh.feature_edges = std::move(features);
-    result.vertices_removed = result.shifts;
+    result.vertices_removed = result.shifts + result.dissolved;
     return result;
 }
 

@@ -62,8 +62,8 @@ PairingResult pair_odd_faces_across_regions(PolygonMesh& mesh, const PairingOpti
 /// vertices of valence 5 and whose opposite corners have valence 3); a split adds a diagonal to a face of five or
 /// more vertices (a quad with two T-joints on neighbouring sides loses both); a shift moves a T-joint on (a vertex
 /// of three edges u - v - x along one face and v - w into two faces beside it: v - w goes and v is dissolved, so a
-/// pentagon through v becomes a quad, and a triangle beside v a quad too). No vertex moves or appears, only dissolved
-/// T-joints go; feature edges stay (u - v - x on a feature becomes u - x), and so does the valence of every vertex on
+/// pentagon through v becomes a quad, and a triangle beside v a quad too); a vertex of two edges is dissolved from
+/// its two faces. No vertex moves or appears, only dissolved T-joints and vertices of two edges go; feature edges stay (u - v - x on a feature becomes u - x), and so does the valence of every vertex on
 /// the mesh boundary.
 struct DefectOptions {
     double min_angle_deg = 10.0;    ///< every corner of a face a move makes, in the face's best-fit plane, lies in
@@ -80,7 +80,8 @@ struct DefectResult {
     int rotations = 0;       ///< edges between two faces replaced by another diagonal of their union
     int splits = 0;          ///< diagonals added
     int shifts = 0;          ///< T-joints moved on: the edge into the faces beside it removed and the vertex dissolved
-    int vertices_removed = 0; ///< points dropped (the dissolved T-joints); the others keep their order
+    int dissolved = 0;       ///< vertices of two edges removed from their two faces
+    int vertices_removed = 0; ///< points dropped (shifts and dissolved vertices); the others keep their order
     int defects_removed = 0; ///< irregular faces plus irregular vertices fewer than before
     int excess_removed = 0;  ///< edges beyond max_valence plus vertices beyond max_face_size fewer than before
 };
