@@ -488,6 +488,38 @@ public:
     std::vector<std::array<int, 2>> joined_;    ///< feature edges u - x that replace u - v - x at a dissolved v
 };
 
+DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options);
+
+#ifdef REMESH_CHECK_INVARIANTS
+/// Faces with other than 4 vertices plus vertices with other than 4 edges, counted from scratch; throws Error
+/// when a directed edge is used twice or a face repeats a vertex.
+int count_defects_checked(const PolygonMesh& mesh)
+{
+    std::unordered_set<std::uint64_t> directed, undirected;
+    std::vector<int> valence(mesh.points.size(), 0);
+    int defects = 0;
+    for (const auto& face : mesh.faces) {
+        defects += irregular(static_cast<int>(face.size()));
+        std::vector<int> sorted(face);
+        std::sort(sorted.begin(), sorted.end());
+        if (face.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+            throw Error("reduce_defects: a face repeats a vertex or has fewer than three");
+        for (std::size_t i = 0; i < face.size(); ++i) {
+            const int a = face[i], b = face[(i + 1) % face.size()];
+            if (!directed.insert(directed_edge_key(a, b)).second)
+                throw Error("reduce_defects: the directed edge " + std::to_string(a) + " -> " + std::to_string(b) + " is used twice");
+            if (undirected.insert(undirected_edge_key(a, b)).second) {
+                ++valence[a];
+                ++valence[b];
+            }
+        }
+    }
+    for (int v : valence)
+        defects += v > 0 ? irregular(v) : 0;
+    return defects;
+}
+#endif
+
 } // namespace
 
 DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
@@ -498,6 +530,21 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
                            "max_t_joint_angle_deg < 360");
     if (options.max_face_size < 3)
         throw InvalidInput("reduce_defects: max_face_size must be at least 3");
+#ifdef REMESH_CHECK_INVARIANTS
+    const int defects_before = count_defects_checked(mesh);
+#endif
+    const DefectResult result = run_reduction(mesh, options);
+#ifdef REMESH_CHECK_INVARIANTS
+    if (defects_before - count_defects_checked(mesh) != result.defects_removed)
+        throw Error("reduce_defects: the defect count did not fall by the number reported");
+#endif
+    return result;
+}
+
+namespace {
+
+DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options)
+{
     DefectResult result;
     DefectReducer reducer(mesh, options);
     for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
@@ -531,5 +578,7 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
     result.vertices_removed = result.shifts + result.dissolved;
     return result;
 }
+
+} // namespace
 
 } // namespace remesh
