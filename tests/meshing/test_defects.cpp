@@ -53,6 +53,20 @@ PolygonMesh grid(int n)
     return m;
 }
 
+/// A 4 x 4 grid with a T-joint v (the last point) at the middle of the edge (1,2) - (2,2): the square below becomes
+/// a pentagon through v, the one above is cut from v to (2,3) into a triangle and a quad.
+PolygonMesh grid_with_t_joint()
+{
+    PolygonMesh m = grid(4);
+    const auto id = [](int i, int j) { return j * 5 + i; };
+    const int v = static_cast<int>(m.points.size());
+    m.points.emplace_back(1.5, 2.0, 0.0);
+    m.faces[1 * 4 + 1] = {id(1, 1), id(2, 1), id(2, 2), v, id(1, 2)};
+    m.faces[2 * 4 + 1] = {v, id(2, 2), id(2, 3)};
+    m.faces.push_back({id(2, 3), id(1, 3), id(1, 2), v});
+    return m;
+}
+
 TEST(ReduceDefects, TwoTrianglesOfAGridSquareBecomeItsQuadAgain)
 {
     // The middle square of a 3 x 3 grid cut along its diagonal: two triangles and two interior vertices of valence 5.
@@ -89,16 +103,9 @@ TEST(ReduceDefects, TwoQuadsJoinedAlongTheWrongDiagonalAreRotatedBack)
 
 TEST(ReduceDefects, TJointShiftDissolvesTheTJointAndRestoresTheGrid)
 {
-    // A 4 x 4 grid with a T-joint v at the middle of the edge (1,2) - (2,2): the square below becomes a pentagon
-    // through v, the one above is cut from v to (2,3) into a triangle and a quad. Removing v - (2,3) and dissolving v
-    // gives the grid back: two odd faces, v (3 edges) and (2,3) (5 edges) fewer.
-    PolygonMesh m = grid(4);
+    // Removing v - (2,3) and dissolving v gives the grid back: two odd faces, v (3 edges) and (2,3) (5 edges) fewer.
+    PolygonMesh m = grid_with_t_joint();
     const auto id = [](int i, int j) { return j * 5 + i; };
-    const int v = static_cast<int>(m.points.size());
-    m.points.emplace_back(1.5, 2.0, 0.0);
-    m.faces[1 * 4 + 1] = {id(1, 1), id(2, 1), id(2, 2), v, id(1, 2)};
-    m.faces[2 * 4 + 1] = {v, id(2, 2), id(2, 3)};
-    m.faces.push_back({id(2, 3), id(1, 3), id(1, 2), v});
     m.feature_edges.push_back({id(0, 2), id(1, 2)}); // elsewhere: kept as it is
     const PolygonMesh before = m;
     const DefectResult r = reduce_defects(m);
@@ -116,23 +123,15 @@ TEST(ReduceDefects, TJointShiftDissolvesTheTJointAndRestoresTheGrid)
 TEST(ReduceDefects, TJointShiftJoinsTheFeatureThroughIt)
 {
     // The same T-joint on a feature line (1,2) - v - (2,2): the feature becomes the edge (1,2) - (2,2).
-    PolygonMesh m = grid(4);
+    PolygonMesh m = grid_with_t_joint();
     const auto id = [](int i, int j) { return j * 5 + i; };
-    const int v = static_cast<int>(m.points.size());
-    m.points.emplace_back(1.5, 2.0, 0.0);
-    m.faces[1 * 4 + 1] = {id(1, 1), id(2, 1), id(2, 2), v, id(1, 2)};
-    m.faces[2 * 4 + 1] = {v, id(2, 2), id(2, 3)};
-    m.faces.push_back({id(2, 3), id(1, 3), id(1, 2), v});
+    const int v = static_cast<int>(m.points.size()) - 1;
     m.feature_edges = {{id(1, 2), v}, {v, id(2, 2)}};
     EXPECT_EQ(reduce_defects(m).shifts, 1);
     ASSERT_EQ(m.feature_edges.size(), 1u);
     EXPECT_EQ(std::minmax(m.feature_edges[0][0], m.feature_edges[0][1]), std::minmax(id(1, 2), id(2, 2)));
     // A feature on one side only would end at the dissolved vertex: no shift.
-    PolygonMesh half = grid(4);
-    half.points.emplace_back(1.5, 2.0, 0.0);
-    half.faces[1 * 4 + 1] = {id(1, 1), id(2, 1), id(2, 2), v, id(1, 2)};
-    half.faces[2 * 4 + 1] = {v, id(2, 2), id(2, 3)};
-    half.faces.push_back({id(2, 3), id(1, 3), id(1, 2), v});
+    PolygonMesh half = grid_with_t_joint();
     half.feature_edges = {{id(1, 2), v}};
     EXPECT_EQ(reduce_defects(half).shifts, 0);
 }

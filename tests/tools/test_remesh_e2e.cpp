@@ -173,15 +173,38 @@ TEST(EndToEnd, PairingJoinsOddFacesOfTheSameSelection)
     EXPECT_EQ(count_boundary_edges(on.mesh), 0);
 }
 
+namespace {
+
+/// The rocker arm at the paper's coarse delta (6%) and region count, one thread.
+RemeshOptions rocker_arm_options()
+{
+    RemeshOptions o;
+    o.regions = 41;
+    o.delta = 0.06;
+    o.threads = 1;
+    return o;
+}
+
+/// Every feature edge of the mesh (there is at least one) is an edge of its faces.
+void expect_feature_edges_are_edges(const PolygonMesh& mesh)
+{
+    std::set<std::pair<int, int>> edges;
+    for (const auto& f : mesh.faces)
+        for (std::size_t k = 0; k < f.size(); ++k)
+            edges.insert(std::minmax(f[k], f[(k + 1) % f.size()]));
+    ASSERT_FALSE(mesh.feature_edges.empty());
+    for (const auto& [a, b] : mesh.feature_edges)
+        EXPECT_TRUE(edges.count(std::minmax(a, b))) << a << " " << b;
+}
+
+} // namespace
+
 TEST(EndToEnd, PairingAcrossRegionsRemovesTwoOddFacesPerPairAndKeepsFeatures)
 {
     // The rocker arm at 6% has odd faces on both sides of smooth arcs. With pairing across regions, the output has
     // two odd faces fewer per reported pair and the same vertices; every feature edge is still an edge; the mesh
     // stays closed and manifold.
-    RemeshOptions o;
-    o.regions = 41;
-    o.delta = 0.06;
-    o.threads = 1;
+    RemeshOptions o = rocker_arm_options();
     o.pair_across_regions = false;
     o.reduce_defects = false; // it would merge and split faces after the pairing (tested below)
     const TriMesh& input = rocker_arm().mesh;
@@ -195,13 +218,7 @@ TEST(EndToEnd, PairingAcrossRegionsRemovesTwoOddFacesPerPairAndKeepsFeatures)
     };
     EXPECT_EQ(odd(off.mesh) - odd(on.mesh), 2L * on.faces_paired_across);
     EXPECT_EQ(on.mesh.points, off.mesh.points);
-    std::set<std::pair<int, int>> edges;
-    for (const auto& f : on.mesh.faces)
-        for (std::size_t k = 0; k < f.size(); ++k)
-            edges.insert(std::minmax(f[k], f[(k + 1) % f.size()]));
-    ASSERT_FALSE(on.mesh.feature_edges.empty());
-    for (const auto& [a, b] : on.mesh.feature_edges)
-        EXPECT_TRUE(edges.count(std::minmax(a, b))) << a << " " << b;
+    expect_feature_edges_are_edges(on.mesh);
     EXPECT_EQ(count_non_manifold_edges(on.mesh), 0);
     EXPECT_EQ(count_boundary_edges(on.mesh), 0);
 }
@@ -210,12 +227,9 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
 {
     // The rocker arm at 6%: the pipeline with the defect reduction equals the pipeline without it followed by
     // reduce_defects. Counted from scratch, the irregular faces plus vertices fall by what it reports; no vertex
-    // moves (dissolved T-joints go); the largest valences do not grow beyond 5 (or what they were); feature edges stay edges; the mesh
-    // stays closed and manifold.
-    RemeshOptions o;
-    o.regions = 41;
-    o.delta = 0.06;
-    o.threads = 1;
+    // moves (dissolved T-joints go); the largest valences do not grow beyond 5 (or what they were); feature edges
+    // stay edges; the mesh stays closed and manifold.
+    RemeshOptions o = rocker_arm_options();
     o.reduce_defects = false;
     const TriMesh& input = rocker_arm().mesh;
     const RemeshResult off = remesh::remesh(input, o);
@@ -263,13 +277,7 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
     EXPECT_EQ(before.defects - after.defects, r.defects_removed);
     EXPECT_LE(after.max_face, std::max(before.max_face, d.max_face_size));
     EXPECT_LE(after.max_vertex, std::max(before.max_vertex, d.max_valence));
-    std::set<std::pair<int, int>> edges;
-    for (const auto& f : m.faces)
-        for (std::size_t k = 0; k < f.size(); ++k)
-            edges.insert(std::minmax(f[k], f[(k + 1) % f.size()]));
-    ASSERT_FALSE(m.feature_edges.empty());
-    for (const auto& [a, b] : m.feature_edges)
-        EXPECT_TRUE(edges.count(std::minmax(a, b))) << a << " " << b;
+    expect_feature_edges_are_edges(m);
     EXPECT_EQ(count_non_manifold_edges(m), 0);
     EXPECT_EQ(count_boundary_edges(m), 0);
 }

@@ -39,6 +39,19 @@ struct Move {
     bool dissolve = false;  ///< the vertex vertices[0] of two edges is removed from its faces f and g
 };
 
+/// Whether m is a better move than `best` (none yet when best.f < 0): less excess, then fewer defects, then corners
+/// closer to the regular polygon's.
+bool better(const Move& m, const Move& best)
+{
+    return best.f < 0 || std::tie(m.excess, m.delta, m.deviation) < std::tie(best.excess, best.delta, best.deviation);
+}
+
+/// Whether m, its deviation not yet known (0), could still beat `best`.
+bool may_beat(const Move& m, const Move& best)
+{
+    return best.f < 0 || std::tie(m.excess, m.delta) <= std::tie(best.excess, best.delta);
+}
+
 class DefectReducer {
 public:
     DefectReducer(PolygonMesh& mesh, const DefectOptions& options) : mesh_(mesh), options_(options)
@@ -129,9 +142,7 @@ private:
         for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f) {
             const auto& face = mesh_.faces[f];
             for (std::size_t i = 0; i < face.size(); ++i) {
-                const int u = face[i], v = face[(i + 1) % face.size()];
-                if (u < 0 || v < 0 || u >= static_cast<int>(mesh_.points.size()) || v >= static_cast<int>(mesh_.points.size()))
-                    throw InvalidInput("reduce_defects: face " + std::to_string(f) + " has a vertex index out of range");
+                const int u = face[i], v = face[(i + 1) % face.size()]; // in range: reduce_defects checked them
                 auto& list = edge_faces_[undirected_edge_key(u, v)];
                 if (list.empty()) {
                     ++valence_[u];
@@ -251,8 +262,7 @@ private:
         const int faces_excess_before = face_excess(static_cast<int>(face.size())) + face_excess(static_cast<int>(other.size()));
         Move best;
         const auto offer = [&](Move&& m) {
-            if (!improves(m.excess, m.delta) ||
-                (best.f >= 0 && std::tie(m.excess, m.delta, m.deviation) >= std::tie(best.excess, best.delta, best.deviation)))
+            if (!improves(m.excess, m.delta) || !may_beat(m, best))
                 return;
             m.deviation = 0.0;
             for (const auto& part : m.faces) {
@@ -262,8 +272,7 @@ private:
                     return;
                 m.deviation = std::max(m.deviation, deviation(part));
             }
-            if (m.deviation < kInf && (best.f < 0 || std::tie(m.excess, m.delta, m.deviation) <
-                                                         std::tie(best.excess, best.delta, best.deviation)))
+            if (m.deviation < kInf && better(m, best))
                 best = std::move(m);
         };
         if (n <= options_.max_face_size) {
@@ -342,8 +351,7 @@ private:
                    irregular(size_m) + irregular(size_h) - irregular(static_cast<int>(face.size())) -
                        irregular(static_cast<int>(other.size())) - irregular(n_h) - irregular(valence_[v]),
                    0.0, std::min(f, g), std::max(f, g), {v, w, u, x}, {}, h, feature_u};
-            if (!valence_change({{w, -1}}, m.excess, m.delta) || !improves(m.excess, m.delta) ||
-                (best.f >= 0 && std::tie(m.excess, m.delta) > std::tie(best.excess, best.delta)))
+            if (!valence_change({{w, -1}}, m.excess, m.delta) || !improves(m.excess, m.delta) || !may_beat(m, best))
                 continue;
             const double bend = options_.max_dihedral_deg * kRadPerDeg;
             const Vec3 normal_f = doubled_vector_area(mesh_.points, face), normal_g = doubled_vector_area(mesh_.points, other);
@@ -353,8 +361,7 @@ private:
                   angle_between(doubled_vector_area(mesh_.points, shortened), doubled_vector_area(mesh_.points, across)) <= bend))
                 continue;
             m.deviation = std::max(deviation(merged), deviation(shortened));
-            if (!(m.deviation < kInf) ||
-                (best.f >= 0 && std::tie(m.excess, m.delta, m.deviation) >= std::tie(best.excess, best.delta, best.deviation)))
+            if (!(m.deviation < kInf) || !better(m, best))
                 continue;
             m.faces = {std::move(merged), std::move(shortened)};
             best = std::move(m);
@@ -439,15 +446,13 @@ private:
                     continue;
                 Move m{face_excess(size1) + face_excess(size2) - face_excess(n), irregular(size1) + irregular(size2) - irregular(n),
                        0.0, f, -1, {a, b, -1, -1}, {}};
-                if (!valence_change({{a, 1}, {b, 1}}, m.excess, m.delta) || !improves(m.excess, m.delta) ||
-                    (best.f >= 0 && std::tie(m.excess, m.delta) > std::tie(best.excess, best.delta)))
+                if (!valence_change({{a, 1}, {b, 1}}, m.excess, m.delta) || !improves(m.excess, m.delta) || !may_beat(m, best))
                     continue;
                 std::vector<int> part1(face.begin() + i, face.begin() + j + 1);
                 std::vector<int> part2(face.begin() + j, face.end());
                 part2.insert(part2.end(), face.begin(), face.begin() + i + 1);
                 m.deviation = std::max(deviation(part1), deviation(part2));
-                if (!(m.deviation < kInf) ||
-                    (best.f >= 0 && std::tie(m.excess, m.delta, m.deviation) >= std::tie(best.excess, best.delta, best.deviation)))
+                if (!(m.deviation < kInf) || !better(m, best))
                     continue;
                 m.faces = {std::move(part1), std::move(part2)};
                 best = std::move(m);
@@ -530,6 +535,11 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
                            "max_t_joint_angle_deg < 360");
     if (options.max_face_size < 3)
         throw InvalidInput("reduce_defects: max_face_size must be at least 3");
+    const int n = static_cast<int>(mesh.points.size());
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+        for (int v : mesh.faces[f])
+            if (v < 0 || v >= n)
+                throw InvalidInput("reduce_defects: face " + std::to_string(f) + " has a vertex index out of range");
 #ifdef REMESH_CHECK_INVARIANTS
     const int defects_before = count_defects_checked(mesh);
 #endif
