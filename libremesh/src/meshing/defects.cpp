@@ -98,16 +98,20 @@ public:
                 face_used[m.g] = 1;
                 mesh_.faces[m.g] = std::move(m.faces[1]);
                 removed_[m.vertices[0]] = 1;
-                if (m.joined_features)
+                if (m.joined_features) { // the joined edge is a feature from now on: no later move removes it
                     joined_.push_back({m.vertices[2], m.vertices[3]});
+                    features_.insert(undirected_edge_key(m.vertices[2], m.vertices[3]));
+                }
                 ++result.dissolved;
             } else if (m.h >= 0) { // a shift: f and g merged, h and the merged face without the T-joint m.vertices[0]
                 face_used[m.g] = face_used[m.h] = 1;
                 mesh_.faces[m.g].clear();
                 mesh_.faces[m.h] = std::move(m.faces[1]);
                 removed_[m.vertices[0]] = 1;
-                if (m.joined_features)
+                if (m.joined_features) { // the joined edge is a feature from now on: no later move removes it
                     joined_.push_back({m.vertices[2], m.vertices[3]});
+                    features_.insert(undirected_edge_key(m.vertices[2], m.vertices[3]));
+                }
                 ++result.shifts;
             } else if (m.g < 0) {
                 mesh_.faces.push_back(std::move(m.faces[1]));
