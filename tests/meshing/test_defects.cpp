@@ -130,10 +130,20 @@ TEST(ReduceDefects, TJointShiftJoinsTheFeatureThroughIt)
     EXPECT_EQ(reduce_defects(m).shifts, 1);
     ASSERT_EQ(m.feature_edges.size(), 1u);
     EXPECT_EQ(std::minmax(m.feature_edges[0][0], m.feature_edges[0][1]), std::minmax(id(1, 2), id(2, 2)));
-    // A feature on one side only would end at the dissolved vertex: no shift.
+    // A feature on one side only would end at the dissolved vertex: no shift there (without the lookahead, none
+    // at all), and with the lookahead the feature edge still ends at v's point.
     PolygonMesh half = grid_with_t_joint();
     half.feature_edges = {{id(1, 2), v}};
-    EXPECT_EQ(reduce_defects(half).shifts, 0);
+    DefectOptions direct;
+    direct.lookahead_passes = 0;
+    PolygonMesh half_direct = half;
+    EXPECT_EQ(reduce_defects(half_direct, direct).shifts, 0);
+    reduce_defects(half);
+    ASSERT_EQ(half.feature_edges.size(), 1u);
+    const auto [a, b] = half.feature_edges[0];
+    const Vec3 at_v(1.5, 2.0, 0.0);
+    EXPECT_TRUE(half.points[a] == at_v || half.points[b] == at_v);
+    EXPECT_TRUE(edges_of(half).count(std::minmax(a, b)));
 }
 
 TEST(ReduceDefects, AVertexOfTwoEdgesIsDissolved)

@@ -66,6 +66,122 @@ public:
     bool round(DefectResult& result)
     {
         index();
+        std::vector<Move> moves = collect();
+        std::vector<char> face_used(mesh_.faces.size(), 0), vertex_used(mesh_.points.size(), 0);
+        bool applied = false;
+        for (Move& m : moves) {
+            if (face_used[m.f] || (m.g >= 0 && face_used[m.g]) || (m.h >= 0 && face_used[m.h]) ||
+                std::any_of(m.vertices.begin(), m.vertices.end(), [&](int v) { return v >= 0 && vertex_used[v]; }))
+                continue;
+            for (int f : {m.f, m.g, m.h})
+                if (f >= 0)
+                    face_used[f] = 1;
+            for (int v : m.vertices)
+                if (v >= 0)
+                    vertex_used[v] = 1;
+            apply(m, result);
+            applied = true;
+        }
+        return applied; // faces left empty stay until finish(), so face indices are stable meanwhile
+    }
+
+    /// Lookahead: a move that removes no defect is tried when the improving moves it makes possible around it,
+    /// applied on a copy, remove defects in total; every such pair on faces and vertices that no earlier pair of
+    /// the pass touched is kept. Returns whether one was.
+    bool lookahead(DefectResult& result)
+    {
+        index();
+        plateau_ = true;
+        const std::vector<Move> moves = collect();
+        plateau_ = false;
+        std::vector<char> dirty_face(mesh_.faces.size(), 0), dirty_vertex(mesh_.points.size(), 0);
+        int tried = 0;
+        bool kept = false;
+        for (const Move& first : moves) {
+            if (tried >= options_.lookahead_trials)
+                break;
+            // The faces within three rings of the move (from this pass's index, valid where nothing changed yet):
+            // the trial rates moves at the vertices of the first ring, whose moves' vertices lie in the second,
+            // and those need their whole star for their valence.
+            std::vector<int> rings{first.f};
+            for (int f : {first.g, first.h})
+                if (f >= 0)
+                    rings.push_back(f);
+            std::vector<char> in_rings(mesh_.faces.size(), 0), focus(mesh_.points.size(), 0);
+            for (int f : rings)
+                in_rings[f] = 1;
+            std::size_t ring_begin = 0;
+            for (int ring = 0; ring < 3; ++ring) {
+                const std::size_t ring_end = rings.size();
+                for (std::size_t k = ring_begin; k < ring_end; ++k)
+                    for (int v : mesh_.faces[rings[k]]) {
+                        if (ring == 0)
+                            focus[v] = 1;
+                        for (int f : vertex_faces_[v])
+                            if (!in_rings[f]) {
+                                in_rings[f] = 1;
+                                rings.push_back(f);
+                                if (ring == 0)
+                                    for (int u : mesh_.faces[f])
+                                        focus[u] = 1;
+                            }
+                    }
+                ring_begin = ring_end;
+            }
+            if (std::any_of(rings.begin(), rings.end(), [&](int f) {
+                    return dirty_face[f] || std::any_of(mesh_.faces[f].begin(), mesh_.faces[f].end(), [&](int v) { return dirty_vertex[v] != 0; });
+                }))
+                continue;
+            ++tried;
+            PolygonMesh copy = mesh_;
+            DefectReducer trial(copy, options_);
+            trial.features_ = features_;
+            trial.local_faces_ = std::move(rings);
+            trial.focus_ = std::move(focus);
+            DefectResult gained;
+            Move m = first;
+            trial.apply(m, gained);
+            for (int r = 0; r < 2 && trial.round(gained); ++r) {
+            }
+            if (!(gained.defects_removed > 0 && gained.excess_removed >= 0))
+                continue;
+            // Keep it; what it touched is dirty for the rest of the pass.
+            for (int f : trial.touched_) {
+                if (f < static_cast<int>(mesh_.faces.size()))
+                    for (int v : mesh_.faces[f])
+                        dirty_vertex[v] = 1;
+                for (int v : copy.faces[f])
+                    dirty_vertex[v] = 1;
+                if (f >= static_cast<int>(dirty_face.size()))
+                    dirty_face.resize(f + 1, 0);
+                dirty_face[f] = 1;
+            }
+            dirty_face.resize(copy.faces.size(), 0);
+            mesh_ = std::move(copy);
+            for (std::size_t v = 0; v < removed_.size(); ++v)
+                removed_[v] = removed_[v] || trial.removed_[v];
+            joined_.insert(joined_.end(), trial.joined_.begin(), trial.joined_.end());
+            features_ = std::move(trial.features_);
+            result.merges += gained.merges;
+            result.rotations += gained.rotations;
+            result.splits += gained.splits;
+            result.shifts += gained.shifts;
+            result.dissolved += gained.dissolved;
+            result.defects_removed += gained.defects_removed;
+            result.excess_removed += gained.excess_removed;
+            ++result.lookahead_pairs;
+            kept = true;
+        }
+        return kept;
+    }
+
+    /// Removes the faces that merges and shifts left empty (renumbering the faces).
+    void finish() { drop_empty_faces(); }
+
+private:
+    /// Every acceptable move of the current mesh (index() first), best first.
+    std::vector<Move> collect() const
+    {
         std::vector<Move> moves;
         for (const auto& [key, faces] : edge_faces_)
             if (faces.size() == 2)
@@ -83,67 +199,70 @@ public:
                 return x.deviation < y.deviation;
             return std::tie(x.f, x.g, x.vertices) < std::tie(y.f, y.g, y.vertices);
         });
-        std::vector<char> face_used(mesh_.faces.size(), 0), vertex_used(mesh_.points.size(), 0);
-        bool applied = false;
-        for (Move& m : moves) {
-            if (face_used[m.f] || (m.g >= 0 && face_used[m.g]) || (m.h >= 0 && face_used[m.h]) ||
-                std::any_of(m.vertices.begin(), m.vertices.end(), [&](int v) { return v >= 0 && vertex_used[v]; }))
-                continue;
-            face_used[m.f] = 1;
-            for (int v : m.vertices)
-                if (v >= 0)
-                    vertex_used[v] = 1;
-            mesh_.faces[m.f] = std::move(m.faces[0]);
-            if (m.dissolve) {
-                face_used[m.g] = 1;
-                mesh_.faces[m.g] = std::move(m.faces[1]);
-                removed_[m.vertices[0]] = 1;
-                if (m.joined_features) { // the joined edge is a feature from now on: no later move removes it
-                    joined_.push_back({m.vertices[2], m.vertices[3]});
-                    features_.insert(undirected_edge_key(m.vertices[2], m.vertices[3]));
-                }
-                ++result.dissolved;
-            } else if (m.h >= 0) { // a shift: f and g merged, h and the merged face without the T-joint m.vertices[0]
-                face_used[m.g] = face_used[m.h] = 1;
-                mesh_.faces[m.g].clear();
-                mesh_.faces[m.h] = std::move(m.faces[1]);
-                removed_[m.vertices[0]] = 1;
-                if (m.joined_features) { // the joined edge is a feature from now on: no later move removes it
-                    joined_.push_back({m.vertices[2], m.vertices[3]});
-                    features_.insert(undirected_edge_key(m.vertices[2], m.vertices[3]));
-                }
-                ++result.shifts;
-            } else if (m.g < 0) {
-                mesh_.faces.push_back(std::move(m.faces[1]));
-                if (!mesh_.face_region.empty())
-                    mesh_.face_region.push_back(mesh_.face_region[m.f]);
-                ++result.splits;
-            } else {
-                face_used[m.g] = 1;
-                if (m.faces.size() == 2) {
-                    mesh_.faces[m.g] = std::move(m.faces[1]);
-                    ++result.rotations;
-                } else {
-                    mesh_.faces[m.g].clear(); // removed below
-                    ++result.merges;
-                }
-            }
-            result.defects_removed -= m.delta;
-            result.excess_removed -= m.excess;
-            applied = true;
-        }
-        drop_empty_faces();
-        return applied;
+        return moves;
     }
 
-private:
+    /// Makes the move (its faces are moved out of it); a removed face is left empty (drop_empty_faces).
+    void apply(Move& m, DefectResult& result)
+    {
+        for (int f : {m.f, m.g, m.h})
+            if (f >= 0)
+                touched_.push_back(f);
+        if (m.g < 0 && m.h < 0 && !m.dissolve) {
+            touched_.push_back(static_cast<int>(mesh_.faces.size())); // the split's second face
+            if (!local_faces_.empty())
+                local_faces_.push_back(static_cast<int>(mesh_.faces.size()));
+        }
+        mesh_.faces[m.f] = std::move(m.faces[0]);
+        if (m.dissolve) {
+            mesh_.faces[m.g] = std::move(m.faces[1]);
+            dissolve(m);
+            ++result.dissolved;
+        } else if (m.h >= 0) { // a shift: f and g merged, h and the merged face without the T-joint m.vertices[0]
+            mesh_.faces[m.g].clear();
+            mesh_.faces[m.h] = std::move(m.faces[1]);
+            dissolve(m);
+            ++result.shifts;
+        } else if (m.g < 0) {
+            mesh_.faces.push_back(std::move(m.faces[1]));
+            if (!mesh_.face_region.empty())
+                mesh_.face_region.push_back(mesh_.face_region[m.f]);
+            ++result.splits;
+        } else if (m.faces.size() == 2) {
+            mesh_.faces[m.g] = std::move(m.faces[1]);
+            ++result.rotations;
+        } else {
+            mesh_.faces[m.g].clear();
+            ++result.merges;
+        }
+        result.defects_removed -= m.delta;
+        result.excess_removed -= m.excess;
+    }
+
+    void dissolve(const Move& m)
+    {
+        removed_[m.vertices[0]] = 1;
+        if (m.joined_features) { // the joined edge is a feature from now on: no later move removes it
+            joined_.push_back({m.vertices[2], m.vertices[3]});
+            features_.insert(undirected_edge_key(m.vertices[2], m.vertices[3]));
+        }
+    }
+
+    bool in_focus(int v) const { return focus_.empty() || focus_[v]; }
+    bool acceptable(int excess, int delta) const
+    {
+        return plateau_ ? excess <= 0 && delta >= 0 && delta <= 1 : improves(excess, delta);
+    }
+
     void index()
     {
         edge_faces_.clear();
         valence_.assign(mesh_.points.size(), 0);
         on_boundary_.assign(mesh_.points.size(), 0);
         vertex_faces_.assign(mesh_.points.size(), {});
-        for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f) {
+        const int count = local_faces_.empty() ? static_cast<int>(mesh_.faces.size()) : static_cast<int>(local_faces_.size());
+        for (int k = 0; k < count; ++k) {
+            const int f = local_faces_.empty() ? k : local_faces_[k];
             const auto& face = mesh_.faces[f];
             for (std::size_t i = 0; i < face.size(); ++i) {
                 const int u = face[i], v = face[(i + 1) % face.size()]; // in range: reduce_defects checked them
@@ -248,6 +367,8 @@ private:
         if (features_.count(key))
             return; // a sharp feature stays an edge
         const auto [a, b] = edge_key_vertices(key);
+        if (!in_focus(a) && !in_focus(b))
+            return;
         const std::vector<int>& face = mesh_.faces[f];
         const std::vector<int>& other = mesh_.faces[g];
         // The edge as f walks it.
@@ -266,7 +387,7 @@ private:
         const int faces_excess_before = face_excess(static_cast<int>(face.size())) + face_excess(static_cast<int>(other.size()));
         Move best;
         const auto offer = [&](Move&& m) {
-            if (!improves(m.excess, m.delta) || !may_beat(m, best))
+            if (!acceptable(m.excess, m.delta) || !may_beat(m, best))
                 return;
             m.deviation = 0.0;
             for (const auto& part : m.faces) {
@@ -313,6 +434,8 @@ private:
     /// edge v - w goes and v is dissolved from h and from the union of f and g, which take the edge u - x instead.
     void consider_shift(int v, std::vector<Move>& moves) const
     {
+        if (!in_focus(v))
+            return;
         if (valence_[v] == 2 && !on_boundary_[v])
             return consider_dissolve(v, moves);
         if (valence_[v] != 3 || on_boundary_[v])
@@ -355,7 +478,7 @@ private:
                    irregular(size_m) + irregular(size_h) - irregular(static_cast<int>(face.size())) -
                        irregular(static_cast<int>(other.size())) - irregular(n_h) - irregular(valence_[v]),
                    0.0, std::min(f, g), std::max(f, g), {v, w, u, x}, {}, h, feature_u};
-            if (!valence_change({{w, -1}}, m.excess, m.delta) || !improves(m.excess, m.delta) || !may_beat(m, best))
+            if (!valence_change({{w, -1}}, m.excess, m.delta) || !acceptable(m.excess, m.delta) || !may_beat(m, best))
                 continue;
             const double bend = options_.max_dihedral_deg * kRadPerDeg;
             const Vec3 normal_f = doubled_vector_area(mesh_.points, face), normal_g = doubled_vector_area(mesh_.points, other);
@@ -399,7 +522,7 @@ private:
         Move m{face_excess(size1) + face_excess(size2) - face_excess(n) - face_excess(n_g),
                irregular(size1) + irregular(size2) - irregular(n) - irregular(n_g) - irregular(valence_[v]),
                0.0, f, g, {v, -1, a, b}, {}, -1, feature_a, true};
-        if (!improves(m.excess, m.delta))
+        if (!acceptable(m.excess, m.delta))
             return;
         const double bend = options_.max_dihedral_deg * kRadPerDeg;
         if (!(angle_between(doubled_vector_area(mesh_.points, first), doubled_vector_area(mesh_.points, face)) <= bend &&
@@ -436,7 +559,7 @@ private:
     {
         const std::vector<int>& face = mesh_.faces[f];
         const int n = static_cast<int>(face.size());
-        if (n < 5)
+        if (n < 5 || std::none_of(face.begin(), face.end(), [&](int v) { return in_focus(v); }))
             return;
         Move best;
         for (int i = 0; i < n; ++i)
@@ -450,7 +573,7 @@ private:
                     continue;
                 Move m{face_excess(size1) + face_excess(size2) - face_excess(n), irregular(size1) + irregular(size2) - irregular(n),
                        0.0, f, -1, {a, b, -1, -1}, {}};
-                if (!valence_change({{a, 1}, {b, 1}}, m.excess, m.delta) || !improves(m.excess, m.delta) || !may_beat(m, best))
+                if (!valence_change({{a, 1}, {b, 1}}, m.excess, m.delta) || !acceptable(m.excess, m.delta) || !may_beat(m, best))
                     continue;
                 std::vector<int> part1(face.begin() + i, face.begin() + j + 1);
                 std::vector<int> part2(face.begin() + j, face.end());
@@ -491,6 +614,10 @@ private:
     std::vector<int> valence_;
     std::vector<char> on_boundary_; ///< vertices of an edge with one face (the mesh boundary)
     std::vector<std::vector<int>> vertex_faces_;
+    std::vector<char> focus_;  ///< vertices whose moves are considered (empty: all)
+    std::vector<int> touched_; ///< faces that moves replaced or made, in order
+    std::vector<int> local_faces_; ///< the faces index() reads (empty: all); a trial's neighbourhood
+    bool plateau_ = false;     ///< collect moves that remove no defect (or cost one) instead of improving ones
 
 public:
     std::vector<char> removed_;                 ///< vertices dissolved by shifts
@@ -563,6 +690,10 @@ DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options)
     DefectReducer reducer(mesh, options);
     for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
     }
+    for (int pass = 0; pass < options.lookahead_passes && reducer.lookahead(result); ++pass)
+        for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
+        }
+    reducer.finish();
     if (result.shifts + result.dissolved == 0)
         return result;
     // Drop the dissolved T-joints: renumber the points, faces and feature edges (u - v - x becomes u - x).

@@ -73,6 +73,9 @@ struct DefectOptions {
     int max_face_size = 5;          ///< no move makes a face of more vertices; larger faces are split first
     int max_valence = 5;            ///< no move raises a vertex to more edges than this; vertices of more edges lose them first
     int max_rounds = 20;            ///< rounds of non-overlapping moves, best first
+    int lookahead_passes = 10;      ///< passes of the lookahead: a move that removes no defect, kept with the improving
+                                    ///< moves it makes possible around it when together they remove defects (0 = off)
+    int lookahead_trials = 1000;    ///< moves tried as the first of such a pair, per pass
 };
 
 struct DefectResult {
@@ -84,6 +87,7 @@ struct DefectResult {
     int vertices_removed = 0; ///< points dropped (shifts and dissolved vertices); the others keep their order
     int defects_removed = 0; ///< irregular faces plus irregular vertices fewer than before
     int excess_removed = 0;  ///< edges beyond max_valence plus vertices beyond max_face_size fewer than before
+    int lookahead_pairs = 0; ///< pairs kept by the lookahead (their moves are counted above too)
 };
 
 /// Merges, rotations, splits and shifts: first those that lower the excess valence (edges beyond max_valence, vertices beyond
