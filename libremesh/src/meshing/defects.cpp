@@ -52,6 +52,15 @@ bool may_beat(const Move& m, const Move& best)
     return best.f < 0 || std::tie(m.excess, m.delta) <= std::tie(best.excess, best.delta);
 }
 
+/// The two parts of a polygon cut by its diagonal from corner i to corner j > i + 1, both in the polygon's order.
+std::array<std::vector<int>, 2> cut(const std::vector<int>& polygon, int i, int j)
+{
+    std::vector<int> first(polygon.begin() + i, polygon.begin() + j + 1);
+    std::vector<int> second(polygon.begin() + j, polygon.end());
+    second.insert(second.end(), polygon.begin(), polygon.begin() + i + 1);
+    return {std::move(first), std::move(second)};
+}
+
 class DefectReducer {
 public:
     DefectReducer(PolygonMesh& mesh, const DefectOptions& options) : mesh_(mesh), options_(options)
@@ -191,13 +200,8 @@ private:
         for (int v = 0; v < static_cast<int>(mesh_.points.size()); ++v)
             consider_shift(v, moves);
         std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) {
-            if (x.excess != y.excess)
-                return x.excess < y.excess;
-            if (x.delta != y.delta)
-                return x.delta < y.delta;
-            if (x.deviation != y.deviation)
-                return x.deviation < y.deviation;
-            return std::tie(x.f, x.g, x.vertices) < std::tie(y.f, y.g, y.vertices);
+            return std::tie(x.excess, x.delta, x.deviation, x.f, x.g, x.vertices) <
+                   std::tie(y.excess, y.delta, y.deviation, y.f, y.g, y.vertices);
         });
         return moves;
     }
@@ -309,21 +313,25 @@ private:
         // In 3D every corner turns the same way about the face's normal (the bimedians' cross product for a quad, as
         // split_folded_quads measures it): a face flat in its plane can still be folded across a diagonal.
         const std::size_t m = corners.size();
-        const Vec3 normal = m == 4 ? ((corners[1] - corners[0]) + (corners[2] - corners[3]))
+        const Vec3 axis = m == 4 ? ((corners[1] - corners[0]) + (corners[2] - corners[3]))
                                          .cross((corners[2] - corners[1]) + (corners[3] - corners[0]))
-                                   : doubled_vector_area(mesh_.points, face);
-        if (!(normal.norm() > 0.0))
+                                   : normal(face);
+        if (!(axis.norm() > 0.0))
             return kInf;
         const double least_sine =
             m > 4 ? std::sin((180.0 - options_.max_t_joint_angle_deg) * kRadPerDeg) : std::sin(options_.min_angle_deg * kRadPerDeg);
         for (std::size_t k = 0; k < m; ++k) {
             const Vec3 in = corners[(k + m - 1) % m] - corners[k], out = corners[(k + 1) % m] - corners[k];
-            const double l = in.norm() * out.norm() * normal.norm();
-            if (!(l > 0.0) || out.cross(in).dot(normal) / l < least_sine)
+            const double l = in.norm() * out.norm() * axis.norm();
+            if (!(l > 0.0) || out.cross(in).dot(axis) / l < least_sine)
                 return kInf;
         }
         return worst;
     }
+
+    Vec3 normal(const std::vector<int>& face) const { return doubled_vector_area(mesh_.points, face); }
+    /// Whether two face normals differ by at most the allowed bend (max_dihedral_deg).
+    bool within_bend(const Vec3& a, const Vec3& b) const { return angle_between(a, b) <= options_.max_dihedral_deg * kRadPerDeg; }
 
     int vertex_excess(int valence) const { return std::max(0, valence - options_.max_valence); }
     int face_excess(int size) const { return std::max(0, size - options_.max_face_size); }
@@ -378,9 +386,8 @@ private:
         const std::vector<int> joined = join_faces(face, other, from, to); // to ... from, then other's
         if (joined.empty())
             return;
-        const Vec3 normal_f = doubled_vector_area(mesh_.points, face), normal_g = doubled_vector_area(mesh_.points, other);
-        const double bend = options_.max_dihedral_deg * kRadPerDeg;
-        if (!(angle_between(normal_f, normal_g) <= bend))
+        const Vec3 normal_f = normal(face), normal_g = normal(other);
+        if (!within_bend(normal_f, normal_g))
             return;
         const int n = static_cast<int>(joined.size());
         const int faces_before = irregular(static_cast<int>(face.size())) + irregular(static_cast<int>(other.size()));
@@ -391,9 +398,9 @@ private:
                 return;
             m.deviation = 0.0;
             for (const auto& part : m.faces) {
-                // A new face turns no further from either old face than they do from each other.
-                const Vec3 normal = doubled_vector_area(mesh_.points, part);
-                if (!(angle_between(normal, normal_f) <= bend && angle_between(normal, normal_g) <= bend))
+                // A new face turns no further from either old face than they may from each other.
+                const Vec3 normal_part = normal(part);
+                if (!within_bend(normal_part, normal_f) || !within_bend(normal_part, normal_g))
                     return;
                 m.deviation = std::max(m.deviation, deviation(part));
             }
@@ -420,9 +427,7 @@ private:
                        {a, b, joined[i], joined[j]}, {}};
                 if (!valence_change({{a, -1}, {b, -1}, {joined[i], 1}, {joined[j], 1}}, m.excess, m.delta))
                     continue;
-                std::vector<int> part1(joined.begin() + i, joined.begin() + j + 1);
-                std::vector<int> part2(joined.begin() + j, joined.end());
-                part2.insert(part2.end(), joined.begin(), joined.begin() + i + 1);
+                auto [part1, part2] = cut(joined, i, j);
                 m.faces = {std::move(part1), std::move(part2)};
                 offer(std::move(m));
             }
@@ -480,12 +485,9 @@ private:
                    0.0, std::min(f, g), std::max(f, g), {v, w, u, x}, {}, h, feature_u};
             if (!valence_change({{w, -1}}, m.excess, m.delta) || !acceptable(m.excess, m.delta) || !may_beat(m, best))
                 continue;
-            const double bend = options_.max_dihedral_deg * kRadPerDeg;
-            const Vec3 normal_f = doubled_vector_area(mesh_.points, face), normal_g = doubled_vector_area(mesh_.points, other);
-            const Vec3 normal_m = doubled_vector_area(mesh_.points, merged);
-            if (!(angle_between(normal_f, normal_g) <= bend && angle_between(normal_m, normal_f) <= bend &&
-                  angle_between(normal_m, normal_g) <= bend &&
-                  angle_between(doubled_vector_area(mesh_.points, shortened), doubled_vector_area(mesh_.points, across)) <= bend))
+            const Vec3 normal_f = normal(face), normal_g = normal(other), normal_m = normal(merged);
+            if (!within_bend(normal_f, normal_g) || !within_bend(normal_m, normal_f) || !within_bend(normal_m, normal_g) ||
+                !within_bend(normal(shortened), normal(across)))
                 continue;
             m.deviation = std::max(deviation(merged), deviation(shortened));
             if (!(m.deviation < kInf) || !better(m, best))
@@ -524,9 +526,7 @@ private:
                0.0, f, g, {v, -1, a, b}, {}, -1, feature_a, true};
         if (!acceptable(m.excess, m.delta))
             return;
-        const double bend = options_.max_dihedral_deg * kRadPerDeg;
-        if (!(angle_between(doubled_vector_area(mesh_.points, first), doubled_vector_area(mesh_.points, face)) <= bend &&
-              angle_between(doubled_vector_area(mesh_.points, second), doubled_vector_area(mesh_.points, mesh_.faces[g])) <= bend))
+        if (!within_bend(normal(first), normal(face)) || !within_bend(normal(second), normal(mesh_.faces[g])))
             return;
         m.deviation = std::max(deviation(first), deviation(second));
         if (!(m.deviation < kInf))
@@ -575,9 +575,7 @@ private:
                        0.0, f, -1, {a, b, -1, -1}, {}};
                 if (!valence_change({{a, 1}, {b, 1}}, m.excess, m.delta) || !acceptable(m.excess, m.delta) || !may_beat(m, best))
                     continue;
-                std::vector<int> part1(face.begin() + i, face.begin() + j + 1);
-                std::vector<int> part2(face.begin() + j, face.end());
-                part2.insert(part2.end(), face.begin(), face.begin() + i + 1);
+                auto [part1, part2] = cut(face, i, j);
                 m.deviation = std::max(deviation(part1), deviation(part2));
                 if (!(m.deviation < kInf) || !better(m, best))
                     continue;
@@ -620,7 +618,7 @@ private:
     bool plateau_ = false;     ///< collect moves that remove no defect (or cost one) instead of improving ones
 
 public:
-    std::vector<char> removed_;                 ///< vertices dissolved by shifts
+    std::vector<char> removed_;                 ///< vertices dissolved by shifts and dissolves
     std::vector<std::array<int, 2>> joined_;    ///< feature edges u - x that replace u - v - x at a dissolved v
 };
 

@@ -18,14 +18,12 @@
 namespace remesh {
 namespace {
 
-
 struct Split {
     double score = kInf;                 ///< sum of E_q of its quads
     std::vector<std::vector<int>> quads; ///< as vertex ids
 };
 
 using EdgeMap = std::unordered_map<std::uint64_t, std::vector<int>>; ///< undirected edge -> faces that have it
-
 
 /// Splits polygons (given by vertex ids) into quads by diagonals; `uv` gives the planar position of an id.
 class QuadSplitter {

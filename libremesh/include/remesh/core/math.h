@@ -68,7 +68,7 @@ inline double angle_between(const Vec3& u, const Vec3& v)
     const double nu = u.norm(), nv = v.norm();
     if (!(nu > 0.0 && nv > 0.0))
         return std::numbers::pi;
-    return std::acos(std::clamp(u.dot(v) / (nu * nv), -1.0, 1.0));
+    return std::atan2(u.cross(v).norm(), u.dot(v)); // accurate near 0 and pi, unlike acos of the cosine
 }
 
 /// The polygon of two consistently oriented faces f and g joined along their common edge a -> b of f (b -> a of g):
