@@ -34,7 +34,8 @@ struct RemeshArgs {
     double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
     bool paper_spacing = defaults.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
     bool unpaired = !defaults.pair_irregular_faces, no_cross_pairing = !defaults.pair_across_regions;
-    bool keep_defects = !defaults.reduce_defects;
+    bool keep_defects = !defaults.reduce_defects, no_prefer_quads = !defaults.defect_prefer_quads;
+    double defect_tolerance = defaults.defect_surface_tolerance;
     std::uint64_t seed = defaults.seed;
     bool quiet = false;
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
@@ -127,6 +128,8 @@ int run_remesh(const RemeshArgs& args)
     opt.pair_irregular_faces = !args.unpaired;
     opt.pair_across_regions = !args.no_cross_pairing;
     opt.reduce_defects = !args.keep_defects;
+    opt.defect_prefer_quads = !args.no_prefer_quads;
+    opt.defect_surface_tolerance = args.defect_tolerance;
     opt.anneal_rounds = args.anneal;
     opt.vsa.smooth_boundaries = !args.rough_boundaries;
     opt.seed = args.seed;
@@ -249,6 +252,11 @@ Command register_remesh(CLI::App& parent)
                   "pair triangles and pentagons only within a region (default: also across region boundaries that are no sharp feature)");
     app->add_flag("--keep-defects", args->keep_defects,
                   "no merges and diagonal splits after pairing (default: those that lower the count of faces and vertices of valence other than 4)");
+    app->add_option("--defect-tolerance", args->defect_tolerance,
+                    "every face the defect reduction makes stays within this times the sample spacing of the stitched mesh")
+        ->check(CLI::PositiveNumber);
+    app->add_flag("--no-prefer-quads", args->no_prefer_quads,
+                  "defect reduction: no move that trades two triangles or pentagons for two irregular vertices (default: such a move is made, quads count first at an equal defect count)");
     app->add_option("--seed", args->seed, "random seed");
     app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
     app->add_option("--anneal", args->anneal,

@@ -222,6 +222,60 @@ TEST(ReduceDefects, SharpBendsAndFoldedResultsAreRefused)
     EXPECT_EQ(reduce_defects(n, o).merges, 0);
 }
 
+TEST(ReduceDefects, TrianglesTradedForIrregularVerticesOnlyWhenQuadsArePreferred)
+{
+    // A unit cube with one side cut along its diagonal: two triangles, the diagonal's ends of valence 4, the other
+    // six corners of valence 3. Merging the triangles removes two irregular faces and makes those two ends irregular
+    // (3 edges): the same count, fewer irregular faces. Every other edge bends by 90 degrees.
+    PolygonMesh cube;
+    for (int k = 0; k < 8; ++k)
+        cube.points.emplace_back(k & 1, (k >> 1) & 1, (k >> 2) & 1);
+    cube.faces = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+    const auto irregular_faces = [](const PolygonMesh& m) {
+        return std::count_if(m.faces.begin(), m.faces.end(), [](const auto& f) { return f.size() != 4; });
+    };
+    DefectOptions o;
+    o.prefer_quads = false;
+    PolygonMesh kept = cube;
+    const DefectResult none = reduce_defects(kept, o);
+    EXPECT_EQ(none.merges + none.rotations + none.splits + none.shifts + none.dissolved, 0);
+    EXPECT_EQ(kept.faces, cube.faces);
+
+    o.prefer_quads = true;
+    PolygonMesh merged = cube;
+    const DefectResult r = reduce_defects(merged, o);
+    EXPECT_EQ(r.merges, 1);
+    EXPECT_EQ(r.defects_removed, 0);
+    EXPECT_EQ(r.defects_removed, count_defects(cube) - count_defects(merged));
+    EXPECT_EQ(r.face_defects_removed, irregular_faces(cube) - irregular_faces(merged));
+    EXPECT_EQ(irregular_faces(merged), 0);
+    EXPECT_EQ(merged.faces.size(), 6u);
+}
+
+TEST(ReduceDefects, AMergeThatLeavesTheSurfaceIsRefused)
+{
+    // The two triangles of the middle square of a 3 x 3 grid, its corner 6 raised by 0.5: the merged quad's diagonal
+    // 6 - 9 passes 0.25 above the old diagonal 5 - 10, at least 0.2 from both triangles (the distance to the tilted
+    // one's plane is 0.25 / sqrt(1.5)).
+    PolygonMesh m = grid(3);
+    m.faces[4] = {5, 6, 10};
+    m.faces.push_back({5, 10, 9});
+    m.points[6].z() = 0.5;
+    const Vec3 midpoint = 0.5 * (m.points[6] + m.points[9]);
+    const Vec3 tilted = (m.points[6] - m.points[5]).cross(m.points[10] - m.points[5]).normalized();
+    ASSERT_GT(std::abs(tilted.dot(midpoint - m.points[5])), 0.2);
+    ASSERT_GT(midpoint.z(), 0.2);
+    DefectOptions o;
+    o.max_surface_distance = 0.1;
+    PolygonMesh refused = m;
+    EXPECT_EQ(reduce_defects(refused, o).merges, 0);
+    EXPECT_EQ(refused.faces, m.faces);
+    o.max_surface_distance = 0.3; // every sample of the quad lies within 0.25 of the triangles
+    PolygonMesh made = m;
+    EXPECT_EQ(reduce_defects(made, o).merges, 1);
+    EXPECT_EQ(edges_of(made), edges_of(grid(3)));
+}
+
 TEST(ReduceDefects, RejectsBadOptionsAndIndices)
 {
     PolygonMesh m = grid(1);
@@ -230,6 +284,9 @@ TEST(ReduceDefects, RejectsBadOptionsAndIndices)
     EXPECT_THROW(reduce_defects(m, o), InvalidInput);
     o = {};
     o.max_face_size = 2;
+    EXPECT_THROW(reduce_defects(m, o), InvalidInput);
+    o = {};
+    o.max_surface_distance = 0.0;
     EXPECT_THROW(reduce_defects(m, o), InvalidInput);
     m.faces[0][2] = 99;
     EXPECT_THROW(reduce_defects(m), InvalidInput);

@@ -57,6 +57,8 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("min_corner_window_fraction must not be negative");
     if (o.anneal_rounds < 0)
         throw InvalidInput("anneal_rounds must not be negative");
+    if (!(o.defect_surface_tolerance > 0.0)) // infinity is allowed: no bound
+        throw InvalidInput("defect_surface_tolerance must be positive");
     if (!(o.max_angle_distortion > 0.0) || o.max_flatness_splits < 0)
         throw InvalidInput("max_angle_distortion must be positive and max_flatness_splits not negative");
     // Squared lengths and areas reach the fourth power of the size and more: outside [1e-50, 1e50] they overflow or
@@ -407,6 +409,8 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         if (options.reduce_defects) { // it makes no folded quad (its corners all turn the same way in 3D)
             DefectOptions defects;
             defects.max_dihedral_deg = options.feature_angle_deg;
+            defects.max_surface_distance = options.defect_surface_tolerance * spacing;
+            defects.prefer_quads = options.defect_prefer_quads;
             const DefectResult reduced = reduce_defects(res.mesh, defects);
             res.defect_merges = reduced.merges;
             res.defect_splits = reduced.splits;

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <initializer_list>
+#include <memory>
 #include <cmath>
 #include <numbers>
 #include <unordered_map>
@@ -37,20 +38,8 @@ struct Move {
     int h = -1;             ///< a shift: the face across the T-joint, replaced by faces[1] (f and g by faces[0])
     bool joined_features = false; ///< a shift or dissolve: the vertex's two kept edges are feature edges, joined into one
     bool dissolve = false;  ///< the vertex vertices[0] of two edges is removed from its faces f and g
+    int face_delta = 0;     ///< the part of `delta` that is faces
 };
-
-/// Whether m is a better move than `best` (none yet when best.f < 0): less excess, then fewer defects, then corners
-/// closer to the regular polygon's.
-bool better(const Move& m, const Move& best)
-{
-    return best.f < 0 || std::tie(m.excess, m.delta, m.deviation) < std::tie(best.excess, best.delta, best.deviation);
-}
-
-/// Whether m, its deviation not yet known (0), could still beat `best`.
-bool may_beat(const Move& m, const Move& best)
-{
-    return best.f < 0 || std::tie(m.excess, m.delta) <= std::tie(best.excess, best.delta);
-}
 
 /// The two parts of a polygon cut by its diagonal from corner i to corner j > i + 1, both in the polygon's order.
 std::array<std::vector<int>, 2> cut(const std::vector<int>& polygon, int i, int j)
@@ -61,6 +50,36 @@ std::array<std::vector<int>, 2> cut(const std::vector<int>& polygon, int i, int 
     return {std::move(first), std::move(second)};
 }
 
+/// The distance from p to the triangle a b c (the closest point by the triangle's Voronoi regions).
+double triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0.0 && d2 <= 0.0)
+        return ap.norm();
+    const Vec3 bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0.0 && d4 <= d3)
+        return bp.norm();
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+        return (p - (a + ab * (d1 / (d1 - d3)))).norm();
+    const Vec3 cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0.0 && d5 <= d6)
+        return cp.norm();
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+        return (p - (a + ac * (d2 / (d2 - d6)))).norm();
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+        return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
+    const double sum = va + vb + vc;
+    if (!(sum > 0.0)) // degenerate: the nearest of its edges' ends
+        return std::min({ap.norm(), bp.norm(), cp.norm()});
+    return (p - (a + ab * (vb / sum) + ac * (vc / sum))).norm();
+}
+
 class DefectReducer {
 public:
     DefectReducer(PolygonMesh& mesh, const DefectOptions& options) : mesh_(mesh), options_(options)
@@ -68,6 +87,24 @@ public:
         removed_.assign(mesh.points.size(), 0);
         for (const auto& [a, b] : mesh.feature_edges)
             features_.insert(undirected_edge_key(a, b));
+    }
+
+    /// Keeps the current faces as the surface that moves stay close to (stays_close).
+    void keep_reference()
+    {
+        auto reference = std::make_shared<Reference>();
+        reference->faces = mesh_.faces;
+        reference->vertex_faces.assign(mesh_.points.size(), {});
+        reference->centroids.reserve(mesh_.faces.size());
+        for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
+            Vec3 c = Vec3::Zero();
+            for (int v : mesh_.faces[f]) {
+                reference->vertex_faces[v].push_back(static_cast<int>(f));
+                c += mesh_.points[v];
+            }
+            reference->centroids.push_back(c / static_cast<double>(std::max<std::size_t>(mesh_.faces[f].size(), 1)));
+        }
+        reference_ = std::move(reference);
     }
 
     /// One round: every improving move of the current mesh, best first, each on faces and vertices that no
@@ -145,6 +182,7 @@ public:
             PolygonMesh copy = mesh_;
             DefectReducer trial(copy, options_);
             trial.features_ = features_;
+            trial.reference_ = reference_;
             trial.local_faces_ = std::move(rings);
             trial.focus_ = std::move(focus);
             DefectResult gained;
@@ -152,7 +190,7 @@ public:
             trial.apply(m, gained);
             for (int r = 0; r < 2 && trial.round(gained); ++r) {
             }
-            if (!(gained.defects_removed > 0 && gained.excess_removed >= 0))
+            if (!gains(gained))
                 continue;
             // Keep it; what it touched is dirty for the rest of the pass.
             for (int f : trial.touched_) {
@@ -177,6 +215,7 @@ public:
             result.shifts += gained.shifts;
             result.dissolved += gained.dissolved;
             result.defects_removed += gained.defects_removed;
+            result.face_defects_removed += gained.face_defects_removed;
             result.excess_removed += gained.excess_removed;
             ++result.lookahead_pairs;
             kept = true;
@@ -199,9 +238,10 @@ private:
             consider_splits(f, moves);
         for (int v = 0; v < static_cast<int>(mesh_.points.size()); ++v)
             consider_shift(v, moves);
-        std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) {
-            return std::tie(x.excess, x.delta, x.deviation, x.f, x.g, x.vertices) <
-                   std::tie(y.excess, y.delta, y.deviation, y.f, y.g, y.vertices);
+        std::sort(moves.begin(), moves.end(), [this](const Move& x, const Move& y) {
+            const int x_faces = face_rank(x), y_faces = face_rank(y);
+            return std::tie(x.excess, x.delta, x_faces, x.deviation, x.f, x.g, x.vertices) <
+                   std::tie(y.excess, y.delta, y_faces, y.deviation, y.f, y.g, y.vertices);
         });
         return moves;
     }
@@ -240,6 +280,7 @@ private:
             ++result.merges;
         }
         result.defects_removed -= m.delta;
+        result.face_defects_removed -= m.face_delta;
         result.excess_removed -= m.excess;
     }
 
@@ -253,9 +294,38 @@ private:
     }
 
     bool in_focus(int v) const { return focus_.empty() || focus_[v]; }
-    bool acceptable(int excess, int delta) const
+    /// The change of the irregular faces as far as it ranks moves (not at all without prefer_quads).
+    int face_rank(const Move& m) const { return options_.prefer_quads ? m.face_delta : 0; }
+    /// Whether m is a better move than `best` (none yet when best.f < 0): less excess, then fewer defects, then
+    /// fewer irregular faces, then corners closer to the regular polygon's.
+    bool better(const Move& m, const Move& best) const
     {
-        return plateau_ ? excess <= 0 && delta >= 0 && delta <= 1 : improves(excess, delta);
+        const int m_faces = face_rank(m), best_faces = face_rank(best);
+        return best.f < 0 || std::tie(m.excess, m.delta, m_faces, m.deviation) < std::tie(best.excess, best.delta, best_faces, best.deviation);
+    }
+    /// Whether m, its deviation not yet known (0), could still beat `best`.
+    bool may_beat(const Move& m, const Move& best) const
+    {
+        const int m_faces = face_rank(m), best_faces = face_rank(best);
+        return best.f < 0 || std::tie(m.excess, m.delta, m_faces) <= std::tie(best.excess, best.delta, best_faces);
+    }
+    /// A move is made when it lowers the excess valence at the cost of one defect at most, or removes defects
+    /// without raising it, or (prefer_quads) trades irregular faces for as many irregular vertices.
+    bool improves(const Move& m) const
+    {
+        return (m.excess < 0 && m.delta <= 1) || (m.excess == 0 && (m.delta < 0 || (m.delta == 0 && face_rank(m) < 0)));
+    }
+    /// Whether a pair's total gain is one: fewer defects, or as many with fewer irregular faces (prefer_quads).
+    bool gains(const DefectResult& gained) const
+    {
+        return gained.excess_removed >= 0 &&
+               (gained.defects_removed > 0 || (options_.prefer_quads && gained.defects_removed == 0 && gained.face_defects_removed > 0));
+    }
+    /// An improving move, or in a lookahead's first step (plateau_) one that costs one defect at most without
+    /// raising the excess.
+    bool acceptable(const Move& m) const
+    {
+        return plateau_ ? !improves(m) && m.excess == 0 && m.delta >= 0 && m.delta <= 1 : improves(m);
     }
 
     void index()
@@ -330,14 +400,71 @@ private:
     }
 
     Vec3 normal(const std::vector<int>& face) const { return doubled_vector_area(mesh_.points, face); }
+
+    /// Whether every face of `made` lies within max_surface_distance of the mesh as it was before the reduction
+    /// (its faces within two rings of the new face's vertices), and its centroid over an old face that it does not
+    /// turn against. The old faces are taken as the fans of triangles around their centroids (no corner is
+    /// preferred); a new face's samples are its centroid and the midpoints of its fan's spokes, of its edges and of
+    /// its diagonals, so that a face warped out of its plane fails whichever way a viewer triangulates it. Measured
+    /// against the first mesh, not the last, so that a chain of moves cannot drift away step by step.
+    bool stays_close(const std::vector<std::vector<int>>& made) const
+    {
+        if (!(options_.max_surface_distance < kInf))
+            return true;
+        const double tolerance = options_.max_surface_distance;
+        const Reference& reference = *reference_;
+        for (const auto& face : made) {
+            std::vector<int> near_faces;
+            for (int v : face)
+                for (int f : reference.vertex_faces[v])
+                    for (int u : reference.faces[f])
+                        near_faces.insert(near_faces.end(), reference.vertex_faces[u].begin(), reference.vertex_faces[u].end());
+            std::sort(near_faces.begin(), near_faces.end());
+            near_faces.erase(std::unique(near_faces.begin(), near_faces.end()), near_faces.end());
+            Vec3 c = Vec3::Zero();
+            for (int v : face)
+                c += mesh_.points[v];
+            c /= static_cast<double>(face.size());
+            const auto near = [&](const Vec3& p) {
+                for (int f : near_faces) {
+                    const auto& old = reference.faces[f];
+                    for (std::size_t i = 0; i < old.size(); ++i)
+                        if (triangle_distance(p, reference.centroids[f], mesh_.points[old[i]], mesh_.points[old[(i + 1) % old.size()]]) <= tolerance)
+                            return true;
+                }
+                return false;
+            };
+            // The centroid near the old surface, on an old face that the new one does not turn against.
+            double closest = kInf;
+            int under = -1;
+            for (int f : near_faces) {
+                const auto& old = reference.faces[f];
+                for (std::size_t i = 0; i < old.size(); ++i) {
+                    const double d = triangle_distance(c, reference.centroids[f], mesh_.points[old[i]], mesh_.points[old[(i + 1) % old.size()]]);
+                    if (d < closest) {
+                        closest = d;
+                        under = f;
+                    }
+                }
+            }
+            if (!(closest <= tolerance) || !(normal(face).dot(normal(reference.faces[under])) > 0.0))
+                return false;
+            for (std::size_t i = 0; i < face.size(); ++i) {
+                const Vec3& p = mesh_.points[face[i]];
+                if (!near(0.5 * (c + p)))
+                    return false;
+                for (std::size_t j = i + 1; j < face.size(); ++j) // its edges and diagonals: any triangulation
+                    if (!near(0.5 * (p + mesh_.points[face[j]])))
+                        return false;
+            }
+        }
+        return true;
+    }
     /// Whether two face normals differ by at most the allowed bend (max_dihedral_deg).
     bool within_bend(const Vec3& a, const Vec3& b) const { return angle_between(a, b) <= options_.max_dihedral_deg * kRadPerDeg; }
 
     int vertex_excess(int valence) const { return std::max(0, valence - options_.max_valence); }
     int face_excess(int size) const { return std::max(0, size - options_.max_face_size); }
-    /// A move is made when it lowers the excess valence at the cost of one defect at most, or removes defects
-    /// without raising the excess.
-    static bool improves(int excess, int delta) { return (excess < 0 && delta <= 1) || (excess == 0 && delta < 0); }
 
     /// The change of (excess, defects) when the vertices of `changes` gain or lose that many edges (a vertex may
     /// be listed twice); false when a vertex would keep fewer than three edges or a gain would pass max_valence.
@@ -394,7 +521,7 @@ private:
         const int faces_excess_before = face_excess(static_cast<int>(face.size())) + face_excess(static_cast<int>(other.size()));
         Move best;
         const auto offer = [&](Move&& m) {
-            if (!acceptable(m.excess, m.delta) || !may_beat(m, best))
+            if (!acceptable(m) || !may_beat(m, best))
                 return;
             m.deviation = 0.0;
             for (const auto& part : m.faces) {
@@ -404,12 +531,13 @@ private:
                     return;
                 m.deviation = std::max(m.deviation, deviation(part));
             }
-            if (m.deviation < kInf && better(m, best))
+            if (m.deviation < kInf && better(m, best) && stays_close(m.faces))
                 best = std::move(m);
         };
         if (n <= options_.max_face_size) {
             Move m{face_excess(n) - faces_excess_before, irregular(n) - faces_before, 0.0, std::min(f, g), std::max(f, g),
                    {a, b, -1, -1}, {joined}};
+            m.face_delta = m.delta;
             if (valence_change({{a, -1}, {b, -1}}, m.excess, m.delta))
                 offer(std::move(m));
         }
@@ -425,6 +553,7 @@ private:
                 Move m{face_excess(size1) + face_excess(size2) - faces_excess_before,
                        irregular(size1) + irregular(size2) - faces_before, 0.0, f, g,
                        {a, b, joined[i], joined[j]}, {}};
+                m.face_delta = m.delta;
                 if (!valence_change({{a, -1}, {b, -1}, {joined[i], 1}, {joined[j], 1}}, m.excess, m.delta))
                     continue;
                 auto [part1, part2] = cut(joined, i, j);
@@ -483,7 +612,8 @@ private:
                    irregular(size_m) + irregular(size_h) - irregular(static_cast<int>(face.size())) -
                        irregular(static_cast<int>(other.size())) - irregular(n_h) - irregular(valence_[v]),
                    0.0, std::min(f, g), std::max(f, g), {v, w, u, x}, {}, h, feature_u};
-            if (!valence_change({{w, -1}}, m.excess, m.delta) || !acceptable(m.excess, m.delta) || !may_beat(m, best))
+            m.face_delta = m.delta + irregular(valence_[v]);
+            if (!valence_change({{w, -1}}, m.excess, m.delta) || !acceptable(m) || !may_beat(m, best))
                 continue;
             const Vec3 normal_f = normal(face), normal_g = normal(other), normal_m = normal(merged);
             if (!within_bend(normal_f, normal_g) || !within_bend(normal_m, normal_f) || !within_bend(normal_m, normal_g) ||
@@ -493,7 +623,8 @@ private:
             if (!(m.deviation < kInf) || !better(m, best))
                 continue;
             m.faces = {std::move(merged), std::move(shortened)};
-            best = std::move(m);
+            if (stays_close(m.faces))
+                best = std::move(m);
         }
         if (best.f >= 0)
             moves.push_back(std::move(best));
@@ -524,7 +655,8 @@ private:
         Move m{face_excess(size1) + face_excess(size2) - face_excess(n) - face_excess(n_g),
                irregular(size1) + irregular(size2) - irregular(n) - irregular(n_g) - irregular(valence_[v]),
                0.0, f, g, {v, -1, a, b}, {}, -1, feature_a, true};
-        if (!acceptable(m.excess, m.delta))
+        m.face_delta = m.delta + irregular(valence_[v]);
+        if (!acceptable(m))
             return;
         if (!within_bend(normal(first), normal(face)) || !within_bend(normal(second), normal(mesh_.faces[g])))
             return;
@@ -532,7 +664,8 @@ private:
         if (!(m.deviation < kInf))
             return;
         m.faces = {std::move(first), std::move(second)};
-        moves.push_back(std::move(m));
+        if (stays_close(m.faces))
+            moves.push_back(std::move(m));
     }
 
     /// The edges at v with their faces.
@@ -573,14 +706,16 @@ private:
                     continue;
                 Move m{face_excess(size1) + face_excess(size2) - face_excess(n), irregular(size1) + irregular(size2) - irregular(n),
                        0.0, f, -1, {a, b, -1, -1}, {}};
-                if (!valence_change({{a, 1}, {b, 1}}, m.excess, m.delta) || !acceptable(m.excess, m.delta) || !may_beat(m, best))
+                m.face_delta = m.delta;
+                if (!valence_change({{a, 1}, {b, 1}}, m.excess, m.delta) || !acceptable(m) || !may_beat(m, best))
                     continue;
                 auto [part1, part2] = cut(face, i, j);
                 m.deviation = std::max(deviation(part1), deviation(part2));
                 if (!(m.deviation < kInf) || !better(m, best))
                     continue;
                 m.faces = {std::move(part1), std::move(part2)};
-                best = std::move(m);
+                if (stays_close(m.faces))
+                    best = std::move(m);
             }
         if (best.f >= 0)
             moves.push_back(std::move(best));
@@ -605,8 +740,16 @@ private:
             mesh_.face_region.resize(k);
     }
 
+    /// The faces before the reduction, with the faces at each vertex and their centroids.
+    struct Reference {
+        std::vector<std::vector<int>> faces;
+        std::vector<std::vector<int>> vertex_faces;
+        std::vector<Vec3> centroids;
+    };
+
     PolygonMesh& mesh_;
     const DefectOptions& options_;
+    std::shared_ptr<const Reference> reference_;
     std::unordered_set<std::uint64_t> features_;
     std::unordered_map<std::uint64_t, std::vector<int>> edge_faces_;
     std::vector<int> valence_;
@@ -625,9 +768,9 @@ public:
 DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options);
 
 #ifdef REMESH_CHECK_INVARIANTS
-/// Faces with other than 4 vertices plus vertices with other than 4 edges, counted from scratch; throws Error
-/// when a directed edge is used twice or a face repeats a vertex.
-int count_defects_checked(const PolygonMesh& mesh)
+/// Faces with other than 4 vertices plus vertices with other than 4 edges, and the faces alone, counted from
+/// scratch; throws Error when a directed edge is used twice or a face repeats a vertex.
+std::array<int, 2> count_defects_checked(const PolygonMesh& mesh)
 {
     std::unordered_set<std::uint64_t> directed, undirected;
     std::vector<int> valence(mesh.points.size(), 0);
@@ -648,9 +791,10 @@ int count_defects_checked(const PolygonMesh& mesh)
             }
         }
     }
+    const int faces = defects;
     for (int v : valence)
         defects += v > 0 ? irregular(v) : 0;
-    return defects;
+    return {defects, faces};
 }
 #endif
 
@@ -664,17 +808,20 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
                            "max_t_joint_angle_deg < 360");
     if (options.max_face_size < 3)
         throw InvalidInput("reduce_defects: max_face_size must be at least 3");
+    if (!(options.max_surface_distance > 0.0))
+        throw InvalidInput("reduce_defects: max_surface_distance must be positive (infinity: no bound)");
     const int n = static_cast<int>(mesh.points.size());
     for (std::size_t f = 0; f < mesh.faces.size(); ++f)
         for (int v : mesh.faces[f])
             if (v < 0 || v >= n)
                 throw InvalidInput("reduce_defects: face " + std::to_string(f) + " has a vertex index out of range");
 #ifdef REMESH_CHECK_INVARIANTS
-    const int defects_before = count_defects_checked(mesh);
+    const std::array<int, 2> before = count_defects_checked(mesh);
 #endif
     const DefectResult result = run_reduction(mesh, options);
 #ifdef REMESH_CHECK_INVARIANTS
-    if (defects_before - count_defects_checked(mesh) != result.defects_removed)
+    const std::array<int, 2> after = count_defects_checked(mesh);
+    if (before[0] - after[0] != result.defects_removed || before[1] - after[1] != result.face_defects_removed)
         throw Error("reduce_defects: the defect count did not fall by the number reported");
 #endif
     return result;
@@ -686,6 +833,7 @@ DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options)
 {
     DefectResult result;
     DefectReducer reducer(mesh, options);
+    reducer.keep_reference();
     for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
     }
     for (int pass = 0; pass < options.lookahead_passes && reducer.lookahead(result); ++pass)

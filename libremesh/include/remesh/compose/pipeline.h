@@ -46,6 +46,9 @@ struct RemeshOptions {
                                       ///< then no longer follows that arc
     bool reduce_defects = true;       ///< beyond the paper: after pairing, merges and diagonal splits that lower the count
                                       ///< of irregular faces and vertices (reduce_defects); false keeps the faces as selected
+    double defect_surface_tolerance = 0.2; ///< every face the reduction makes stays within this times the sample spacing
+                                      ///< of the stitched mesh (DefectOptions::max_surface_distance)
+    bool defect_prefer_quads = true;  ///< DefectOptions::prefer_quads: at an equal count, fewer irregular faces are better
     double max_angle_distortion = 1.0; ///< a VSA region whose map has a larger angle distortion (RegionParam) is too far
                                        ///< from flat: it is split in two and remapped
     int max_flatness_splits = 3;      ///< rounds of such splits (0 = never split)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "remesh/core/element_energy.h"
+#include "remesh/core/math.h"
 #include "remesh/core/mesh.h"
 #include "remesh/param/lscm.h"
 #include "remesh/selection/selection.h"
@@ -76,6 +77,10 @@ struct DefectOptions {
     int lookahead_passes = 10;      ///< passes of the lookahead: a move that removes no defect, kept with the improving
                                     ///< moves it makes possible around it when together they remove defects (0 = off)
     int lookahead_trials = 1000;    ///< moves tried as the first of such a pair, per pass
+    double max_surface_distance = kInf; ///< every face a move makes lies within this distance (in the mesh's units)
+                                    ///< of the mesh before the reduction, whichever way it is triangulated (kInf: no bound)
+    bool prefer_quads = true;       ///< at an equal defect count, fewer irregular faces count as better: a move that
+                                    ///< trades two triangles or pentagons for two irregular vertices is made
 };
 
 struct DefectResult {
@@ -86,6 +91,7 @@ struct DefectResult {
     int dissolved = 0;       ///< vertices of two edges removed from their two faces
     int vertices_removed = 0; ///< points dropped (shifts and dissolved vertices); the others keep their order
     int defects_removed = 0; ///< irregular faces plus irregular vertices fewer than before
+    int face_defects_removed = 0; ///< of those, irregular faces (may be negative)
     int excess_removed = 0;  ///< edges beyond max_valence plus vertices beyond max_face_size fewer than before
     int lookahead_pairs = 0; ///< pairs kept by the lookahead (their moves are counted above too)
 };
