@@ -2,6 +2,7 @@
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
 #include "remesh/meshing/meshing.h"
+#include "remesh/meshing/near_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -274,6 +275,39 @@ TEST(ReduceDefects, AMergeThatLeavesTheSurfaceIsRefused)
     PolygonMesh made = m;
     EXPECT_EQ(reduce_defects(made, o).merges, 1);
     EXPECT_EQ(edges_of(made), edges_of(grid(3)));
+}
+
+TEST(ReduceDefects, AGivenSurfaceBoundsTheMovesAndTheirOrientation)
+{
+    // The two triangles of the middle square of a flat 3 x 3 grid, and as the surface the same grid 0.05 above it
+    // (triangulated): the merged quad lies 0.05 from it, so a radius of 0.1 lets it be made and one of 0.01 does
+    // not; the surface turned upside down refuses it too (the quad would point against it).
+    PolygonMesh m = grid(3);
+    m.faces[4] = {5, 6, 10};
+    m.faces.push_back({5, 10, 9});
+    PolygonMesh above = grid(3);
+    for (Vec3& p : above.points)
+        p.z() = 0.05;
+    PolygonMesh triangles;
+    triangles.points = above.points;
+    for (const auto& f : above.faces) {
+        triangles.faces.push_back({f[0], f[1], f[2]});
+        triangles.faces.push_back({f[0], f[2], f[3]});
+    }
+    PolygonMesh flipped = triangles;
+    for (auto& f : flipped.faces)
+        std::swap(f[1], f[2]);
+    const TriMesh surface = build_trimesh(triangles), upside_down = build_trimesh(flipped);
+    const auto merges = [&](const TriMesh& s, double radius) {
+        const NearSurface near(s, radius);
+        DefectOptions o;
+        o.surface = &near;
+        PolygonMesh copy = m;
+        return reduce_defects(copy, o).merges;
+    };
+    EXPECT_EQ(merges(surface, 0.1), 1);
+    EXPECT_EQ(merges(surface, 0.01), 0);
+    EXPECT_EQ(merges(upside_down, 0.1), 0);
 }
 
 TEST(ReduceDefects, RejectsBadOptionsAndIndices)

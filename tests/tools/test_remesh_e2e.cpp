@@ -228,7 +228,7 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
     // The rocker arm at 6%: the pipeline with the defect reduction equals the pipeline without it followed by
     // reduce_defects. Counted from scratch, the irregular faces plus vertices fall by what it reports; no vertex
     // moves (dissolved T-joints go); the largest valences do not grow beyond 5 (or what they were); feature edges
-    // stay edges; the mesh stays closed and manifold; every new face lies within the tolerance of the faces before.
+    // stay edges; the mesh stays closed and manifold; every new face lies within the tolerance of the input.
     RemeshOptions o = rocker_arm_options();
     o.reduce_defects = false;
     const TriMesh& input = rocker_arm().mesh;
@@ -239,6 +239,8 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
     DefectOptions d;
     d.max_dihedral_deg = o.feature_angle_deg;
     d.max_surface_distance = o.defect_surface_tolerance * o.delta * bounding_box_diagonal(input);
+    const NearSurface near_input(input, d.max_surface_distance);
+    d.surface = &near_input;
     d.prefer_quads = o.defect_prefer_quads;
     const DefectResult r = reduce_defects(m, d);
     EXPECT_EQ(m.faces, on.mesh.faces);
@@ -283,37 +285,11 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
     EXPECT_EQ(count_non_manifold_edges(m), 0);
     EXPECT_EQ(count_boundary_edges(m), 0);
 
-    // Every face that is new lies near the old mesh (each old face taken as the fan around its centroid; brute
-    // force over all of them): its centroid and the midpoints of its edges and diagonals.
+    // Every face that is new lies near the input (measured by the evaluation's AABB tree): its centroid and the
+    // midpoints of its edges and diagonals.
     const std::set<std::vector<int>> old_faces(off.mesh.faces.begin(), off.mesh.faces.end());
-    std::vector<std::array<Vec3, 3>> fans;
-    for (const auto& f : off.mesh.faces) {
-        Vec3 c = Vec3::Zero();
-        for (int v : f)
-            c += off.mesh.points[v] / static_cast<double>(f.size());
-        for (std::size_t k = 0; k < f.size(); ++k)
-            fans.push_back({c, off.mesh.points[f[k]], off.mesh.points[f[(k + 1) % f.size()]]});
-    }
-    const auto distance_to_old = [&](const Vec3& p) {
-        double best = kInf;
-        for (const auto& t : fans) { // the distance to a triangle: inside, or to the nearest of its edges
-            const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
-            const Vec3 q = p - n * (n.dot(p - t[0]) / n.squaredNorm());
-            bool inside = true;
-            for (int k = 0; k < 3; ++k)
-                inside = inside && (t[(k + 1) % 3] - t[k]).cross(q - t[k]).dot(n) >= 0.0;
-            if (inside) {
-                best = std::min(best, (p - q).norm());
-                continue;
-            }
-            for (int k = 0; k < 3; ++k) {
-                const Vec3 e = t[(k + 1) % 3] - t[k];
-                const double s = std::clamp(e.dot(p - t[k]) / e.squaredNorm(), 0.0, 1.0);
-                best = std::min(best, (p - (t[k] + s * e)).norm());
-            }
-        }
-        return best;
-    };
+    const eval::SurfaceProjector projector(to_polygon_mesh(input));
+    const auto distance_to_input = [&](const Vec3& p) { return projector.distance(p); };
     int new_faces = 0;
     for (const auto& f : m.faces) {
         std::vector<int> in_old_numbers; // the faces of m use the points after the dissolved ones were dropped
@@ -325,10 +301,10 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
         Vec3 c = Vec3::Zero();
         for (int v : f)
             c += m.points[v] / static_cast<double>(f.size());
-        EXPECT_LE(distance_to_old(c), d.max_surface_distance * (1 + 1e-9));
+        EXPECT_LE(distance_to_input(c), d.max_surface_distance * (1 + 1e-9));
         for (std::size_t i = 0; i < f.size(); ++i)
             for (std::size_t j = i + 1; j < f.size(); ++j)
-                EXPECT_LE(distance_to_old(0.5 * (m.points[f[i]] + m.points[f[j]])), d.max_surface_distance * (1 + 1e-9));
+                EXPECT_LE(distance_to_input(0.5 * (m.points[f[i]] + m.points[f[j]])), d.max_surface_distance * (1 + 1e-9));
     }
     EXPECT_GT(new_faces, 0);
 }

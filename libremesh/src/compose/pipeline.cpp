@@ -4,6 +4,7 @@
 #include "remesh/compose/stitch.h"
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
+#include "remesh/meshing/near_surface.h"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -17,6 +18,7 @@
 #include <exception>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace remesh {
@@ -410,6 +412,11 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             DefectOptions defects;
             defects.max_dihedral_deg = options.feature_angle_deg;
             defects.max_surface_distance = options.defect_surface_tolerance * spacing;
+            std::optional<NearSurface> near_input;
+            if (std::isfinite(defects.max_surface_distance)) {
+                near_input.emplace(input, defects.max_surface_distance);
+                defects.surface = &*near_input;
+            }
             defects.prefer_quads = options.defect_prefer_quads;
             const DefectResult reduced = reduce_defects(res.mesh, defects);
             res.defect_merges = reduced.merges;

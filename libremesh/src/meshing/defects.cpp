@@ -9,6 +9,7 @@
 // convex (up to T-joints) polygon that is not folded in 3D and turns no further from the faces it replaces than
 // they do from each other.
 #include "remesh/meshing/meshing.h"
+#include "remesh/meshing/near_surface.h"
 
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
@@ -50,43 +51,24 @@ std::array<std::vector<int>, 2> cut(const std::vector<int>& polygon, int i, int 
     return {std::move(first), std::move(second)};
 }
 
-/// The distance from p to the triangle a b c (the closest point by the triangle's Voronoi regions).
-double triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
-{
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0.0 && d2 <= 0.0)
-        return ap.norm();
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0.0 && d4 <= d3)
-        return bp.norm();
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-        return (p - (a + ab * (d1 / (d1 - d3)))).norm();
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0.0 && d5 <= d6)
-        return cp.norm();
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-        return (p - (a + ac * (d2 / (d2 - d6)))).norm();
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
-        return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).norm();
-    const double sum = va + vb + vc;
-    if (!(sum > 0.0)) // degenerate: the nearest of its edges' ends
-        return std::min({ap.norm(), bp.norm(), cp.norm()});
-    return (p - (a + ab * (vb / sum) + ac * (vc / sum))).norm();
-}
-
 class DefectReducer {
 public:
-    DefectReducer(PolygonMesh& mesh, const DefectOptions& options) : mesh_(mesh), options_(options)
+    /// What a reducer and its trials share besides the mesh: the feature edges (with those joined across dissolved
+    /// vertices), the dissolved vertices and the joined feature edges.
+    struct State {
+        std::unordered_set<std::uint64_t> features;
+        std::vector<char> removed;                ///< vertices dissolved by shifts and dissolves
+        std::vector<std::array<int, 2>> joined;   ///< feature edges u - x that replace u - v - x at a dissolved v
+    };
+
+    DefectReducer(PolygonMesh& mesh, const DefectOptions& options, State& state)
+        : mesh_(mesh), options_(options), features_(state.features), removed_(state.removed), joined_(state.joined), state_(state)
     {
-        removed_.assign(mesh.points.size(), 0);
-        for (const auto& [a, b] : mesh.feature_edges)
-            features_.insert(undirected_edge_key(a, b));
+        if (removed_.size() != mesh.points.size()) { // the first reducer of this state: a trial shares it as it is
+            removed_.assign(mesh.points.size(), 0);
+            for (const auto& [a, b] : mesh.feature_edges)
+                features_.insert(undirected_edge_key(a, b));
+        }
     }
 
     /// Keeps the current faces as the surface that moves stay close to (stays_close).
@@ -132,15 +114,21 @@ public:
     }
 
     /// Lookahead: a move that removes no defect is tried when the improving moves it makes possible around it,
-    /// applied on a copy, remove defects in total; every such pair on faces and vertices that no earlier pair of
-    /// the pass touched is kept. Returns whether one was.
+    /// applied in place and undone unless they remove defects in total; every such pair on faces and vertices that
+    /// no earlier pair of the pass touched is kept. Returns whether one was.
     bool lookahead(DefectResult& result)
     {
         index();
         plateau_ = true;
         const std::vector<Move> moves = collect();
         plateau_ = false;
+        if (!trial_) {
+            trial_ = std::make_unique<DefectReducer>(mesh_, options_, state_);
+            trial_->reference_ = reference_;
+        }
+        DefectReducer& trial = *trial_;
         std::vector<char> dirty_face(mesh_.faces.size(), 0), dirty_vertex(mesh_.points.size(), 0);
+        std::vector<char> in_rings(mesh_.faces.size(), 0);
         int tried = 0;
         bool kept = false;
         for (const Move& first : moves) {
@@ -153,62 +141,49 @@ public:
             for (int f : {first.g, first.h})
                 if (f >= 0)
                     rings.push_back(f);
-            std::vector<char> in_rings(mesh_.faces.size(), 0), focus(mesh_.points.size(), 0);
             for (int f : rings)
                 in_rings[f] = 1;
             std::size_t ring_begin = 0;
             for (int ring = 0; ring < 3; ++ring) {
                 const std::size_t ring_end = rings.size();
                 for (std::size_t k = ring_begin; k < ring_end; ++k)
-                    for (int v : mesh_.faces[rings[k]]) {
-                        if (ring == 0)
-                            focus[v] = 1;
+                    for (int v : mesh_.faces[rings[k]])
                         for (int f : vertex_faces_[v])
                             if (!in_rings[f]) {
                                 in_rings[f] = 1;
                                 rings.push_back(f);
-                                if (ring == 0)
-                                    for (int u : mesh_.faces[f])
-                                        focus[u] = 1;
                             }
-                    }
                 ring_begin = ring_end;
             }
+            for (int f : rings)
+                in_rings[f] = 0;
             if (std::any_of(rings.begin(), rings.end(), [&](int f) {
                     return dirty_face[f] || std::any_of(mesh_.faces[f].begin(), mesh_.faces[f].end(), [&](int v) { return dirty_vertex[v] != 0; });
                 }))
                 continue;
             ++tried;
-            PolygonMesh copy = mesh_;
-            DefectReducer trial(copy, options_);
-            trial.features_ = features_;
-            trial.reference_ = reference_;
-            trial.local_faces_ = std::move(rings);
-            trial.focus_ = std::move(focus);
+            trial.begin(std::move(rings));
             DefectResult gained;
             Move m = first;
             trial.apply(m, gained);
             for (int r = 0; r < 2 && trial.round(gained); ++r) {
             }
-            if (!gains(gained))
+            if (!gains(gained) && !(options_.lookahead_depth >= 2 && gained.defects_removed >= 0 && trial.second_step(gained))) {
+                trial.undo();
                 continue;
-            // Keep it; what it touched is dirty for the rest of the pass.
-            for (int f : trial.touched_) {
-                if (f < static_cast<int>(mesh_.faces.size()))
-                    for (int v : mesh_.faces[f])
-                        dirty_vertex[v] = 1;
-                for (int v : copy.faces[f])
+            }
+            // Keep it; what it touched, before and after, is dirty for the rest of the pass.
+            for (const auto& [f, old] : trial.undo_faces_)
+                for (int v : old)
                     dirty_vertex[v] = 1;
-                if (f >= static_cast<int>(dirty_face.size()))
-                    dirty_face.resize(f + 1, 0);
+            dirty_face.resize(mesh_.faces.size(), 0);
+            in_rings.resize(mesh_.faces.size(), 0);
+            for (int f : trial.touched_) {
+                for (int v : mesh_.faces[f])
+                    dirty_vertex[v] = 1;
                 dirty_face[f] = 1;
             }
-            dirty_face.resize(copy.faces.size(), 0);
-            mesh_ = std::move(copy);
-            for (std::size_t v = 0; v < removed_.size(); ++v)
-                removed_[v] = removed_[v] || trial.removed_[v];
-            joined_.insert(joined_.end(), trial.joined_.begin(), trial.joined_.end());
-            features_ = std::move(trial.features_);
+            trial.end();
             result.merges += gained.merges;
             result.rotations += gained.rotations;
             result.splits += gained.splits;
@@ -227,6 +202,107 @@ public:
     void finish() { drop_empty_faces(); }
 
 private:
+    /// Starts a trial on the faces `local` (index() reads only those); every change is logged until undo() or
+    /// end().
+    void begin(std::vector<int> local)
+    {
+        local_faces_ = std::move(local);
+        touched_.clear();
+        undo_faces_.clear();
+        undo_removed_.clear();
+        undo_features_.clear();
+        undo_face_count_ = mesh_.faces.size();
+        undo_joined_count_ = joined_.size();
+        logging_ = true;
+    }
+
+    /// Takes back every change since begin().
+    void undo()
+    {
+        undo_to({});
+        mesh_.faces.resize(undo_face_count_);
+        if (mesh_.face_region.size() > undo_face_count_)
+            mesh_.face_region.resize(undo_face_count_);
+        joined_.resize(undo_joined_count_);
+        logging_ = false;
+    }
+
+    /// Where a trial's log stands, to go back to (undo_to).
+    struct Savepoint {
+        std::size_t faces = 0, removed = 0, features = 0, touched = 0, local = 0, face_count = 0, joined = 0;
+    };
+    Savepoint savepoint() const
+    {
+        return {undo_faces_.size(), undo_removed_.size(), undo_features_.size(), touched_.size(), local_faces_.size(),
+                mesh_.faces.size(), joined_.size()};
+    }
+    /// Takes back the changes logged since `mark` (all of them for a default Savepoint; undo() then also drops the
+    /// faces the trial added).
+    void undo_to(const Savepoint& mark)
+    {
+        for (std::size_t k = undo_faces_.size(); k-- > mark.faces;)
+            mesh_.faces[undo_faces_[k].first] = std::move(undo_faces_[k].second);
+        undo_faces_.resize(mark.faces);
+        for (std::size_t k = mark.removed; k < undo_removed_.size(); ++k)
+            removed_[undo_removed_[k]] = 0;
+        undo_removed_.resize(mark.removed);
+        for (std::size_t k = mark.features; k < undo_features_.size(); ++k)
+            features_.erase(undo_features_[k]);
+        undo_features_.resize(mark.features);
+        if (mark.face_count > 0) { // a savepoint inside the trial: faces added since are dropped, and their logs
+            mesh_.faces.resize(mark.face_count);
+            if (mesh_.face_region.size() > mark.face_count)
+                mesh_.face_region.resize(mark.face_count);
+            touched_.resize(mark.touched);
+            local_faces_.resize(mark.local);
+            joined_.resize(mark.joined);
+        }
+    }
+
+    /// The second step of a trial whose first move and its improving moves removed no defect in total (`gained`):
+    /// each move around that removes none either (up to lookahead_seconds of them), with its own improving moves;
+    /// the first whose total gain is one is kept (true, gained updated), the others are taken back.
+    bool second_step(DefectResult& gained)
+    {
+        index();
+        // Second moves at the vertices of the changed faces and of the faces around them.
+        const std::vector<int> changed = focus_list_;
+        for (int v : changed)
+            for (int f : vertex_faces_[v])
+                for (int u : mesh_.faces[f])
+                    if (!focus_[u]) {
+                        focus_[u] = 1;
+                        focus_list_.push_back(u);
+                    }
+        std::sort(focus_list_.begin(), focus_list_.end());
+        plateau_ = true;
+        const std::vector<Move> seconds = collect();
+        plateau_ = false;
+        const Savepoint mark = savepoint();
+        int tried = 0;
+        for (const Move& second : seconds) {
+            if (tried++ >= options_.lookahead_seconds)
+                break;
+            DefectResult total = gained;
+            Move m = second;
+            apply(m, total);
+            for (int r = 0; r < 2 && round(total); ++r) {
+            }
+            if (gains(total)) {
+                gained = total;
+                return true;
+            }
+            undo_to(mark);
+        }
+        return false;
+    }
+
+    /// Keeps every change since begin().
+    void end() { logging_ = false; }
+
+public:
+
+private:
     /// Every acceptable move of the current mesh (index() first), best first.
     std::vector<Move> collect() const
     {
@@ -234,10 +310,17 @@ private:
         for (const auto& [key, faces] : edge_faces_)
             if (faces.size() == 2)
                 consider_edge(key, faces[0], faces[1], moves);
-        for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f)
-            consider_splits(f, moves);
-        for (int v = 0; v < static_cast<int>(mesh_.points.size()); ++v)
-            consider_shift(v, moves);
+        if (local_faces_.empty()) {
+            for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f)
+                consider_splits(f, moves);
+            for (int v = 0; v < static_cast<int>(mesh_.points.size()); ++v)
+                consider_shift(v, moves);
+        } else { // a trial: its faces, and the vertices in focus
+            for (int f : local_faces_)
+                consider_splits(f, moves);
+            for (int v : focus_list_)
+                consider_shift(v, moves);
+        }
         std::sort(moves.begin(), moves.end(), [this](const Move& x, const Move& y) {
             const int x_faces = face_rank(x), y_faces = face_rank(y);
             return std::tie(x.excess, x.delta, x_faces, x.deviation, x.f, x.g, x.vertices) <
@@ -250,8 +333,11 @@ private:
     void apply(Move& m, DefectResult& result)
     {
         for (int f : {m.f, m.g, m.h})
-            if (f >= 0)
+            if (f >= 0) {
                 touched_.push_back(f);
+                if (logging_) // also a face the trial made: a savepoint inside it may come before the change
+                    undo_faces_.emplace_back(f, mesh_.faces[f]);
+            }
         if (m.g < 0 && m.h < 0 && !m.dissolve) {
             touched_.push_back(static_cast<int>(mesh_.faces.size())); // the split's second face
             if (!local_faces_.empty())
@@ -287,13 +373,34 @@ private:
     void dissolve(const Move& m)
     {
         removed_[m.vertices[0]] = 1;
+        if (logging_)
+            undo_removed_.push_back(m.vertices[0]);
         if (m.joined_features) { // the joined edge is a feature from now on: no later move removes it
             joined_.push_back({m.vertices[2], m.vertices[3]});
-            features_.insert(undirected_edge_key(m.vertices[2], m.vertices[3]));
+            if (features_.insert(undirected_edge_key(m.vertices[2], m.vertices[3])).second && logging_)
+                undo_features_.push_back(undirected_edge_key(m.vertices[2], m.vertices[3]));
         }
     }
 
     bool in_focus(int v) const { return focus_.empty() || focus_[v]; }
+
+    /// A trial rates only moves at the vertices of the faces it changed so far: the mesh it starts from has no
+    /// improving move left (the greedy rounds ran to the end, and its neighbourhood is clean), and a move elsewhere
+    /// keeps the rating it had there.
+    void focus_on_touched()
+    {
+        focus_.resize(mesh_.points.size(), 0);
+        for (int v : focus_list_)
+            focus_[v] = 0;
+        focus_list_.clear();
+        for (int f : touched_)
+            for (int v : mesh_.faces[f])
+                if (!focus_[v]) {
+                    focus_[v] = 1;
+                    focus_list_.push_back(v);
+                }
+        std::sort(focus_list_.begin(), focus_list_.end());
+    }
     /// The change of the irregular faces as far as it ranks moves (not at all without prefer_quads).
     int face_rank(const Move& m) const { return options_.prefer_quads ? m.face_delta : 0; }
     /// Whether m is a better move than `best` (none yet when best.f < 0): less excess, then fewer defects, then
@@ -331,9 +438,26 @@ private:
     void index()
     {
         edge_faces_.clear();
-        valence_.assign(mesh_.points.size(), 0);
-        on_boundary_.assign(mesh_.points.size(), 0);
-        vertex_faces_.assign(mesh_.points.size(), {});
+        if (local_faces_.empty()) {
+            valence_.assign(mesh_.points.size(), 0);
+            on_boundary_.assign(mesh_.points.size(), 0);
+            vertex_faces_.assign(mesh_.points.size(), {});
+        } else { // a trial: only the vertices of its faces (and in focus) are read, and only they are reset
+            valence_.resize(mesh_.points.size(), 0);
+            on_boundary_.resize(mesh_.points.size(), 0);
+            vertex_faces_.resize(mesh_.points.size());
+            const auto reset = [&](int v) {
+                valence_[v] = 0;
+                on_boundary_[v] = 0;
+                vertex_faces_[v].clear();
+            };
+            for (int f : local_faces_)
+                for (int v : mesh_.faces[f])
+                    reset(v);
+            for (int v : focus_list_) // a vertex in focus that a move dissolved is in no face any more
+                reset(v);
+            focus_on_touched();
+        }
         const int count = local_faces_.empty() ? static_cast<int>(mesh_.faces.size()) : static_cast<int>(local_faces_.size());
         for (int k = 0; k < count; ++k) {
             const int f = local_faces_.empty() ? k : local_faces_[k];
@@ -401,62 +525,101 @@ private:
 
     Vec3 normal(const std::vector<int>& face) const { return doubled_vector_area(mesh_.points, face); }
 
-    /// Whether every face of `made` lies within max_surface_distance of the mesh as it was before the reduction
-    /// (its faces within two rings of the new face's vertices), and its centroid over an old face that it does not
-    /// turn against. The old faces are taken as the fans of triangles around their centroids (no corner is
-    /// preferred); a new face's samples are its centroid and the midpoints of its fan's spokes, of its edges and of
+    /// Whether every face of `made` lies within max_surface_distance of DefectOptions::surface, or without one of
+    /// the mesh as it was before the reduction (its faces within two rings of the new face's vertices, each taken
+    /// as the fan of triangles around its centroid: no corner is preferred), and does not turn against it under its
+    /// centroid. A new face's samples are its centroid and the midpoints of its fan's spokes, of its edges and of
     /// its diagonals, so that a face warped out of its plane fails whichever way a viewer triangulates it. Measured
-    /// against the first mesh, not the last, so that a chain of moves cannot drift away step by step.
+    /// against the first surface, not the last mesh, so that a chain of moves cannot drift away step by step.
     bool stays_close(const std::vector<std::vector<int>>& made) const
     {
-        if (!(options_.max_surface_distance < kInf))
+        if (!options_.surface && !(options_.max_surface_distance < kInf))
             return true;
+        for (const auto& face : made) {
+            // No point moves and the old mesh stays: the verdict on a polygon holds for the whole reduction.
+            std::vector<int> key(face);
+            std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+            const auto [it, inserted] = reference_->verdicts.try_emplace(std::move(key), false);
+            if (inserted)
+                it->second = face_stays_close(face);
+            if (!it->second)
+                return false;
+        }
+        return true;
+    }
+
+    /// stays_close for one face against DefectOptions::surface: every sample near it, the centroid where its
+    /// normal does not point against the face's.
+    bool face_near_surface(const std::vector<int>& face) const
+    {
+        Vec3 c = Vec3::Zero();
+        for (int v : face)
+            c += mesh_.points[v];
+        c /= static_cast<double>(face.size());
+        const NearSurface& surface = *options_.surface;
+        const std::optional<Vec3> under = surface.normal_within(c);
+        if (!under || !(normal(face).dot(*under) > 0.0))
+            return false;
+        for (std::size_t i = 0; i < face.size(); ++i) {
+            const Vec3& p = mesh_.points[face[i]];
+            if (!surface.within(0.5 * (c + p)))
+                return false;
+            for (std::size_t j = i + 1; j < face.size(); ++j) // its edges and diagonals: any triangulation
+                if (!surface.within(0.5 * (p + mesh_.points[face[j]])))
+                    return false;
+        }
+        return true;
+    }
+
+    /// stays_close for one face, computed.
+    bool face_stays_close(const std::vector<int>& face) const
+    {
+        if (options_.surface)
+            return face_near_surface(face);
         const double tolerance = options_.max_surface_distance;
         const Reference& reference = *reference_;
-        for (const auto& face : made) {
-            std::vector<int> near_faces;
-            for (int v : face)
-                for (int f : reference.vertex_faces[v])
-                    for (int u : reference.faces[f])
-                        near_faces.insert(near_faces.end(), reference.vertex_faces[u].begin(), reference.vertex_faces[u].end());
-            std::sort(near_faces.begin(), near_faces.end());
-            near_faces.erase(std::unique(near_faces.begin(), near_faces.end()), near_faces.end());
-            Vec3 c = Vec3::Zero();
-            for (int v : face)
-                c += mesh_.points[v];
-            c /= static_cast<double>(face.size());
-            const auto near = [&](const Vec3& p) {
-                for (int f : near_faces) {
-                    const auto& old = reference.faces[f];
-                    for (std::size_t i = 0; i < old.size(); ++i)
-                        if (triangle_distance(p, reference.centroids[f], mesh_.points[old[i]], mesh_.points[old[(i + 1) % old.size()]]) <= tolerance)
-                            return true;
-                }
-                return false;
-            };
-            // The centroid near the old surface, on an old face that the new one does not turn against.
-            double closest = kInf;
-            int under = -1;
+        std::vector<int> near_faces;
+        for (int v : face)
+            for (int f : reference.vertex_faces[v])
+                for (int u : reference.faces[f])
+                    near_faces.insert(near_faces.end(), reference.vertex_faces[u].begin(), reference.vertex_faces[u].end());
+        std::sort(near_faces.begin(), near_faces.end());
+        near_faces.erase(std::unique(near_faces.begin(), near_faces.end()), near_faces.end());
+        Vec3 c = Vec3::Zero();
+        for (int v : face)
+            c += mesh_.points[v];
+        c /= static_cast<double>(face.size());
+        const auto near = [&](const Vec3& p) {
             for (int f : near_faces) {
                 const auto& old = reference.faces[f];
-                for (std::size_t i = 0; i < old.size(); ++i) {
-                    const double d = triangle_distance(c, reference.centroids[f], mesh_.points[old[i]], mesh_.points[old[(i + 1) % old.size()]]);
-                    if (d < closest) {
-                        closest = d;
-                        under = f;
-                    }
+                for (std::size_t i = 0; i < old.size(); ++i)
+                    if (point_triangle_distance(p, reference.centroids[f], mesh_.points[old[i]], mesh_.points[old[(i + 1) % old.size()]]) <= tolerance)
+                        return true;
+            }
+            return false;
+        };
+        // The centroid near the old surface, on an old face that the new one does not turn against.
+        double closest = kInf;
+        int under = -1;
+        for (int f : near_faces) {
+            const auto& old = reference.faces[f];
+            for (std::size_t i = 0; i < old.size(); ++i) {
+                const double d = point_triangle_distance(c, reference.centroids[f], mesh_.points[old[i]], mesh_.points[old[(i + 1) % old.size()]]);
+                if (d < closest) {
+                    closest = d;
+                    under = f;
                 }
             }
-            if (!(closest <= tolerance) || !(normal(face).dot(normal(reference.faces[under])) > 0.0))
+        }
+        if (!(closest <= tolerance) || !(normal(face).dot(normal(reference.faces[under])) > 0.0))
+            return false;
+        for (std::size_t i = 0; i < face.size(); ++i) {
+            const Vec3& p = mesh_.points[face[i]];
+            if (!near(0.5 * (c + p)))
                 return false;
-            for (std::size_t i = 0; i < face.size(); ++i) {
-                const Vec3& p = mesh_.points[face[i]];
-                if (!near(0.5 * (c + p)))
+            for (std::size_t j = i + 1; j < face.size(); ++j) // its edges and diagonals: any triangulation
+                if (!near(0.5 * (p + mesh_.points[face[j]])))
                     return false;
-                for (std::size_t j = i + 1; j < face.size(); ++j) // its edges and diagonals: any triangulation
-                    if (!near(0.5 * (p + mesh_.points[face[j]])))
-                        return false;
-            }
         }
         return true;
     }
@@ -745,24 +908,43 @@ private:
         std::vector<std::vector<int>> faces;
         std::vector<std::vector<int>> vertex_faces;
         std::vector<Vec3> centroids;
+        struct PolygonHash {
+            std::size_t operator()(const std::vector<int>& p) const
+            {
+                std::uint64_t h = 1469598103934665603ull;
+                for (int v : p)
+                    h = (h ^ static_cast<std::uint32_t>(v)) * 1099511628211ull;
+                return static_cast<std::size_t>(h);
+            }
+        };
+        /// stays_close's verdict on each polygon asked about (starting at its smallest vertex)
+        mutable std::unordered_map<std::vector<int>, bool, PolygonHash> verdicts;
     };
 
     PolygonMesh& mesh_;
     const DefectOptions& options_;
-    std::shared_ptr<const Reference> reference_;
-    std::unordered_set<std::uint64_t> features_;
+    std::shared_ptr<const Reference> reference_; ///< shared with the trials (its cache of verdicts too: one thread)
+    std::unordered_set<std::uint64_t>& features_;
+    std::vector<char>& removed_;
+    std::vector<std::array<int, 2>>& joined_;
+    State& state_;
     std::unordered_map<std::uint64_t, std::vector<int>> edge_faces_;
     std::vector<int> valence_;
     std::vector<char> on_boundary_; ///< vertices of an edge with one face (the mesh boundary)
     std::vector<std::vector<int>> vertex_faces_;
     std::vector<char> focus_;  ///< vertices whose moves are considered (empty: all)
+    std::vector<int> focus_list_; ///< the vertices set in focus_
     std::vector<int> touched_; ///< faces that moves replaced or made, in order
     std::vector<int> local_faces_; ///< the faces index() reads (empty: all); a trial's neighbourhood
     bool plateau_ = false;     ///< collect moves that remove no defect (or cost one) instead of improving ones
+    std::unique_ptr<DefectReducer> trial_; ///< the lookahead's trials, on this mesh and state
 
-public:
-    std::vector<char> removed_;                 ///< vertices dissolved by shifts and dissolves
-    std::vector<std::array<int, 2>> joined_;    ///< feature edges u - x that replace u - v - x at a dissolved v
+    // A trial's log (begin(), undo()): the faces before their first change, in order, and what else changed.
+    bool logging_ = false;
+    std::vector<std::pair<int, std::vector<int>>> undo_faces_;
+    std::size_t undo_face_count_ = 0, undo_joined_count_ = 0;
+    std::vector<int> undo_removed_;
+    std::vector<std::uint64_t> undo_features_;
 };
 
 DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options);
@@ -832,8 +1014,9 @@ namespace {
 DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options)
 {
     DefectResult result;
-    DefectReducer reducer(mesh, options);
-    reducer.keep_reference();
+    DefectReducer::State state;
+    DefectReducer reducer(mesh, options, state);
+    reducer.keep_reference(); // also holds the verdicts of stays_close when DefectOptions::surface is given
     for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
     }
     for (int pass = 0; pass < options.lookahead_passes && reducer.lookahead(result); ++pass)
@@ -846,7 +1029,7 @@ DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options)
     std::vector<int> remap(mesh.points.size(), -1);
     int next = 0;
     for (std::size_t v = 0; v < mesh.points.size(); ++v)
-        if (!reducer.removed_[v]) {
+        if (!state.removed[v]) {
             remap[v] = next;
             mesh.points[next] = mesh.points[v];
             if (mesh.normals.size() == mesh.points.size())
@@ -863,7 +1046,7 @@ DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options)
     for (const auto& [a, b] : mesh.feature_edges)
         if (remap[a] >= 0 && remap[b] >= 0)
             features.push_back({remap[a], remap[b]});
-    for (const auto& [a, b] : reducer.joined_)
+    for (const auto& [a, b] : state.joined)
         features.push_back({remap[a], remap[b]});
     mesh.feature_edges = std::move(features);
     result.vertices_removed = result.shifts + result.dissolved;

@@ -3,6 +3,7 @@
 
 #include "remesh/core/element_energy.h"
 #include "remesh/core/math.h"
+#include "remesh/meshing/near_surface.h"
 #include "remesh/core/mesh.h"
 #include "remesh/param/lscm.h"
 #include "remesh/selection/selection.h"
@@ -77,8 +78,14 @@ struct DefectOptions {
     int lookahead_passes = 10;      ///< passes of the lookahead: a move that removes no defect, kept with the improving
                                     ///< moves it makes possible around it when together they remove defects (0 = off)
     int lookahead_trials = 1000;    ///< moves tried as the first of such a pair, per pass
+    int lookahead_depth = 2;        ///< 2: when a first move and its improving moves remove no defect in total, a
+                                    ///< second such move around it is tried with its own (1: pairs only)
+    int lookahead_seconds = 10;     ///< second moves tried per first move (lookahead_depth 2)
     double max_surface_distance = kInf; ///< every face a move makes lies within this distance (in the mesh's units)
-                                    ///< of the mesh before the reduction, whichever way it is triangulated (kInf: no bound)
+                                    ///< of the mesh before the reduction, whichever way it is triangulated, and does
+                                    ///< not turn against it there (kInf: no bound)
+    const NearSurface* surface = nullptr; ///< if given, the surface the mesh approximates (the input) takes the place
+                                    ///< of the mesh before the reduction, and its radius that of max_surface_distance
     bool prefer_quads = true;       ///< at an equal defect count, fewer irregular faces count as better: a move that
                                     ///< trades two triangles or pentagons for two irregular vertices is made
 };
