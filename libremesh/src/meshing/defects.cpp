@@ -6,8 +6,9 @@
 // with other than 4 vertices plus vertices with other than 4 edges. Each move changes it by the sizes of the faces it
 // replaces and makes and by the valences of at most four vertices, so it is rated exactly and locally; a move is made
 // only when it lowers that count (or the excess valence, see DefectOptions), and every face it makes is a simple,
-// convex (up to T-joints) polygon that is not folded in 3D and turns no further from the faces it replaces than
-// they do from each other.
+// convex (up to T-joints) polygon that is not folded in 3D, turns no further from the faces it replaces than they
+// do from each other, and stays near the surface (the input, or the mesh before the reduction). A lookahead tries
+// moves that remove nothing by themselves, in place, and undoes them unless the moves they enable pay.
 #include "remesh/meshing/meshing.h"
 #include "remesh/meshing/near_surface.h"
 
@@ -61,6 +62,18 @@ public:
         std::vector<std::array<int, 2>> joined;   ///< feature edges u - x that replace u - v - x at a dissolved v
     };
 
+    /// The faces of an edge: the first two, and how many (more than two: not manifold, never a move's).
+    struct EdgeFaces {
+        std::array<int, 2> face{-1, -1};
+        int count = 0;
+        void add(int f)
+        {
+            if (count < 2)
+                face[count] = f;
+            ++count;
+        }
+    };
+
     DefectReducer(PolygonMesh& mesh, const DefectOptions& options, State& state)
         : mesh_(mesh), options_(options), features_(state.features), removed_(state.removed), joined_(state.joined), state_(state)
     {
@@ -71,7 +84,8 @@ public:
         }
     }
 
-    /// Keeps the current faces as the surface that moves stay close to (stays_close).
+    /// Keeps the current faces as the surface that moves stay close to (stays_close) when DefectOptions::surface is
+    /// not given, and starts the cache of stays_close's verdicts in either case.
     void keep_reference()
     {
         auto reference = std::make_shared<Reference>();
@@ -94,6 +108,10 @@ public:
     bool round(DefectResult& result)
     {
         index();
+        if (local_faces_.empty()) { // the whole mesh: moves only where faces changed since the last round
+            focus_on_changes(round_mark_, 0, everywhere_next_round_);
+            everywhere_next_round_ = false;
+        }
         std::vector<Move> moves = collect();
         std::vector<char> face_used(mesh_.faces.size(), 0), vertex_used(mesh_.points.size(), 0);
         bool applied = false;
@@ -113,12 +131,25 @@ public:
         return applied; // faces left empty stay until finish(), so face indices are stable meanwhile
     }
 
-    /// Lookahead: a move that removes no defect is tried when the improving moves it makes possible around it,
-    /// applied in place and undone unless they remove defects in total; every such pair on faces and vertices that
-    /// no earlier pair of the pass touched is kept. Returns whether one was.
+    /// Rounds until one makes no move (or max_rounds of them).
+    void rounds(DefectResult& result)
+    {
+        for (int r = 0; r < options_.max_rounds; ++r)
+            if (!round(result))
+                return;
+        everywhere_next_round_ = true; // not run to the end: moves may be left anywhere
+    }
+
+    /// Lookahead: a move that removes no defect is tried with the improving moves it makes possible around it
+    /// (and, lookahead_depth 2, with a second such move and its own improving moves), applied in place and undone
+    /// unless together they remove defects; every such trial on faces and vertices that no earlier kept trial of
+    /// the pass touched is kept. Returns whether one was.
     bool lookahead(DefectResult& result)
     {
         index();
+        // The first moves whose trials could end otherwise than last time: near faces changed since (a trial reads
+        // its three rings), and any the last pass did not reach.
+        focus_on_changes(lookahead_mark_, 4, everywhere_next_lookahead_);
         plateau_ = true;
         const std::vector<Move> moves = collect();
         plateau_ = false;
@@ -131,12 +162,15 @@ public:
         std::vector<char> in_rings(mesh_.faces.size(), 0);
         int tried = 0;
         bool kept = false;
+        everywhere_next_lookahead_ = false;
         for (const Move& first : moves) {
-            if (tried >= options_.lookahead_trials)
+            if (tried >= options_.lookahead_trials) {
+                everywhere_next_lookahead_ = true;
                 break;
+            }
             // The faces within three rings of the move (from this pass's index, valid where nothing changed yet):
-            // the trial rates moves at the vertices of the first ring, whose moves' vertices lie in the second,
-            // and those need their whole star for their valence.
+            // the trial's moves lie on the faces it changes and (a second move) the faces around them, and their
+            // vertices need their whole star for their valence.
             std::vector<int> rings{first.f};
             for (int f : {first.g, first.h})
                 if (f >= 0)
@@ -162,6 +196,14 @@ public:
                 }))
                 continue;
             ++tried;
+            // A trial reads only its faces: one that failed on them as they are still fails.
+            const std::uint64_t move_key = hash_move(first), rings_key = hash_ints(rings.begin(), rings.end());
+            std::uint64_t last_change = 0;
+            for (int f : rings)
+                last_change = std::max(last_change, face_epoch(f));
+            if (const auto it = failed_.find(move_key);
+                it != failed_.end() && it->second.rings == rings_key && last_change <= it->second.epoch)
+                continue;
             trial.begin(std::move(rings));
             DefectResult gained;
             Move m = first;
@@ -170,6 +212,7 @@ public:
             }
             if (!gains(gained) && !(options_.lookahead_depth >= 2 && gained.defects_removed >= 0 && trial.second_step(gained))) {
                 trial.undo();
+                failed_[move_key] = {epoch_, rings_key};
                 continue;
             }
             // Keep it; what it touched, before and after, is dirty for the rest of the pass.
@@ -182,6 +225,7 @@ public:
                 for (int v : mesh_.faces[f])
                     dirty_vertex[v] = 1;
                 dirty_face[f] = 1;
+                changed(f);
             }
             trial.end();
             result.merges += gained.merges;
@@ -208,6 +252,7 @@ private:
     {
         local_faces_ = std::move(local);
         touched_.clear();
+        changes_.clear();
         undo_faces_.clear();
         undo_removed_.clear();
         undo_features_.clear();
@@ -308,17 +353,23 @@ private:
     {
         std::vector<Move> moves;
         for (const auto& [key, faces] : edge_faces_)
-            if (faces.size() == 2)
-                consider_edge(key, faces[0], faces[1], moves);
+            if (faces.count == 2)
+                consider_edge(key, faces.face[0], faces.face[1], moves);
         if (local_faces_.empty()) {
             for (int f = 0; f < static_cast<int>(mesh_.faces.size()); ++f)
                 consider_splits(f, moves);
             for (int v = 0; v < static_cast<int>(mesh_.points.size()); ++v)
                 consider_shift(v, moves);
-        } else { // a trial: its faces, and the vertices in focus
+        } else { // a trial: its faces, and the vertices of the faces at the vertices in focus
             for (int f : local_faces_)
                 consider_splits(f, moves);
+            std::vector<int> around;
             for (int v : focus_list_)
+                for (int f : vertex_faces_[v])
+                    around.insert(around.end(), mesh_.faces[f].begin(), mesh_.faces[f].end());
+            std::sort(around.begin(), around.end());
+            around.erase(std::unique(around.begin(), around.end()), around.end());
+            for (int v : around)
                 consider_shift(v, moves);
         }
         std::sort(moves.begin(), moves.end(), [this](const Move& x, const Move& y) {
@@ -334,11 +385,13 @@ private:
     {
         for (int f : {m.f, m.g, m.h})
             if (f >= 0) {
+                changed(f);
                 touched_.push_back(f);
                 if (logging_) // also a face the trial made: a savepoint inside it may come before the change
                     undo_faces_.emplace_back(f, mesh_.faces[f]);
             }
         if (m.g < 0 && m.h < 0 && !m.dissolve) {
+            changed(static_cast<int>(mesh_.faces.size()));
             touched_.push_back(static_cast<int>(mesh_.faces.size())); // the split's second face
             if (!local_faces_.empty())
                 local_faces_.push_back(static_cast<int>(mesh_.faces.size()));
@@ -383,6 +436,84 @@ private:
     }
 
     bool in_focus(int v) const { return focus_.empty() || focus_[v]; }
+    bool any_in_focus(const std::vector<int>& face) const
+    {
+        return focus_.empty() || std::any_of(face.begin(), face.end(), [&](int v) { return focus_[v] != 0; });
+    }
+    /// Whether a move at v (a shift or dissolve, which reads v's faces and their vertices) is to be rated.
+    bool near_focus(int v) const
+    {
+        return focus_.empty() || std::any_of(vertex_faces_[v].begin(), vertex_faces_[v].end(), [&](int f) { return any_in_focus(mesh_.faces[f]); });
+    }
+
+    /// Face f changes now (its epoch is the count of changes so far).
+    void changed(int f)
+    {
+        if (f >= static_cast<int>(face_epoch_.size()))
+            face_epoch_.resize(f + 1, 0);
+        face_epoch_[f] = ++epoch_;
+        changes_.push_back(f);
+    }
+
+    /// On the whole mesh (index() first), rates moves only at the vertices of the faces changed since `mark` and of
+    /// the faces within `rings` rings of them, or everywhere; the mark moves to now. The mesh was left with no
+    /// improving move (or no failed trial) elsewhere, and a move elsewhere keeps its rating.
+    void focus_on_changes(std::size_t& mark, int rings, bool everywhere)
+    {
+        for (int v : focus_list_)
+            focus_[v] = 0;
+        focus_list_.clear();
+        if (everywhere) {
+            focus_.clear(); // empty: every vertex
+            mark = changes_.size();
+            return;
+        }
+        focus_.resize(mesh_.points.size(), 0);
+        std::vector<int> faces;
+        std::vector<char> seen(mesh_.faces.size(), 0);
+        for (std::size_t k = mark; k < changes_.size(); ++k)
+            if (changes_[k] < static_cast<int>(mesh_.faces.size()) && !seen[changes_[k]]) {
+                seen[changes_[k]] = 1;
+                faces.push_back(changes_[k]);
+            }
+        std::size_t begin = 0;
+        for (int ring = 0; ring < rings; ++ring) {
+            const std::size_t end = faces.size();
+            for (std::size_t k = begin; k < end; ++k)
+                for (int v : mesh_.faces[faces[k]])
+                    for (int f : vertex_faces_[v])
+                        if (!seen[f]) {
+                            seen[f] = 1;
+                            faces.push_back(f);
+                        }
+            begin = end;
+        }
+        for (int f : faces)
+            for (int v : mesh_.faces[f])
+                if (!focus_[v]) {
+                    focus_[v] = 1;
+                    focus_list_.push_back(v);
+                }
+        mark = changes_.size();
+    }
+    std::uint64_t face_epoch(int f) const { return f < static_cast<int>(face_epoch_.size()) ? face_epoch_[f] : 0; }
+
+    template <class It> static std::uint64_t hash_ints(It begin, It end, std::uint64_t h = 1469598103934665603ull)
+    {
+        for (; begin != end; ++begin)
+            h = (h ^ static_cast<std::uint32_t>(*begin)) * 1099511628211ull;
+        return h;
+    }
+    /// A move by its faces and vertices and the faces it makes.
+    static std::uint64_t hash_move(const Move& m)
+    {
+        const std::array<int, 3> faces{m.f, m.g, m.h};
+        std::uint64_t h = hash_ints(faces.begin(), faces.end());
+        h = hash_ints(m.vertices.begin(), m.vertices.end(), h);
+        for (const auto& face : m.faces)
+            h = hash_ints(face.begin(), face.end(), h ^ 0x9e3779b97f4a7c15ull);
+        return h;
+    }
 
     /// A trial rates only moves at the vertices of the faces it changed so far: the mesh it starts from has no
     /// improving move left (the greedy rounds ran to the end, and its neighbourhood is clean), and a move elsewhere
@@ -464,17 +595,17 @@ private:
             const auto& face = mesh_.faces[f];
             for (std::size_t i = 0; i < face.size(); ++i) {
                 const int u = face[i], v = face[(i + 1) % face.size()]; // in range: reduce_defects checked them
-                auto& list = edge_faces_[undirected_edge_key(u, v)];
-                if (list.empty()) {
+                EdgeFaces& faces = edge_faces_[undirected_edge_key(u, v)];
+                if (faces.count == 0) {
                     ++valence_[u];
                     ++valence_[v];
                 }
-                list.push_back(f);
+                faces.add(f);
                 vertex_faces_[u].push_back(f);
             }
         }
         for (const auto& [key, faces] : edge_faces_)
-            if (faces.size() == 1) {
+            if (faces.count == 1) {
                 const auto [u, v] = edge_key_vertices(key);
                 on_boundary_[u] = on_boundary_[v] = 1;
             }
@@ -665,10 +796,10 @@ private:
         if (features_.count(key))
             return; // a sharp feature stays an edge
         const auto [a, b] = edge_key_vertices(key);
-        if (!in_focus(a) && !in_focus(b))
-            return;
         const std::vector<int>& face = mesh_.faces[f];
         const std::vector<int>& other = mesh_.faces[g];
+        if (!any_in_focus(face) && !any_in_focus(other))
+            return; // its rating reads the valences of the faces' vertices
         // The edge as f walks it.
         const auto ia = std::find(face.begin(), face.end(), a) - face.begin();
         const bool forward = face[(ia + 1) % face.size()] == b;
@@ -731,7 +862,7 @@ private:
     /// edge v - w goes and v is dissolved from h and from the union of f and g, which take the edge u - x instead.
     void consider_shift(int v, std::vector<Move>& moves) const
     {
-        if (!in_focus(v))
+        if (!near_focus(v))
             return;
         if (valence_[v] == 2 && !on_boundary_[v])
             return consider_dissolve(v, moves);
@@ -739,11 +870,11 @@ private:
             return;
         Move best;
         for (const auto& [key, faces] : vertex_edges(v)) {
-            if (faces.size() != 2 || features_.count(key))
+            if (faces.count != 2 || features_.count(key))
                 continue;
             const auto [p, q] = edge_key_vertices(key);
             const int w = p == v ? q : p;
-            const int f = faces[0], g = faces[1];
+            const int f = faces.face[0], g = faces.face[1];
             int h = -1; // v's third face
             for (int k : vertex_faces(v))
                 if (k != f && k != g)
@@ -832,9 +963,9 @@ private:
     }
 
     /// The edges at v with their faces.
-    std::vector<std::pair<std::uint64_t, std::vector<int>>> vertex_edges(int v) const
+    std::vector<std::pair<std::uint64_t, EdgeFaces>> vertex_edges(int v) const
     {
-        std::vector<std::pair<std::uint64_t, std::vector<int>>> out;
+        std::vector<std::pair<std::uint64_t, EdgeFaces>> out;
         for (int f : vertex_faces(v)) {
             const auto& face = mesh_.faces[f];
             const auto i = std::find(face.begin(), face.end(), v) - face.begin();
@@ -844,7 +975,7 @@ private:
                     out.emplace_back(key, edge_faces_.at(key));
             }
         }
-        std::sort(out.begin(), out.end());
+        std::sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
         return out;
     }
 
@@ -855,7 +986,7 @@ private:
     {
         const std::vector<int>& face = mesh_.faces[f];
         const int n = static_cast<int>(face.size());
-        if (n < 5 || std::none_of(face.begin(), face.end(), [&](int v) { return in_focus(v); }))
+        if (n < 5 || !any_in_focus(face))
             return;
         Move best;
         for (int i = 0; i < n; ++i)
@@ -928,7 +1059,7 @@ private:
     std::vector<char>& removed_;
     std::vector<std::array<int, 2>>& joined_;
     State& state_;
-    std::unordered_map<std::uint64_t, std::vector<int>> edge_faces_;
+    std::unordered_map<std::uint64_t, EdgeFaces> edge_faces_;
     std::vector<int> valence_;
     std::vector<char> on_boundary_; ///< vertices of an edge with one face (the mesh boundary)
     std::vector<std::vector<int>> vertex_faces_;
@@ -938,6 +1069,15 @@ private:
     std::vector<int> local_faces_; ///< the faces index() reads (empty: all); a trial's neighbourhood
     bool plateau_ = false;     ///< collect moves that remove no defect (or cost one) instead of improving ones
     std::unique_ptr<DefectReducer> trial_; ///< the lookahead's trials, on this mesh and state
+    std::uint64_t epoch_ = 0;              ///< changes made so far (the lookahead's trials that were kept count in)
+    std::vector<std::uint64_t> face_epoch_; ///< per face, the epoch of its last change (0: none)
+    struct Failure {
+        std::uint64_t epoch = 0, rings = 0; ///< when it failed, and on which faces
+    };
+    std::unordered_map<std::uint64_t, Failure> failed_; ///< lookahead trials that failed, by their first move
+    std::vector<int> changes_;             ///< the faces changed, in order (with repeats)
+    std::size_t round_mark_ = 0, lookahead_mark_ = 0; ///< where in changes_ the last round's / pass's moves were rated
+    bool everywhere_next_round_ = true, everywhere_next_lookahead_ = true; ///< the next rates moves on the whole mesh
 
     // A trial's log (begin(), undo()): the faces before their first change, in order, and what else changed.
     bool logging_ = false;
@@ -1017,11 +1157,9 @@ DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options)
     DefectReducer::State state;
     DefectReducer reducer(mesh, options, state);
     reducer.keep_reference(); // also holds the verdicts of stays_close when DefectOptions::surface is given
-    for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
-    }
+    reducer.rounds(result);
     for (int pass = 0; pass < options.lookahead_passes && reducer.lookahead(result); ++pass)
-        for (int r = 0; r < options.max_rounds && reducer.round(result); ++r) {
-        }
+        reducer.rounds(result);
     reducer.finish();
     if (result.shifts + result.dissolved == 0)
         return result;

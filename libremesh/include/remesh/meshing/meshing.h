@@ -104,13 +104,15 @@ struct DefectResult {
 };
 
 /// Merges, rotations, splits and shifts: first those that lower the excess valence (edges beyond max_valence, vertices beyond
-/// max_face_size) at the cost of one defect at most, then those that remove defects without raising it; the best
-/// first (then the one whose new faces have corners closest to their regular polygon's), in rounds of moves on
-/// disjoint faces and vertices, until none is left. Every face a move makes is a simple polygon in its best-fit
-/// plane with corners in the allowed range, and its corners turn the same way in 3D (no folded quad). The merged
+/// max_face_size) at the cost of one defect at most, then those that remove defects without raising it (or, with
+/// prefer_quads, trade irregular faces for as many irregular vertices); the best first (then the one whose new faces
+/// have corners closest to their regular polygon's), in rounds of moves on disjoint faces and vertices, until none
+/// is left; then the lookahead's passes, each followed by such rounds. Every face a move makes is a simple polygon
+/// in its best-fit plane with corners in the allowed range, its corners turn the same way in 3D (no folded quad),
+/// and it stays within max_surface_distance of the surface (DefectOptions::surface, or the mesh before). The merged
 /// face takes the region of the lower face index; a split's new face takes its face's region. Dissolved T-joints are
-/// dropped from `points` (and `normals`), the other points keep their order. Throws InvalidInput
-/// for an empty corner range, max_face_size below 3 or a vertex index out of range.
+/// dropped from `points` (and `normals`), the other points keep their order. Throws InvalidInput for an empty
+/// corner range, max_face_size below 3, a max_surface_distance that is not positive or a vertex index out of range.
 DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options = {});
 
 /// Locates parameter positions in a region's parameter triangles and maps them to 3D.
