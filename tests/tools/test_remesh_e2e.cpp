@@ -307,6 +307,17 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
                 EXPECT_LE(distance_to_input(0.5 * (m.points[f[i]] + m.points[f[j]])), d.max_surface_distance * (1 + 1e-9));
     }
     EXPECT_GT(new_faces, 0);
+
+    // The lookahead's trials pay on this mesh: without them fewer defects go (recounted), and every kept trial is
+    // counted.
+    EXPECT_GT(r.lookahead_pairs, 0);
+    DefectOptions greedy = d;
+    greedy.lookahead_passes = 0;
+    PolygonMesh g = off.mesh;
+    const DefectResult without = reduce_defects(g, greedy);
+    EXPECT_EQ(without.lookahead_pairs, 0);
+    EXPECT_EQ(before.defects - count(g).defects, without.defects_removed);
+    EXPECT_LT(without.defects_removed, r.defects_removed);
 }
 
 TEST(EndToEnd, BoundarySamplesAreSharedByBothRegions)
