@@ -322,6 +322,9 @@ TEST(ReduceDefects, RejectsBadOptionsAndIndices)
     o = {};
     o.max_surface_distance = 0.0;
     EXPECT_THROW(reduce_defects(m, o), InvalidInput);
+    o = {};
+    o.lookahead_depth = 3;
+    EXPECT_THROW(reduce_defects(m, o), InvalidInput);
     m.faces[0][2] = 99;
     EXPECT_THROW(reduce_defects(m), InvalidInput);
 }

@@ -1132,6 +1132,8 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
         throw InvalidInput("reduce_defects: max_face_size must be at least 3");
     if (!(options.max_surface_distance > 0.0))
         throw InvalidInput("reduce_defects: max_surface_distance must be positive (infinity: no bound)");
+    if (options.lookahead_depth < 1 || options.lookahead_depth > 2)
+        throw InvalidInput("reduce_defects: lookahead_depth must be 1 or 2");
     const int n = static_cast<int>(mesh.points.size());
     for (std::size_t f = 0; f < mesh.faces.size(); ++f)
         for (int v : mesh.faces[f])

@@ -100,7 +100,7 @@ struct DefectResult {
     int defects_removed = 0; ///< irregular faces plus irregular vertices fewer than before
     int face_defects_removed = 0; ///< of those, irregular faces (may be negative)
     int excess_removed = 0;  ///< edges beyond max_valence plus vertices beyond max_face_size fewer than before
-    int lookahead_pairs = 0; ///< pairs kept by the lookahead (their moves are counted above too)
+    int lookahead_pairs = 0; ///< trials kept by the lookahead: a first move with the moves it enabled (counted above too)
 };
 
 /// Merges, rotations, splits and shifts: first those that lower the excess valence (edges beyond max_valence, vertices beyond
@@ -112,7 +112,8 @@ struct DefectResult {
 /// and it stays within max_surface_distance of the surface (DefectOptions::surface, or the mesh before). The merged
 /// face takes the region of the lower face index; a split's new face takes its face's region. Dissolved T-joints are
 /// dropped from `points` (and `normals`), the other points keep their order. Throws InvalidInput for an empty
-/// corner range, max_face_size below 3, a max_surface_distance that is not positive or a vertex index out of range.
+/// corner range, max_face_size below 3, a max_surface_distance that is not positive, a lookahead_depth other than 1
+/// or 2, or a vertex index out of range.
 DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options = {});
 
 /// Locates parameter positions in a region's parameter triangles and maps them to 3D.
