@@ -311,8 +311,8 @@ private:
     {
         index();
         // Second moves at the vertices of the changed faces and of the faces around them.
-        const std::vector<int> changed = focus_list_;
-        for (int v : changed)
+        const std::vector<int> at_changed_faces = focus_list_;
+        for (int v : at_changed_faces)
             for (int f : vertex_faces_[v])
                 for (int u : mesh_.faces[f])
                     if (!focus_[u]) {
