@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -72,7 +71,6 @@ int main(int argc, char** argv)
             d.max_surface_distance = o.defect_surface_tolerance * o.delta * bounding_box_diagonal(input);
             d.lookahead_passes = variant == 0 ? 0 : d.lookahead_passes;
             d.lookahead_depth = variant == 2 ? 2 : 1;
-            if (std::getenv("SEC")) d.lookahead_seconds = std::atoi(std::getenv("SEC"));
             double best = 1e300;
             int defects = 0;
             for (int run = 0; run < 3; ++run) { // the fastest of three (the machine's speed drifts)

@@ -289,7 +289,6 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
     // midpoints of its edges and diagonals.
     const std::set<std::vector<int>> old_faces(off.mesh.faces.begin(), off.mesh.faces.end());
     const eval::SurfaceProjector projector(to_polygon_mesh(input));
-    const auto distance_to_input = [&](const Vec3& p) { return projector.distance(p); };
     int new_faces = 0;
     for (const auto& f : m.faces) {
         std::vector<int> in_old_numbers; // the faces of m use the points after the dissolved ones were dropped
@@ -301,10 +300,10 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
         Vec3 c = Vec3::Zero();
         for (int v : f)
             c += m.points[v] / static_cast<double>(f.size());
-        EXPECT_LE(distance_to_input(c), d.max_surface_distance * (1 + 1e-9));
+        EXPECT_LE(projector.distance(c), d.max_surface_distance * (1 + 1e-9));
         for (std::size_t i = 0; i < f.size(); ++i)
             for (std::size_t j = i + 1; j < f.size(); ++j)
-                EXPECT_LE(distance_to_input(0.5 * (m.points[f[i]] + m.points[f[j]])), d.max_surface_distance * (1 + 1e-9));
+                EXPECT_LE(projector.distance(0.5 * (m.points[f[i]] + m.points[f[j]])), d.max_surface_distance * (1 + 1e-9));
     }
     EXPECT_GT(new_faces, 0);
 

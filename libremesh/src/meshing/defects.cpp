@@ -177,18 +177,7 @@ public:
                     rings.push_back(f);
             for (int f : rings)
                 in_rings[f] = 1;
-            std::size_t ring_begin = 0;
-            for (int ring = 0; ring < 3; ++ring) {
-                const std::size_t ring_end = rings.size();
-                for (std::size_t k = ring_begin; k < ring_end; ++k)
-                    for (int v : mesh_.faces[rings[k]])
-                        for (int f : vertex_faces_[v])
-                            if (!in_rings[f]) {
-                                in_rings[f] = 1;
-                                rings.push_back(f);
-                            }
-                ring_begin = ring_end;
-            }
+            grow_rings(rings, in_rings, 3);
             for (int f : rings)
                 in_rings[f] = 0;
             if (std::any_of(rings.begin(), rings.end(), [&](int f) {
@@ -252,7 +241,6 @@ private:
     {
         local_faces_ = std::move(local);
         touched_.clear();
-        changes_.clear();
         undo_faces_.clear();
         undo_removed_.clear();
         undo_features_.clear();
@@ -446,9 +434,11 @@ private:
         return focus_.empty() || std::any_of(vertex_faces_[v].begin(), vertex_faces_[v].end(), [&](int f) { return any_in_focus(mesh_.faces[f]); });
     }
 
-    /// Face f changes now (its epoch is the count of changes so far).
+    /// Face f changes now (its epoch is the count of changes so far); nothing for a trial's face.
     void changed(int f)
     {
+        if (logging_)
+            return; // a trial's changes: the reducer it runs for records those it keeps
         if (f >= static_cast<int>(face_epoch_.size()))
             face_epoch_.resize(f + 1, 0);
         face_epoch_[f] = ++epoch_;
@@ -476,6 +466,18 @@ private:
                 seen[changes_[k]] = 1;
                 faces.push_back(changes_[k]);
             }
+        grow_rings(faces, seen, rings);
+        for (int f : faces)
+            for (int v : mesh_.faces[f])
+                if (!focus_[v]) {
+                    focus_[v] = 1;
+                    focus_list_.push_back(v);
+                }
+        mark = changes_.size();
+    }
+    /// Adds to `faces` (each marked in `seen`) the faces within `rings` rings of them, by shared vertices (index()).
+    void grow_rings(std::vector<int>& faces, std::vector<char>& seen, int rings) const
+    {
         std::size_t begin = 0;
         for (int ring = 0; ring < rings; ++ring) {
             const std::size_t end = faces.size();
@@ -488,14 +490,8 @@ private:
                         }
             begin = end;
         }
-        for (int f : faces)
-            for (int v : mesh_.faces[f])
-                if (!focus_[v]) {
-                    focus_[v] = 1;
-                    focus_list_.push_back(v);
-                }
-        mark = changes_.size();
     }
+
     std::uint64_t face_epoch(int f) const { return f < static_cast<int>(face_epoch_.size()) ? face_epoch_[f] : 0; }
 
     template <class It> static std::uint64_t hash_ints(It begin, It end, std::uint64_t h = 1469598103934665603ull)
@@ -1040,13 +1036,7 @@ private:
         std::vector<std::vector<int>> vertex_faces;
         std::vector<Vec3> centroids;
         struct PolygonHash {
-            std::size_t operator()(const std::vector<int>& p) const
-            {
-                std::uint64_t h = 1469598103934665603ull;
-                for (int v : p)
-                    h = (h ^ static_cast<std::uint32_t>(v)) * 1099511628211ull;
-                return static_cast<std::size_t>(h);
-            }
+            std::size_t operator()(const std::vector<int>& p) const { return static_cast<std::size_t>(hash_ints(p.begin(), p.end())); }
         };
         /// stays_close's verdict on each polygon asked about (starting at its smallest vertex)
         mutable std::unordered_map<std::vector<int>, bool, PolygonHash> verdicts;
