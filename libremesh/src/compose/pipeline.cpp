@@ -425,6 +425,9 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
             res.defect_shifts = reduced.shifts;
             res.defect_dissolved = reduced.dissolved;
         }
+#ifdef REMESH_CHECK_INVARIANTS
+        check_feature_edges(res.mesh, "remesh");
+#endif
         res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
         res.times.compose_s = seconds_since(t0);
         // Never hand back an empty mesh as a result: say why instead (regions thinner than the sample spacing).

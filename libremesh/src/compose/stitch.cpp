@@ -427,6 +427,9 @@ PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGra
     if (const int bad = count_non_manifold_edges(out); bad > 0)
         throw TopologyError("stitched mesh has " + std::to_string(bad) +
                             " non-manifold or inconsistently oriented edges; the first is used by " + first_bad_edge(out));
+#ifdef REMESH_CHECK_INVARIANTS
+    check_feature_edges(out, "stitch_regions");
+#endif
     return out;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <numeric>
 #include <string>
+#include <unordered_set>
 
 namespace remesh {
 
@@ -164,6 +165,24 @@ PolygonMesh to_polygon_mesh(const TriMesh& mesh)
         out.faces.push_back(std::move(face));
     }
     return out;
+}
+
+void check_feature_edges(const PolygonMesh& mesh, const char* stage)
+{
+    const auto n = static_cast<std::int64_t>(mesh.points.size());
+    const auto key = [](std::int64_t a, std::int64_t b) { return std::min(a, b) << 32 | std::max(a, b); };
+    std::unordered_set<std::int64_t> sides;
+    for (const auto& face : mesh.faces)
+        for (std::size_t i = 0; i < face.size(); ++i)
+            sides.insert(key(face[i], face[(i + 1) % face.size()]));
+    for (std::size_t e = 0; e < mesh.feature_edges.size(); ++e) {
+        const auto [a, b] = mesh.feature_edges[e];
+        const bool in_range = a >= 0 && a < n && b >= 0 && b < n && a != b;
+        if (!in_range || !sides.count(key(a, b)))
+            throw Error(std::string(stage) + ": feature edge " + std::to_string(e) + " (" + std::to_string(a) + ", " +
+                        std::to_string(b) + ") " + (in_range ? "is no side of a face" : "refers to a vertex out of range") +
+                        " (" + std::to_string(n) + " vertices)");
+    }
 }
 
 } // namespace remesh

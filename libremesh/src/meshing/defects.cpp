@@ -1137,6 +1137,7 @@ DefectResult reduce_defects(PolygonMesh& mesh, const DefectOptions& options)
     const std::array<int, 2> after = count_defects_checked(mesh);
     if (before[0] - after[0] != result.defects_removed || before[1] - after[1] != result.face_defects_removed)
         throw Error("reduce_defects: the defect count did not fall by the number reported");
+    check_feature_edges(mesh, "reduce_defects");
 #endif
     return result;
 }
@@ -1172,12 +1173,18 @@ DefectResult run_reduction(PolygonMesh& mesh, const DefectOptions& options)
     for (auto& face : mesh.faces)
         for (int& v : face)
             v = remap[v];
+    // A joined edge u - x is itself replaced when a later move dissolves x (u - x - y becomes u - y): of the
+    // original and the joined edges, those whose two ends are kept are the feature edges of the result.
     std::vector<std::array<int, 2>> features;
-    for (const auto& [a, b] : mesh.feature_edges)
-        if (remap[a] >= 0 && remap[b] >= 0)
+    std::unordered_set<std::uint64_t> seen;
+    auto keep = [&](int a, int b) {
+        if (remap[a] >= 0 && remap[b] >= 0 && seen.insert(undirected_edge_key(remap[a], remap[b])).second)
             features.push_back({remap[a], remap[b]});
+    };
+    for (const auto& [a, b] : mesh.feature_edges)
+        keep(a, b);
     for (const auto& [a, b] : state.joined)
-        features.push_back({remap[a], remap[b]});
+        keep(a, b);
     mesh.feature_edges = std::move(features);
     result.vertices_removed = result.shifts + result.dissolved;
     return result;

@@ -61,4 +61,9 @@ TriMesh build_trimesh(const PolygonMesh& mesh);
 /// The indexed form of a triangle mesh (vertex and face order preserved).
 PolygonMesh to_polygon_mesh(const TriMesh& mesh);
 
+/// Checks that every feature edge joins two distinct vertices in range and is a side of a face; throws Error
+/// naming `stage` and the first offending edge otherwise. Stages that remove or renumber vertices call it under
+/// REMESH_CHECK_INVARIANTS.
+void check_feature_edges(const PolygonMesh& mesh, const char* stage);
+
 } // namespace remesh
