@@ -41,9 +41,24 @@ remesh_stage(param DEPS remesh_boundary PRIVATE_DEPS TBB::tbb)
 remesh_stage(candidates DEPS remesh_param)
 remesh_stage(selection DEPS remesh_candidates)
 remesh_stage(meshing DEPS remesh_selection)
-remesh_stage(compose DEPS remesh_meshing PRIVATE_DEPS TBB::tbb)
+remesh_stage(compose DEPS remesh_meshing remesh_repair PRIVATE_DEPS TBB::tbb)
 remesh_stage(subdiv DEPS remesh_core PRIVATE_DEPS OpenSubdiv::osdCPU)
+
+# The repair of input meshes is the library's one CGAL translation unit (CGAL is header-only, GPL and slow to
+# compile); it gets no shared precompiled header, since CGAL adds compile flags of its own.
+find_package(CGAL 5.5 REQUIRED)
+include(CGAL_Eigen3_support)
+add_library(remesh_repair STATIC ${CMAKE_CURRENT_SOURCE_DIR}/src/repair/repair.cpp)
+add_library(remesh::repair ALIAS remesh_repair)
+target_include_directories(remesh_repair PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(remesh_repair PUBLIC remesh_io PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+target_compile_options(remesh_repair PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
+set_target_properties(remesh_repair PROPERTIES UNITY_BUILD OFF)
+set(REMESH_STAGE_TARGETS ${REMESH_STAGE_TARGETS} remesh_repair CACHE INTERNAL "")
 
 add_library(remesh INTERFACE)
 add_library(remesh::remesh ALIAS remesh)
-target_link_libraries(remesh INTERFACE remesh_compose remesh_io remesh_subdiv)
+target_link_libraries(remesh INTERFACE remesh_compose remesh_repair remesh_io remesh_subdiv)

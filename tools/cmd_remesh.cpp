@@ -41,6 +41,7 @@ struct RemeshArgs {
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
     std::string cage_file;       ///< --cage FILE: with --subdiv, the control cage
     bool no_creases = false, fit = false;
+    RepairArgs repair;           ///< --strict, --fill-holes
 };
 
 /// Writes the result, or with --subdiv K its level-K limit surface (creases from the feature edges and the
@@ -108,7 +109,7 @@ int run_remesh(const RemeshArgs& args)
 {
     if (args.subdiv <= 0 && (!args.cage_file.empty() || args.fit || args.no_creases))
         throw remesh::InvalidInput("--cage, --fit and --no-creases need --subdiv K");
-    LoadedInput in = load_input(args.input);
+    LoadedInput in = load_input(args.input, args.repair.options());
     if (!args.quiet)
         for (const auto& r : in.repairs)
             std::cerr << "repaired: " << r << "\n";
@@ -188,6 +189,9 @@ int run_remesh(const RemeshArgs& args)
         row["peak_memory_mb"] = peak_memory_mb();
         row["input"] = args.input;
         row["repairs"] = in.repairs;
+        row["repair"] = repair_json(in.repair);
+        row["components_remeshed_apart"] = res.components_remeshed_apart; // components too small for delta: own spacing
+        row["components_kept_as_triangles"] = res.components_kept_as_triangles; // components no spacing could remesh
         row["folded_quads_split"] = res.folded_quads_split; // quads the lifting folded, split into two triangles
         row["faces_paired"] = res.faces_paired; // pairs of triangles / pentagons replaced by quads
         row["faces_split"] = res.faces_split;   // faces of 6 or 8 vertices split into quads
@@ -257,6 +261,7 @@ Command register_remesh(CLI::App& parent)
         ->check(CLI::PositiveNumber);
     app->add_flag("--no-prefer-quads", args->no_prefer_quads,
                   "defect reduction: no move that trades two triangles or pentagons for two irregular vertices (default: such a move is made, quads count first at an equal defect count)");
+    args->repair.add_to(app);
     app->add_option("--seed", args->seed, "random seed");
     app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
     app->add_option("--anneal", args->anneal,

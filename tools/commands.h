@@ -16,6 +16,7 @@ Command register_check(CLI::App& parent);   // cmd_check.cpp
 Command register_report(CLI::App& parent);  // cmd_report.cpp
 Command register_segment(CLI::App& parent); // cmd_segment.cpp
 Command register_remesh(CLI::App& parent);  // cmd_remesh.cpp
+Command register_repair(CLI::App& parent);  // cmd_repair.cpp
 Command register_subdiv(CLI::App& parent);  // cmd_subdiv.cpp
 
 } // namespace quadmesh

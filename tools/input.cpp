@@ -1,4 +1,4 @@
-// Loading a remeshing input from a file: read, diagnose, repair what can be repaired, refuse the rest.
+// Loading a remeshing input from a file: read, repair (CGAL PMP, or strict: weld and orient only), triangulate.
 #include "input.h"
 
 #include "remesh/core/errors.h"
@@ -28,11 +28,30 @@ double parse_fraction(const std::string& text, const std::string& option)
     return percent ? v / 100.0 : v;
 }
 
-LoadedInput load_input(const std::string& path)
+void RepairArgs::add_to(CLI::App* app)
+{
+    app->add_flag("--strict", strict,
+                  "do not alter the input beyond welding coincident points, dropping degenerate faces and orienting "
+                  "consistently: a non-manifold or non-orientable input is refused (exit 1)");
+    app->add_option("--fill-holes", fill_holes,
+                    "fill holes whose boundary fits in this fraction (0.05) or percent (5%) of the diagonal; 0 keeps all");
+}
+
+remesh::RepairOptions RepairArgs::options() const
+{
+    remesh::RepairOptions o;
+    o.strict = strict;
+    o.fill_holes = parse_fraction(fill_holes, "--fill-holes");
+    if (o.fill_holes < 0.0)
+        throw remesh::InvalidInput("--fill-holes must not be negative");
+    return o;
+}
+
+LoadedInput load_input(const std::string& path, const remesh::RepairOptions& repair)
 {
     LoadedInput in;
-    in.polygons = remesh::io::read_mesh(path);
-    const remesh::io::MeshDiagnosis diag = remesh::io::validate(in.polygons);
+    const remesh::PolygonMesh read = remesh::io::read_mesh(path);
+    const remesh::io::MeshDiagnosis diag = remesh::io::validate(read);
     if (diag.faces == 0)
         throw remesh::InvalidInput(path + ": the mesh has no faces");
     if (diag.non_finite_coordinates > 0)
@@ -40,10 +59,35 @@ LoadedInput load_input(const std::string& path)
                                    " vertices have NaN or infinite coordinates");
     if (diag.out_of_range_indices > 0)
         throw remesh::InvalidInput(path + ": " + std::to_string(diag.out_of_range_indices) + " face indices are out of range");
-    const remesh::io::RepairReport rep = remesh::io::repair(in.polygons);
-    in.repairs = rep.messages;
+    try {
+        in.repair = remesh::repair_mesh(read, repair);
+    } catch (const remesh::TopologyError& e) {
+        throw remesh::TopologyError(path + ": " + e.what());
+    }
+    in.polygons = std::move(in.repair.mesh);
+    in.repair.mesh = {};
+    in.repairs = in.repair.messages;
     in.mesh = remesh::build_trimesh(in.polygons);
     return in;
+}
+
+nlohmann::json repair_json(const remesh::RepairResult& r)
+{
+    return {{"duplicate_vertices_merged", r.duplicate_vertices_merged},
+            {"degenerate_faces_removed", r.degenerate_faces_removed},
+            {"slits_zipped", r.slits_zipped},
+            {"unreferenced_vertices_removed", r.unreferenced_vertices_removed},
+            {"duplicate_faces_removed", r.duplicate_faces_removed},
+            {"orientation_flips", r.orientation_flips},
+            {"points_duplicated", r.points_duplicated},
+            {"border_edges_stitched", r.border_edges_stitched},
+            {"components_removed", r.components_removed},
+            {"removed_area", r.removed_area},
+            {"holes_filled", r.holes_filled},
+            {"hole_faces_added", r.hole_faces_added},
+            {"holes_kept", r.holes_kept},
+            {"components", r.components},
+            {"messages", r.messages}};
 }
 
 } // namespace quadmesh

@@ -1,7 +1,12 @@
-// Loading a remeshing input from a file: read, diagnose, repair what can be repaired, refuse the rest.
+// Loading a remeshing input from a file: read, repair (CGAL PMP, or strict: weld and orient only), triangulate.
 #pragma once
 
 #include "remesh/core/mesh.h"
+#include "remesh/repair/repair.h"
+
+#include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
 
 #include <string>
 #include <vector>
@@ -9,17 +14,29 @@
 namespace quadmesh {
 
 struct LoadedInput {
-    remesh::PolygonMesh polygons;      ///< the mesh as read (after repair)
-    remesh::TriMesh mesh;              ///< its half-edge form (polygons fan-triangulated)
+    remesh::PolygonMesh polygons;      ///< the repaired surface (triangles; sheets that touched stay apart)
+    remesh::TriMesh mesh;              ///< its half-edge form
+    remesh::RepairResult repair;       ///< what the repair did (its mesh moved to `polygons`)
     std::vector<std::string> repairs;  ///< one line per repair that was made
 };
 
 /// "0.05" or "5%" -> 0.05; throws InvalidInput naming `option` for anything else.
 double parse_fraction(const std::string& text, const std::string& option);
 
-/// Reads and checks a surface. Throws IoError for an unreadable file, InvalidInput for non-finite
-/// coordinates or an empty mesh, TopologyError (with counts and the first offending element) for a
-/// non-manifold or non-orientable surface.
-LoadedInput load_input(const std::string& path);
+/// The repair options of a command line: --strict and --fill-holes SIZE.
+struct RepairArgs {
+    bool strict = false;
+    std::string fill_holes = "5%";
+    void add_to(CLI::App* app);
+    remesh::RepairOptions options() const;
+};
+
+/// Reads a surface and repairs it (remesh::repair_mesh). Throws IoError for an unreadable file, InvalidInput for
+/// non-finite coordinates, out-of-range indices or an empty mesh, TopologyError with `strict` for a non-manifold
+/// or non-orientable surface (naming the first offending element).
+LoadedInput load_input(const std::string& path, const remesh::RepairOptions& repair = {});
+
+/// The counts of a repair as JSON (the --stats and --json outputs).
+nlohmann::json repair_json(const remesh::RepairResult& r);
 
 } // namespace quadmesh

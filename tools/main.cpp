@@ -1,4 +1,4 @@
-// quadmesh: command-line entry point that dispatches to the subcommands (check, report, segment, remesh, subdiv).
+// quadmesh: command-line entry point that dispatches to the subcommands (check, repair, report, segment, remesh, subdiv).
 #include "commands.h"
 
 #include "remesh/core/errors.h"
@@ -11,7 +11,7 @@ int main(int argc, char** argv)
     CLI::App app{"quadmesh: quad-dominant remeshing after Marinov & Kobbelt, and its evaluation"};
     app.require_subcommand(1);
     std::vector<quadmesh::Command> commands = {
-        quadmesh::register_check(app),   quadmesh::register_report(app), quadmesh::register_segment(app),
+        quadmesh::register_check(app),   quadmesh::register_repair(app), quadmesh::register_report(app), quadmesh::register_segment(app),
         quadmesh::register_remesh(app),  quadmesh::register_subdiv(app),
     };
     try {

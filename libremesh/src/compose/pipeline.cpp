@@ -78,56 +78,115 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
                            std::to_string(input.n_faces()) + " faces");
 }
 
-/// Refuses an input with a component smaller or thinner than the sample spacing: its boundary samples could
-/// not describe it, and its output would collapse or fold over.
-void check_component_sizes(const TriMesh& input, double spacing, double delta)
+/// A connected component of the input: its faces, its bounding-box diagonal and its width (area over diagonal: the
+/// width of a strip, the circumference of a tube).
+struct InputComponent {
+    std::vector<int> faces;
+    double diagonal = 0.0, width = 0.0;
+    /// Whether boundary samples `spacing` apart can describe it: below, its output would collapse or fold over.
+    bool fits(double spacing) const { return diagonal >= spacing && width >= spacing; }
+};
+
+std::vector<InputComponent> input_components(const TriMesh& input)
 {
     std::vector<int> component(input.n_faces(), -1);
-    int count = 0, too_small = 0, too_thin = 0;
-    double smallest = kInf, thinnest = kInf;
+    std::vector<InputComponent> components;
     std::vector<int> stack;
     for (auto start : input.faces()) {
         if (component[start.idx()] >= 0)
             continue;
+        InputComponent c;
         Eigen::AlignedBox3d box;
         double area = 0.0;
-        component[start.idx()] = count;
+        const int id = static_cast<int>(components.size());
+        component[start.idx()] = id;
         stack.assign(1, start.idx());
         while (!stack.empty()) {
             const TriMesh::FaceHandle f(stack.back());
             stack.pop_back();
+            c.faces.push_back(f.idx());
             area += input.calc_face_area(f);
             for (auto v : input.fv_range(f))
                 box.extend(to_eigen(input.point(v)));
             for (auto g : input.ff_range(f))
                 if (component[g.idx()] < 0) {
-                    component[g.idx()] = count;
+                    component[g.idx()] = id;
                     stack.push_back(g.idx());
                 }
         }
-        ++count;
-        const double diagonal = box.diagonal().norm();
-        smallest = std::min(smallest, diagonal);
-        too_small += diagonal < spacing ? 1 : 0;
-        // Area over diagonal: the width of a strip, the circumference of a tube. Below the spacing not even one
-        // sample fits across it (a tube of 100:1 at delta 5% would be flattened into a few folded faces).
-        const double width = diagonal > 0.0 ? area / diagonal : 0.0;
-        if (diagonal >= spacing) {
-            thinnest = std::min(thinnest, width);
-            too_thin += width < spacing ? 1 : 0;
+        std::sort(c.faces.begin(), c.faces.end());
+        c.diagonal = box.diagonal().norm();
+        c.width = c.diagonal > 0.0 ? area / c.diagonal : 0.0;
+        components.push_back(std::move(c));
+    }
+    return components;
+}
+
+/// With a given segmentation the input cannot be split: a component smaller or thinner than the spacing is refused.
+void refuse_small_components(const std::vector<InputComponent>& components, double spacing, double delta)
+{
+    int too_small = 0, too_thin = 0;
+    double smallest = kInf, thinnest = kInf;
+    for (const InputComponent& c : components) {
+        smallest = std::min(smallest, c.diagonal);
+        too_small += c.diagonal < spacing ? 1 : 0;
+        if (c.diagonal >= spacing) {
+            thinnest = std::min(thinnest, c.width);
+            too_thin += c.width < spacing ? 1 : 0;
         }
     }
+    const std::string of = " of the input's " + std::to_string(components.size()) + " components are ";
+    const std::string spacing_text = " the sample spacing (delta " + std::to_string(delta) + ", " + std::to_string(spacing) + ")";
     if (too_small > 0)
-        throw InvalidInput(std::to_string(too_small) + " of the input's " + std::to_string(count) +
-                           " components are smaller than the sample spacing (delta " + std::to_string(delta) + ", " +
-                           std::to_string(spacing) + "); the smallest has a bounding-box diagonal of " +
-                           std::to_string(smallest) + ": use a smaller delta or --faces, or remove them");
+        throw InvalidInput(std::to_string(too_small) + of + "smaller than" + spacing_text +
+                           " and the given segmentation keeps them in one run; the smallest has a bounding-box diagonal of " +
+                           std::to_string(smallest) + ": use a smaller delta or target_faces, or no segmentation");
     if (too_thin > 0)
-        throw InvalidInput(std::to_string(too_thin) + " of the input's " + std::to_string(count) +
-                           " components are thinner than the sample spacing (delta " + std::to_string(delta) + ", " +
-                           std::to_string(spacing) + "): the thinnest has an area over bounding-box diagonal (the width of a "
-                           "strip, the circumference of a tube) of " + std::to_string(thinnest) +
-                           ": use a smaller delta or --faces");
+        throw InvalidInput(std::to_string(too_thin) + of + "thinner than" + spacing_text +
+                           " and the given segmentation keeps them in one run; the thinnest has an area over bounding-box "
+                           "diagonal of " + std::to_string(thinnest) + ": use a smaller delta, or no segmentation");
+}
+
+/// The triangle mesh of some faces of `input` (their vertices renumbered in order).
+TriMesh sub_mesh(const TriMesh& input, const std::vector<int>& faces)
+{
+    PolygonMesh part;
+    std::vector<int> index(input.n_vertices(), -1);
+    for (int f : faces) {
+        std::vector<int> face;
+        for (auto v : input.fv_range(TriMesh::FaceHandle(f))) {
+            if (index[v.idx()] < 0) {
+                index[v.idx()] = static_cast<int>(part.points.size());
+                part.points.push_back(to_eigen(input.point(v)));
+            }
+            face.push_back(index[v.idx()]);
+        }
+        part.faces.push_back(std::move(face));
+    }
+    return build_trimesh(part);
+}
+
+/// Appends `part` to `mesh`, its region labels after `regions` (returns the new label count).
+int append_mesh(PolygonMesh& mesh, const PolygonMesh& part, int regions)
+{
+    const int offset = static_cast<int>(mesh.points.size());
+    mesh.points.insert(mesh.points.end(), part.points.begin(), part.points.end());
+    if (mesh.face_region.size() != mesh.faces.size())
+        mesh.face_region.assign(mesh.faces.size(), 0);
+    int labels = regions;
+    for (std::size_t f = 0; f < part.faces.size(); ++f) {
+        std::vector<int> face = part.faces[f];
+        for (int& v : face)
+            v += offset;
+        mesh.faces.push_back(std::move(face));
+        const int r = f < part.face_region.size() ? part.face_region[f] : 0;
+        mesh.face_region.push_back(regions + r);
+        labels = std::max(labels, regions + r + 1);
+    }
+    for (const auto& [a, b] : part.feature_edges)
+        mesh.feature_edges.push_back({a + offset, b + offset});
+    mesh.normals.clear();
+    return labels;
 }
 
 /// Output faces whose normal (their area vector) points against the area-weighted normal of their region's
@@ -236,11 +295,13 @@ int region_cap(const TriMesh& mesh, double delta)
     return std::max(1, static_cast<int>(std::lround(expected_faces / kFacesPerRegion)));
 }
 
-RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
+namespace {
+
+/// The method on components that all fit the sample spacing (Sections 3-7).
+RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
 {
     check_options(input, options);
     const double spacing = options.delta * bounding_box_diagonal(input); // delta in mesh units
-    check_component_sizes(input, spacing, options.delta);
     const auto t_total = Clock::now();
     RemeshResult res;
 
@@ -438,6 +499,65 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
     });
 
     res.times.total_s = seconds_since(t_total);
+    return res;
+}
+
+} // namespace
+
+RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
+{
+    check_options(input, options);
+    const auto t_total = Clock::now();
+    const double spacing = options.delta * bounding_box_diagonal(input);
+    const std::vector<InputComponent> components = input_components(input);
+    std::vector<int> fitting, small;
+    for (std::size_t c = 0; c < components.size(); ++c)
+        (components[c].fits(spacing) ? fitting : small).push_back(static_cast<int>(c));
+    if (small.empty())
+        return remesh_fitting(input, options);
+    if (options.segmentation)
+        refuse_small_components(components, spacing, options.delta);
+
+    RemeshResult res;
+    if (!fitting.empty()) {
+        std::vector<int> faces;
+        for (int c : fitting)
+            faces.insert(faces.end(), components[c].faces.begin(), components[c].faces.end());
+        std::sort(faces.begin(), faces.end());
+        res = remesh_fitting(sub_mesh(input, faces), options);
+    }
+    int regions = res.segmentation.num_regions;
+    for (int c : small) {
+        const InputComponent& component = components[c];
+        const TriMesh part = sub_mesh(input, component.faces);
+        // Half its width: a strip gets two faces across, a tube a few around; never coarser than asked for.
+        RemeshOptions own = options;
+        own.regions = 0;
+        own.delta = std::min(spacing, 0.5 * std::min(component.width, component.diagonal)) / component.diagonal;
+        try {
+            if (!(own.delta > 0.0))
+                throw InvalidInput("a component of zero width");
+            const RemeshResult r = remesh_fitting(part, own);
+            regions = append_mesh(res.mesh, r.mesh, regions);
+            res.faces_against_input += r.faces_against_input;
+            res.folded_quads_split += r.folded_quads_split;
+            ++res.components_remeshed_apart;
+        } catch (const Error&) {
+            regions = append_mesh(res.mesh, to_polygon_mesh(part), regions) + 1;
+            ++res.components_kept_as_triangles;
+        }
+    }
+    res.times.total_s = seconds_since(t_total);
+    return res;
+}
+
+RemeshResult remesh(const PolygonMesh& input, const RemeshOptions& options)
+{
+    RepairResult repaired = repair_mesh(input, options.repair);
+    const TriMesh mesh = build_trimesh(repaired.mesh);
+    repaired.mesh = {};
+    RemeshResult res = remesh(mesh, options);
+    res.repair = std::move(repaired);
     return res;
 }
 

@@ -19,14 +19,18 @@ class Repairer {
 public:
     explicit Repairer(PolygonMesh mesh) : mesh_(std::move(mesh)) {}
 
-    RepairReport run()
+    /// The steps that leave the surface as it is (welding, degenerate faces, unused vertices); `orient_and_check`
+    /// adds consistent orientation and the manifold check.
+    RepairReport run(bool orient_and_check)
     {
         merge_duplicates();
         drop_degenerate_faces();
         drop_unreferenced_vertices();
         require_finite();
-        orient();
-        require_manifold();
+        if (orient_and_check) {
+            orient();
+            require_manifold();
+        }
         return std::move(report_);
     }
     PolygonMesh take_mesh() { return std::move(mesh_); }
@@ -315,7 +319,15 @@ bool RepairReport::changed() const
 RepairReport repair(PolygonMesh& mesh)
 {
     Repairer repairer(mesh);
-    RepairReport report = repairer.run();
+    RepairReport report = repairer.run(true);
+    mesh = repairer.take_mesh();
+    return report;
+}
+
+RepairReport clean(PolygonMesh& mesh)
+{
+    Repairer repairer(mesh);
+    RepairReport report = repairer.run(false);
     mesh = repairer.take_mesh();
     return report;
 }

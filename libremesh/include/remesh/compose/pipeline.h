@@ -7,6 +7,7 @@
 #include "remesh/core/progress.h"
 #include "remesh/meshing/meshing.h"
 #include "remesh/param/domain.h"
+#include "remesh/repair/repair.h"
 #include "remesh/segment/vsa.h"
 #include "remesh/selection/selection.h"
 
@@ -55,6 +56,7 @@ struct RemeshOptions {
     double collapse_fraction = 0.1;   ///< output edges shorter than this times the sample spacing are collapsed (anchors a mesh edge apart)
     std::optional<std::vector<int>> segmentation; ///< use this face labeling instead of running VSA
     VsaOptions vsa;                   ///< further segmentation options (regions and seed are taken from above)
+    RepairOptions repair;             ///< how remesh(const PolygonMesh&, ...) repairs its input (strict: refuse instead)
     ProgressCallback progress;        ///< stage name and fraction
 };
 
@@ -85,6 +87,10 @@ struct RemeshResult {
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)
+    int components_remeshed_apart = 0;   ///< input components smaller or thinner than the sample spacing, remeshed on
+                                         ///< their own at a spacing that fits them (the fields above describe the rest)
+    int components_kept_as_triangles = 0; ///< such components that no spacing could remesh, kept as their triangles
+    RepairResult repair;         ///< what remesh(const PolygonMesh&, ...) repaired (its mesh left empty)
 };
 
 /// Total area of a triangle mesh.
@@ -96,6 +102,14 @@ int region_cap(const TriMesh& mesh, double delta);
 
 /// Remeshes a manifold triangle mesh. Throws InvalidInput for bad options, an empty mesh or one whose bounding-box
 /// diagonal lies outside [1e-50, 1e50] (its squared lengths and areas would overflow or underflow).
+/// A component smaller or thinner than the sample spacing (its area over its bounding-box diagonal below it) is
+/// remeshed on its own at a spacing of half its width, or kept as its triangles if that fails; the segmentation,
+/// graph, constraints, parametrization, candidates and selections of the result then describe the other
+/// components. With a given `segmentation`, such a component is refused instead.
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options = {});
+
+/// The one call from a mesh as read (io::read_mesh) to the result: repairs it (options.repair; with
+/// options.repair.strict a non-manifold or non-orientable input throws TopologyError), triangulates and remeshes.
+RemeshResult remesh(const PolygonMesh& input, const RemeshOptions& options = {});
 
 } // namespace remesh
