@@ -368,60 +368,41 @@ TEST(EndToEnd, DeterministicForSeedAndThreadCount)
     std::filesystem::remove(pc);
 }
 
-TEST(Tool, NonManifoldInputExitsOneAndWritesNothing)
+TEST(Tool, StrictRefusesANonManifoldInputInOneLineAndWritesNothing)
 {
-    const auto out = temp_path("nonmanifold.obj");
-    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path("bad_thingi37989_nonmanifold.obj") +
-                            " -o " + out.string() + " --quiet 2>/dev/null";
+    const auto out = temp_path("strict.obj"), err = temp_path("strict.err");
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path("bad_non_manif_hole.obj") +
+                            " -o " + out.string() + " --strict --quiet 2>" + err.string();
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 1);
     EXPECT_FALSE(std::filesystem::exists(out));
+    const std::string message = read_file(err.string());
+    EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+    EXPECT_EQ(message.rfind("quadmesh remesh: ", 0), 0u) << message;
+    EXPECT_NE(message.find("vertex"), std::string::npos) << "names the first offending element: " << message;
+    std::filesystem::remove(err);
 }
 
-TEST(Tool, EveryBrokenMeshOfTheDataIsRemeshedWithItsRepairsOrRefusedInOneLine)
+TEST(Tool, RepairWritesAnOrientedManifoldAndListsWhatItDid)
 {
-    // Every bad_* mesh of MANIFEST.tsv through `quadmesh remesh` with defaults: exit 0 with a manifold output
-    // and, where validate() finds something repairable, a non-empty list of repairs in --stats; or exit 1 with
-    // one line on stderr and no output file. Nothing else (a crash is neither).
-    std::ifstream manifest(test::data_path("MANIFEST.tsv"));
-    ASSERT_TRUE(manifest) << "the shared data's MANIFEST.tsv";
-    std::vector<std::string> names;
-    for (std::string line; std::getline(manifest, line);)
-        if (line.rfind("bad_", 0) == 0)
-            names.push_back(line.substr(0, line.find('\t')));
-    ASSERT_GE(names.size(), 5u);
-    int remeshed = 0, refused = 0;
-    for (const std::string& name : names) {
-        SCOPED_TRACE(name);
-        const auto out = temp_path("bad.obj"), stats = temp_path("bad.json"), err = temp_path("bad.err");
-        const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path(name) + " -o " +
-                                out.string() + " --quiet --stats " + stats.string() + " 2>" + err.string();
-        const int status = std::system(cmd.c_str());
-        ASSERT_TRUE(WIFEXITED(status));
-        const int code = WEXITSTATUS(status);
-        if (code == 0) {
-            ++remeshed;
-            const PolygonMesh m = io::read_mesh(out.string());
-            EXPECT_FALSE(m.faces.empty());
-            EXPECT_EQ(count_non_manifold_edges(m), 0);
-            const io::MeshDiagnosis d = io::validate(io::read_mesh(test::data_path(name)));
-            const std::string json = read_file(stats.string());
-            if (d.duplicate_vertices + d.unreferenced_vertices + d.degenerate_faces > 0)
-                EXPECT_EQ(json.find("\"repairs\": []"), std::string::npos) << "repairs not listed: " << json.substr(0, 300);
-        } else {
-            ++refused;
-            EXPECT_EQ(code, 1);
-            EXPECT_FALSE(std::filesystem::exists(out));
-            const std::string message = read_file(err.string());
-            EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
-            EXPECT_EQ(message.rfind("quadmesh remesh: ", 0), 0u) << message;
-        }
-        for (const auto& p : {out, stats, err})
-            std::filesystem::remove(p);
-    }
-    EXPECT_GT(remeshed, 0);
-    EXPECT_GT(refused, 0);
+    const auto out = temp_path("repaired.obj"), json = temp_path("repaired.json");
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " repair " + test::data_path("bad_non_manif_hole.obj") +
+                            " -o " + out.string() + " --quiet --json " + json.string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const io::MeshDiagnosis before = io::validate(io::read_mesh(test::data_path("bad_non_manif_hole.obj")));
+    ASSERT_GT(before.non_manifold_vertices, 0);
+    const PolygonMesh m = io::read_mesh(out.string());
+    const io::MeshDiagnosis d = io::validate(m);
+    EXPECT_EQ(d.non_manifold_vertices, 0);
+    EXPECT_EQ(d.non_manifold_edges, 0);
+    EXPECT_EQ(d.inconsistent_orientation_edges, 0);
+    EXPECT_EQ(d.duplicate_vertices, before.non_manifold_vertices); // one copy per pinch, kept apart in the file
+    const std::string text = read_file(json.string());
+    EXPECT_NE(text.find("\"points_duplicated\": " + std::to_string(before.non_manifold_vertices)), std::string::npos)
+        << text.substr(0, 400);
+    std::filesystem::remove(out);
+    std::filesystem::remove(json);
 }
 
 TEST(Tool, RemeshWritesStatsJson)

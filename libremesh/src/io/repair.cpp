@@ -303,7 +303,7 @@ void Repairer::require_manifold() const
             first = m;
             break;
         }
-    throw TopologyError("the mesh is still non-manifold after repair: " + std::to_string(d.non_manifold_edges) +
+    throw TopologyError("the mesh is not manifold after welding and removing degenerate faces: " + std::to_string(d.non_manifold_edges) +
                         " non-manifold edges, " + std::to_string(d.non_manifold_vertices) +
                         " non-manifold vertices; first: " + first);
 }

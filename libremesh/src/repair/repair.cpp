@@ -285,7 +285,12 @@ RepairResult repair_mesh(const PolygonMesh& input, const RepairOptions& options)
     mesh.face_region.clear();
     report_progress(options.progress, "repair", 0.0);
     if (options.strict) {
-        const io::RepairReport report = io::repair(mesh); // throws TopologyError naming the first offending element
+        io::RepairReport report;
+        try {
+            report = io::repair(mesh);
+        } catch (const TopologyError& e) { // names the first offending element
+            throw TopologyError(std::string("strict repair refuses to cut the surface: ") + e.what());
+        }
         result.duplicate_vertices_merged = report.duplicate_vertices_merged;
         result.degenerate_faces_removed = report.degenerate_faces_removed;
         result.slits_zipped = report.slits_zipped;
