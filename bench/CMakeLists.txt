@@ -4,7 +4,7 @@ foreach(src ${BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench_${name} ${src})
   target_link_libraries(bench_${name} PRIVATE remesh remesh_evaluation)
-  target_compile_definitions(bench_${name} PRIVATE REMESH_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(bench_${name} PRIVATE REMESH_DATA_DIR="${REMESH_DATA_DIR}")
   if(name MATCHES "^cgal_")
     find_package(CGAL 5.5 REQUIRED)
     include(${CGAL_MODULES_DIR}/CGAL_Eigen3_support.cmake) # by path: a second find_package(CGAL) does not extend CMAKE_MODULE_PATH

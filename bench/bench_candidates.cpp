@@ -28,7 +28,7 @@ void run(const std::string& name, const remesh::RegionDomain& domain)
                 set.ports.size(), set.curves.size(), set.discarded_crossing, set.discarded_failed, ms);
 }
 
-/// All regions of a shared mesh: segmentation, constraints and parametrization, then candidates per region.
+/// All regions of a mesh of data/: segmentation, constraints and parametrization, then candidates per region.
 void run_mesh(const std::string& file, int regions, double delta)
 {
     const remesh::TriMesh mesh = remesh::build_trimesh(remesh::io::read_mesh(std::string(REMESH_DATA_DIR) + "/" + file));
@@ -64,7 +64,7 @@ int main(int argc, char** argv)
         run("L shape " + std::to_string(m), remesh::test::make_l_domain(m / 8));
     }
     // bench_candidates [FILE S DELTA]: a real mesh's regions (default: fandisk, 30 regions, delta 3%).
-    const std::string file = argc > 1 ? argv[1] : "fandisk.obj";
+    const std::string file = argc > 1 ? argv[1] : "fandisk.ply";
     const int regions = argc > 2 ? std::atoi(argv[2]) : 30;
     const double delta = argc > 3 ? std::atof(argv[3]) : 0.03;
     run_mesh(file, regions, delta);

@@ -45,9 +45,9 @@ int count_defects(const PolygonMesh& m)
 int main(int argc, char** argv)
 {
     // The paper's Table 1 rows (regions, delta, weights); an argument picks rows whose file name contains it.
-    const std::vector<Row> rows = {{"fandisk.obj", 30, 0.10, 500, 500, 500},      {"fandisk.obj", 30, 0.05, 100, 100, 100},
-                                   {"rockerarm_40k.obj", 41, 0.06, 20, 70, 70},  {"rockerarm_40k.obj", 41, 0.03, 30, 30, 100},
-                                   {"feline.obj", 92, 0.05, 40, 40, 100},        {"feline.obj", 106, 0.02, 20, 20, 100}};
+    const std::vector<Row> rows = {{"fandisk.ply", 30, 0.10, 500, 500, 500},      {"fandisk.ply", 30, 0.05, 100, 100, 100},
+                                   {"rockerarm_40k.ply", 41, 0.06, 20, 70, 70},  {"rockerarm_40k.ply", 41, 0.03, 30, 30, 100},
+                                   {"feline.ply", 92, 0.05, 40, 40, 100},        {"feline.ply", 106, 0.02, 20, 20, 100}};
     const std::string only = argc > 1 ? argv[1] : "";
     std::printf("%-18s %6s %7s | %-22s | %-22s | %-22s\n", "model", "delta", "before", "greedy: defects, s",
                 "lookahead 1: defects, s", "lookahead 2: defects, s");

@@ -1,4 +1,4 @@
-// Benchmark of the constraints and per-region parametrization (paper Section 4): time per stage and distortion per region on the shared meshes.
+// Benchmark of the constraints and per-region parametrization (paper Section 4): time per stage and distortion per region on the meshes of data/.
 #include "remesh/boundary/constraints.h"
 #include "remesh/boundary/graph.h"
 #include "remesh/core/mesh.h"
@@ -133,7 +133,7 @@ void run(const Case& c, bool per_region)
 
 int main(int argc, char** argv)
 {
-    // bench_param [--summary] [FILE S DELTA]...: without cases, the CAD meshes of the shared data and feline.
+    // bench_param [--summary] [FILE S DELTA]...: without cases, the CAD meshes of data/ and feline.
     bool per_region = true;
     std::vector<Case> cases;
     for (int a = 1; a < argc; ++a) {
@@ -145,10 +145,10 @@ int main(int argc, char** argv)
         }
     }
     if (cases.empty())
-        cases = {{"fandisk.obj", 30, 0.05},    {"rockerarm_40k.obj", 41, 0.03},   {"casting.obj", 40, 0.03},
-                 {"block.obj", 30, 0.04},      {"trim-star.obj", 30, 0.04},       {"cad.obj", 40, 0.03},
-                 {"partLp.obj", 30, 0.04},     {"modular_universal_joint.obj", 40, 0.03},
-                 {"chassis_upright.obj", 25, 0.04}, {"feline.obj", 92, 0.03}};
+        cases = {{"fandisk.ply", 30, 0.05},    {"rockerarm_40k.ply", 41, 0.03},   {"casting.ply", 40, 0.03},
+                 {"block.ply", 30, 0.04},      {"trim-star.ply", 30, 0.04},       {"cad.ply", 40, 0.03},
+                 {"partLp.ply", 30, 0.04},     {"modular_universal_joint.ply", 40, 0.03},
+                 {"chassis_upright.ply", 25, 0.04}, {"feline.ply", 92, 0.03}};
     for (const auto& c : cases) {
         try {
             run(c, per_region);

@@ -67,7 +67,7 @@ remesh::PolygonMesh quad_sphere_in_box(int n, const remesh::PolygonMesh& target)
 
 int main(int argc, char** argv)
 {
-    const std::string file = argc > 1 ? argv[1] : std::string(REMESH_DATA_DIR) + "/feline.obj";
+    const std::string file = argc > 1 ? argv[1] : std::string(REMESH_DATA_DIR) + "/feline.ply";
     const std::size_t samples = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 100000;
 
     auto start = Timer();

@@ -1,4 +1,4 @@
-// Benchmark of the VSA segmentation (paper Section 3): time, L2,1 energy and teleports on the shared meshes.
+// Benchmark of the VSA segmentation (paper Section 3): time, L2,1 energy and teleports on the meshes of data/.
 #include "remesh/core/mesh.h"
 #include "remesh/io/io.h"
 #include "remesh/segment/vsa.h"
@@ -61,8 +61,8 @@ int main(int argc, char** argv)
 {
     // argv[1]: teleports per run (default: without, then with regions / 2).
     const std::vector<int> teleports = argc > 1 ? std::vector<int>{std::atoi(argv[1])} : std::vector<int>{0, -1};
-    const std::vector<Case> cases = {{"fandisk.obj", 30}, {"rockerarm_40k.obj", 41}, {"feline.obj", 92},
-                                     {"casting.obj", 40}, {"block.obj", 30}};
+    const std::vector<Case> cases = {{"fandisk.ply", 30}, {"rockerarm_40k.ply", 41}, {"feline.ply", 92},
+                                     {"casting.ply", 40}, {"block.ply", 30}};
     for (int t : teleports)
         for (const auto& c : cases)
             run(c, t);

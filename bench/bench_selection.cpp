@@ -174,8 +174,8 @@ int main(int argc, char** argv)
     if (wanted("synthetic"))
         synthetic(options);
     if (wanted("fandisk"))
-        real("fandisk.obj", 30, 0.05, options);
+        real("fandisk.ply", 30, 0.05, options);
     if (wanted("rockerarm"))
-        real("rockerarm_40k.obj", 41, 0.03, options);
+        real("rockerarm_40k.ply", 41, 0.03, options);
     return 0;
 }

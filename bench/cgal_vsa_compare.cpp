@@ -95,8 +95,8 @@ void compare(const Case& c)
 
 int main()
 {
-    const std::vector<Case> cases = {{"fandisk.obj", 30}, {"rockerarm_40k.obj", 41}, {"casting.obj", 40},
-                                     {"block.obj", 30},   {"feline.obj", 92}};
+    const std::vector<Case> cases = {{"fandisk.ply", 30}, {"rockerarm_40k.ply", 41}, {"casting.ply", 40},
+                                     {"block.ply", 30},   {"feline.ply", 92}};
     for (const auto& c : cases)
         compare(c);
     return 0;

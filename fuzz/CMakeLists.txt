@@ -18,7 +18,7 @@ target_include_directories(fuzz_remesh PRIVATE ${PROJECT_SOURCE_DIR}/libremesh/s
 target_link_libraries(fuzz_remesh PRIVATE remesh remesh_io)
 target_link_options(fuzz_remesh PRIVATE -fsanitize=fuzzer)
 
-# Writes the seed corpora (every format) from the shared meshes: small ones whole, slices of large ones.
+# Writes the seed corpora (every format) from the meshes of data/: small ones whole, slices of large ones.
 add_executable(fuzz_make_corpus make_corpus.cpp)
 target_include_directories(fuzz_make_corpus PRIVATE ${PROJECT_SOURCE_DIR}/libremesh/src)
 target_link_libraries(fuzz_make_corpus PRIVATE remesh_io)

@@ -1,4 +1,4 @@
-// Writes the seed corpora of the fuzz targets: slices of the shared meshes (the first faces, and the faces around each problem) in every readable format.
+// Writes the seed corpora of the fuzz targets: slices of the meshes of data/ (the first faces, and the faces around each problem) in every readable format.
 #include "io/writers.h"
 #include "remesh/core/errors.h"
 #include "remesh/io/io.h"
@@ -174,7 +174,7 @@ void write_all(const fs::path& out, const std::string& name, const PolygonMesh& 
         write_file(out / "check" / (name + ".obj"), remesh::io::detail::format_obj(m, remesh::io::WriteOptions{}));
 }
 
-/// Hand-written seeds for what the shared meshes never use (normals, groups, negative indices, variants).
+/// Hand-written seeds for what the meshes of data/ never use (normals, groups, negative indices, variants).
 void write_handmade(const fs::path& out)
 {
     write_file(out / "obj" / "features.obj",
@@ -227,7 +227,7 @@ int main(int argc, char** argv)
         fs::create_directories(out / sub);
     std::vector<fs::path> inputs;
     for (const auto& entry : fs::directory_iterator(data))
-        if (entry.path().extension() == ".obj")
+        if (entry.path().extension() == ".ply")
             inputs.push_back(entry.path());
     std::sort(inputs.begin(), inputs.end());
     int written = 0;

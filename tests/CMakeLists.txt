@@ -1,7 +1,6 @@
 # Test suite: one GoogleTest executable per folder (tests/<stage>/*.cpp -> test_<stage>), linking only that stage's library.
 find_package(GTest REQUIRED CONFIG)
 include(GoogleTest)
-set(REMESH_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with the shared test meshes")
 file(GLOB STAGE_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${STAGE_DIRS})
   if(IS_DIRECTORY ${dir} AND NOT dir MATCHES "/support$")
@@ -35,3 +34,29 @@ foreach(dir ${STAGE_DIRS})
     endif()
   endif()
 endforeach()
+
+# VTK reads `quadmesh report --cells X.vtk`, and its VERDICT arrays equal vtkMeshQuality's on every quad
+# (tools/vtk_cells.py, with Debian's python3-vtk9). The Python is the first of these that imports VTK.
+if(TARGET quadmesh)
+  if(NOT REMESH_VTK_PYTHON)
+    find_program(REMESH_PATH_PYTHON3 python3)
+    foreach(candidate /usr/bin/python3 ${REMESH_PATH_PYTHON3})
+      if(NOT REMESH_VTK_PYTHON AND EXISTS ${candidate})
+        execute_process(COMMAND ${candidate} -c "import vtkmodules.vtkIOLegacy, vtkmodules.vtkFiltersVerdict"
+          RESULT_VARIABLE vtk_import OUTPUT_QUIET ERROR_QUIET)
+        if(vtk_import EQUAL 0)
+          set(REMESH_VTK_PYTHON ${candidate} CACHE FILEPATH "A Python 3 that imports VTK (python3-vtk9)")
+        endif()
+      endif()
+    endforeach()
+  endif()
+  set(vtk_python ${REMESH_VTK_PYTHON})
+  if(NOT vtk_python)
+    message(WARNING "No Python imports VTK: the test VtkCells will fail (scripts/install-deps installs python3-vtk9)")
+    set(vtk_python python3)
+  endif()
+  add_test(NAME VtkCells.ReadByVtkAndEqualToVtkMeshQuality
+    COMMAND ${vtk_python} ${CMAKE_CURRENT_SOURCE_DIR}/tools/vtk_cells.py $<TARGET_FILE:quadmesh>
+      ${REMESH_DATA_DIR}/fandisk.ply ${CMAKE_CURRENT_BINARY_DIR}/vtk_cells)
+  set_tests_properties(VtkCells.ReadByVtkAndEqualToVtkMeshQuality PROPERTIES TIMEOUT 600)
+endif()

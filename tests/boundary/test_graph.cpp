@@ -287,7 +287,7 @@ TEST(SegmentationGraph, VsaSegmentationsGiveValidGraphs)
 
 TEST(SegmentationGraph, FandiskGraphSatisfiesEulersFormula)
 {
-    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.obj")));
+    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.ply")));
     VsaOptions options;
     options.regions = 30;
     const Segmentation s = segment_vsa(mesh, options);

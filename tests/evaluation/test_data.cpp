@@ -1,4 +1,4 @@
-// Tests of the report on the shared meshes: counts against MANIFEST.tsv, zero error against itself, scale invariance.
+// Tests of the report on the meshes of data/: counts against MANIFEST.tsv, zero error against itself, scale invariance.
 #include "remesh/evaluation/report.h"
 
 #include "remesh/io/io.h"
@@ -30,7 +30,7 @@ PolygonMesh scaled(PolygonMesh m, double s)
 TEST(DataReport, FandiskCountsMatchManifest)
 {
     // MANIFEST.tsv: 6475 vertices, 12946 triangles, closed, genus 0, one component, manifold.
-    const PolygonMesh m = io::read_mesh(test::data_path("fandisk.obj"));
+    const PolygonMesh m = io::read_mesh(test::data_path("fandisk.ply"));
     const TopologyStats t = topology_stats(m);
     EXPECT_EQ(t.vertices, 6475u);
     EXPECT_EQ(t.faces, 12946u);
@@ -44,7 +44,7 @@ TEST(DataReport, FandiskCountsMatchManifest)
 TEST(DataReport, BunnyWithHolesCountsMatchManifest)
 {
     // MANIFEST.tsv: 1113 unreferenced vertices, 223 boundary edges, one component.
-    const PolygonMesh m = io::read_mesh(test::data_path("bad_bunny_zipper_holes.obj"));
+    const PolygonMesh m = io::read_mesh(test::data_path("bad_bunny_zipper_holes.ply"));
     const TopologyStats t = topology_stats(m);
     EXPECT_EQ(t.unreferenced_vertices, 1113u);
     EXPECT_EQ(t.vertices, 35947u - 1113u);
@@ -55,7 +55,7 @@ TEST(DataReport, BunnyWithHolesCountsMatchManifest)
 
 TEST(DataReport, FandiskAgainstItself)
 {
-    const PolygonMesh m = io::read_mesh(test::data_path("fandisk.obj"));
+    const PolygonMesh m = io::read_mesh(test::data_path("fandisk.ply"));
     const Report r = evaluate(m, &m, quick());
     ASSERT_TRUE(r.distances && r.features);
     EXPECT_NEAR(r.distances->hausdorff, 0.0, 1e-9 * r.distances->diagonal);

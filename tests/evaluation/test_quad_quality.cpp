@@ -1,4 +1,4 @@
-// Tests of the VERDICT quad metrics against values worked out by hand from the Verdict manual's definitions.
+// Tests of the VERDICT quad metrics against values worked out by hand from VERDICT's definitions (tests/tools/vtk_cells.py compares them with VTK).
 #include "remesh/evaluation/quad_quality.h"
 
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@ TEST(QuadQuality, UnitSquareIsIdeal)
     EXPECT_NEAR(q.aspect_ratio, 1.0, 1e-12);
     EXPECT_NEAR(q.skew, 0.0, 1e-12);
     EXPECT_NEAR(q.taper, 0.0, 1e-12);
-    EXPECT_NEAR(q.warpage, 0.0, 1e-12);
+    EXPECT_NEAR(q.warpage, 1.0, 1e-12); // VERDICT: 1 for a planar quad
     EXPECT_NEAR(q.min_angle_deg, 90.0, 1e-9);
     EXPECT_NEAR(q.max_angle_deg, 90.0, 1e-9);
 }
@@ -75,11 +75,47 @@ TEST(QuadQuality, DartIsNonConvex)
 TEST(QuadQuality, WarpageOfLiftedCorner)
 {
     // Lifting P2 of the unit square by h: n0 . n2 = 1 / sqrt(1 + 2h^2), n1 . n3 = 1 / (1 + h^2), the smaller
-    // one is the latter, so warpage = 1 - (1 + h^2)^-3.
+    // one is the latter, so VERDICT's warpage min(n0 . n2, n1 . n3)^3 = (1 + h^2)^-3.
     for (double h : {0.1, 0.5, 1.0}) {
         const QuadQuality q = quad_quality({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, h), Vec3(0, 1, 0)});
-        EXPECT_NEAR(q.warpage, 1.0 - std::pow(1.0 + h * h, -3.0), 1e-12) << "h = " << h;
+        EXPECT_NEAR(q.warpage, std::pow(1.0 + h * h, -3.0), 1e-12) << "h = " << h;
     }
+}
+
+TEST(QuadQuality, BowtieIsFoldedOntoItself)
+{
+    // P0 (0,0) P1 (1,1) P2 (1,0) P3 (0,1): the corner normals N0 = L3 x L0 and N3 point up, N1 and N2 down, so
+    // n0 . n2 = n1 . n3 = -1 and the warpage is -1. The principal axis X2 = (0,-1) + (0,1) vanishes: skew 0 and
+    // taper VERDICT's maximum 1e30.
+    const QuadQuality q = quad_quality({Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)});
+    EXPECT_NEAR(q.warpage, -1.0, 1e-12);
+    EXPECT_EQ(q.skew, 0.0);
+    EXPECT_EQ(q.taper, 1e30);
+}
+
+TEST(QuadQuality, CollinearQuadGetsVerdictsBounds)
+{
+    // Zero area: aspect ratio and taper are capped at 1e30 (X2 = 0), warpage is 1e-30 (no corner normal),
+    // the scaled Jacobian is 0 (every signed corner area is 0), the corners are 0 and 180 degrees.
+    const QuadQuality q = quad_quality({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0), Vec3(3, 0, 0)});
+    EXPECT_EQ(q.aspect_ratio, 1e30);
+    EXPECT_EQ(q.taper, 1e30);
+    EXPECT_EQ(q.warpage, 1e-30);
+    EXPECT_EQ(q.scaled_jacobian, 0.0);
+    EXPECT_EQ(q.skew, 0.0);
+    EXPECT_NEAR(q.min_angle_deg, 0.0, 1e-9);
+    EXPECT_NEAR(q.max_angle_deg, 180.0, 1e-9);
+}
+
+TEST(QuadQuality, CollapsedQuadIsRatedAsItsTriangle)
+{
+    // P2 == P3: the triangle (0,0) (1,0) (1,1), scaled Jacobian 2/sqrt(3) |e0 x e1| / max |ei| |ej| =
+    // 2/sqrt(3) / sqrt(2), angles 45 and 90 degrees; the warpage has no normal at P3 (1e-30).
+    const QuadQuality q = quad_quality({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(1, 1, 0)});
+    EXPECT_NEAR(q.scaled_jacobian, 2.0 / std::sqrt(3.0) / std::sqrt(2.0), 1e-12);
+    EXPECT_NEAR(q.min_angle_deg, 45.0, 1e-9);
+    EXPECT_NEAR(q.max_angle_deg, 90.0, 1e-9);
+    EXPECT_EQ(q.warpage, 1e-30);
 }
 
 TEST(QuadQuality, InvariantUnderSimilarity)
@@ -102,6 +138,9 @@ TEST(QuadQuality, InvariantUnderSimilarity)
 
 TEST(QuadQuality, ZeroLengthSideIsDegenerate)
 {
+    // VERDICT: scaled Jacobian 0, and the angles it gives a quad with a zero-length side: min 360, max 0.
     const QuadQuality q = quad_quality({Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)});
     EXPECT_EQ(q.scaled_jacobian, 0.0);
+    EXPECT_EQ(q.min_angle_deg, 360.0);
+    EXPECT_EQ(q.max_angle_deg, 0.0);
 }

@@ -60,9 +60,9 @@ TEST(BuildTrimesh, RefusesBadTopologyWithoutPrinting)
 
 TEST(BuildTrimesh, AgreesWithValidateOnTheSharedBadMeshes)
 {
-    for (const char* name : {"bad_conrod_stl.obj", "bad_moebius.obj", "bad_non_manif_hole.obj",
-                             "bad_thingi37989_nonmanifold.obj", "bad_chair_soup.obj", "bad_broken_multicomp.obj",
-                             "chassis_upright.obj", "bad_bunny_zipper_holes.obj"}) {
+    for (const char* name : {"bad_conrod_stl.ply", "bad_moebius.ply", "bad_non_manif_hole.ply",
+                             "bad_thingi37989_nonmanifold.ply", "bad_chair_soup.ply", "bad_broken_multicomp.ply",
+                             "chassis_upright.ply", "bad_bunny_zipper_holes.ply"}) {
         const PolygonMesh mesh = io::read_mesh(test::data_path(name));
         const io::MeshDiagnosis d = io::validate(mesh);
         const bool buildable = d.non_manifold_edges == 0 && d.non_manifold_vertices == 0 &&

@@ -1,4 +1,4 @@
-// Validation of every shared mesh against the counts of MANIFEST.tsv (computed independently when the data was collected).
+// Validation of every mesh of data/ against the counts of MANIFEST.tsv (computed independently when the data was collected).
 #include "remesh/io/io.h"
 #include "remesh/io/validate.h"
 #include "test_meshes.h"

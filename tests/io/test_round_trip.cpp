@@ -6,8 +6,14 @@
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 using namespace remesh;
@@ -195,20 +201,113 @@ TEST_F(RoundTrip, MshHasOneElementPerTriangleOrQuadAndTheCellData)
     EXPECT_EQ(node_count, static_cast<int>(m.points.size()));
 }
 
-TEST_F(RoundTrip, VtkHasThePolygonsAndOneScalarPerCell)
+/// Reads the big-endian values that follow `header` in a legacy VTK file (`header` ends with its newline).
+template <class T>
+std::vector<T> vtk_binary_block(const std::string& text, const std::string& header, std::size_t count)
+{
+    std::vector<T> values;
+    const std::size_t at = text.find(header);
+    if (at == std::string::npos || text.size() < at + header.size() + count * sizeof(T))
+        return values;
+    const char* p = text.data() + at + header.size();
+    for (std::size_t i = 0; i < count; ++i, p += sizeof(T)) {
+        unsigned char raw[sizeof(T)];
+        std::memcpy(raw, p, sizeof(T));
+        if constexpr (std::endian::native == std::endian::little)
+            std::reverse(raw, raw + sizeof(T));
+        T v;
+        std::memcpy(&v, raw, sizeof(T));
+        values.push_back(v);
+    }
+    return values;
+}
+
+TEST_F(RoundTrip, VtkBinaryHasThePointsPolygonsAndEveryCellFieldNonFiniteValuesIncluded)
 {
     PolygonMesh m = mixed_mesh();
+    const std::size_t n = m.faces.size();
+    io::WriteOptions options; // binary by default
+    std::vector<double> energy(n, 1.25), angle(n);
+    energy[1] = std::numeric_limits<double>::quiet_NaN();
+    energy[2] = std::numeric_limits<double>::infinity();
+    for (std::size_t f = 0; f < n; ++f)
+        angle[f] = 0.1 * static_cast<double>(f) - 1.0 / 3.0;
+    options.cell_fields.push_back({"energy", energy});
+    options.cell_fields.push_back({"min angle", angle}); // the space becomes '_'
+    io::write_mesh(m, path("m.vtk"), options);
+    const std::string text = file_text(path("m.vtk"));
+    EXPECT_EQ(text.rfind("# vtk DataFile Version 3.0\n", 0), 0u);
+    EXPECT_NE(text.find("\nBINARY\nDATASET POLYDATA\n"), std::string::npos);
+
+    const auto points = vtk_binary_block<double>(text, "POINTS " + std::to_string(m.points.size()) + " double\n",
+                                                 3 * m.points.size());
+    ASSERT_EQ(points.size(), 3 * m.points.size());
+    for (std::size_t v = 0; v < m.points.size(); ++v)
+        EXPECT_EQ(Vec3(points[3 * v], points[3 * v + 1], points[3 * v + 2]), m.points[v]) << "point " << v;
+
+    std::size_t size = 0;
+    for (const auto& f : m.faces)
+        size += f.size() + 1;
+    const auto polygons =
+        vtk_binary_block<std::int32_t>(text, "POLYGONS " + std::to_string(n) + " " + std::to_string(size) + "\n", size);
+    ASSERT_EQ(polygons.size(), size);
+    std::size_t k = 0;
+    for (const auto& face : m.faces) {
+        EXPECT_EQ(polygons[k++], static_cast<std::int32_t>(face.size()));
+        for (int v : face)
+            EXPECT_EQ(polygons[k++], v);
+    }
+
+    // Every field, the region label included, is an array of one FIELD (VTK loads each array of a field).
+    EXPECT_NE(text.find("CELL_DATA " + std::to_string(n) + "\nFIELD FieldData 3\n"), std::string::npos);
+    const auto e = vtk_binary_block<double>(text, "energy 1 " + std::to_string(n) + " double\n", n);
+    const auto a = vtk_binary_block<double>(text, "min_angle 1 " + std::to_string(n) + " double\n", n);
+    const auto r = vtk_binary_block<double>(text, "region 1 " + std::to_string(n) + " double\n", n);
+    ASSERT_EQ(e.size(), n);
+    ASSERT_EQ(a.size(), n);
+    ASSERT_EQ(r.size(), n);
+    for (std::size_t f = 0; f < n; ++f) {
+        if (f == 1)
+            EXPECT_TRUE(std::isnan(e[f]));
+        else
+            EXPECT_EQ(e[f], energy[f]) << "face " << f;
+        EXPECT_EQ(a[f], angle[f]) << "face " << f;
+        EXPECT_EQ(r[f], m.face_region[f]) << "face " << f;
+    }
+}
+
+TEST_F(RoundTrip, VtkAsciiWritesFiniteFieldsAndRefusesNonFiniteOnes)
+{
+    PolygonMesh m = mixed_mesh();
+    const std::size_t n = m.faces.size();
     io::WriteOptions options;
-    options.cell_fields.push_back({"energy", std::vector<double>(m.faces.size(), 1.25)});
+    options.binary = false;
+    options.face_colors = false;
+    options.cell_fields.push_back({"energy", std::vector<double>(n, 1.25)});
     io::write_mesh(m, path("m.vtk"), options);
     const std::string text = file_text(path("m.vtk"));
     std::size_t size = 0;
     for (const auto& f : m.faces)
         size += f.size() + 1;
-    EXPECT_NE(text.find("POLYGONS " + std::to_string(m.faces.size()) + " " + std::to_string(size) + "\n"),
-              std::string::npos);
-    EXPECT_NE(text.find("CELL_DATA " + std::to_string(m.faces.size()) + "\nSCALARS energy double 1"),
-              std::string::npos);
+    EXPECT_NE(text.find("\nASCII\n"), std::string::npos);
+    EXPECT_NE(text.find("POLYGONS " + std::to_string(n) + " " + std::to_string(size) + "\n"), std::string::npos);
+    const std::string header = "CELL_DATA " + std::to_string(n) + "\nFIELD FieldData 1\nenergy 1 " + std::to_string(n) +
+                               " double\n";
+    const std::size_t at = text.find(header);
+    ASSERT_NE(at, std::string::npos);
+    std::istringstream values(text.substr(at + header.size()));
+    for (std::size_t f = 0; f < n; ++f) {
+        double v = 0;
+        ASSERT_TRUE(values >> v);
+        EXPECT_EQ(v, 1.25);
+    }
+
+    // VTK's ascii reader stops at the first "nan" or "inf": the writer refuses them and leaves no file.
+    options.cell_fields[0].values[3] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(io::write_mesh(m, path("nan.vtk"), options), InvalidInput);
+    EXPECT_FALSE(fs::exists(path("nan.vtk")));
+    options.cell_fields[0].values[3] = -std::numeric_limits<double>::infinity();
+    EXPECT_THROW(io::write_mesh(m, path("inf.vtk"), options), InvalidInput);
 }
 
 TEST_F(RoundTrip, FailedWritesLeaveNoFile)

@@ -313,7 +313,7 @@ TEST(Repair, NonManifoldInputThrowsAndIsLeftUnchanged)
 
 TEST(Repair, SharedDataWithHolesAndUnusedVerticesBecomesClean)
 {
-    PolygonMesh bunny = io::read_mesh(test::data_path("bad_bunny_zipper_holes.obj"));
+    PolygonMesh bunny = io::read_mesh(test::data_path("bad_bunny_zipper_holes.ply"));
     const io::MeshDiagnosis before = io::validate(bunny);
     const io::RepairReport report = io::repair(bunny);
     EXPECT_EQ(report.unreferenced_vertices_removed, before.unreferenced_vertices);

@@ -48,8 +48,7 @@ TEST_P(RealMeshParam, EveryRegionMapsWithoutFlipsAndSharesItsSamples)
 {
     const RealCase c = GetParam();
     const std::string path = test::data_path(c.file);
-    if (!std::filesystem::exists(path))
-        GTEST_SKIP() << path << " not found";
+    ASSERT_TRUE(std::filesystem::exists(path)) << path << " not found (REMESH_DATA_DIR)";
     const TriMesh mesh = build_trimesh(io::read_mesh(path));
     VsaOptions vsa;
     vsa.regions = c.regions;
@@ -103,8 +102,8 @@ TEST_P(RealMeshParam, EveryRegionMapsWithoutFlipsAndSharesItsSamples)
 }
 
 INSTANTIATE_TEST_SUITE_P(Cad, RealMeshParam,
-                         testing::Values(RealCase{"fandisk.obj", 30, 0.05}, RealCase{"chassis_upright.obj", 25, 0.04},
-                                         RealCase{"block.obj", 30, 0.04}),
+                         testing::Values(RealCase{"fandisk.ply", 30, 0.05}, RealCase{"chassis_upright.ply", 25, 0.04},
+                                         RealCase{"block.ply", 30, 0.04}),
                          [](const testing::TestParamInfo<RealCase>& info) {
                              std::string name = info.param.file;
                              return name.substr(0, name.find('.'));

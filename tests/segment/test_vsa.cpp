@@ -299,7 +299,7 @@ TEST(Vsa, RegionTopologyOfKnownSurfaces)
 
 TEST(Vsa, RealMeshIsPartitionedIntoDisksWithTheReportedEnergy)
 {
-    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.obj")));
+    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.ply")));
     VsaOptions options;
     options.regions = 30;
     options.max_teleports = 4;
@@ -328,7 +328,7 @@ TEST(Vsa, DeterministicForASeed)
 
 TEST(Vsa, TeleportsAndRelaxationNeverRaiseTheEnergy)
 {
-    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.obj")));
+    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.ply")));
     VsaOptions options;
     options.regions = 20;
     VsaSegmenter vsa(mesh, options);

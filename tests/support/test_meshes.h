@@ -1,4 +1,4 @@
-// Synthetic test meshes (cube, planar grid, cylinder, sphere) and paths of the shared data, for all test suites.
+// Synthetic test meshes (cube, planar grid, cylinder, sphere) and paths of the project's data/ meshes (REMESH_DATA_DIR), for all test suites.
 #pragma once
 
 #include "remesh/core/mesh.h"

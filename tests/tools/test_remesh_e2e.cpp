@@ -45,10 +45,10 @@ const Sample& fandisk()
     return s;
 }
 
-/// The paper's rocker arm (40k vertices), from the shared data.
+/// The paper's rocker arm (40k vertices), from data/.
 const Sample& rocker_arm()
 {
-    static const Sample s(test::data_path("rockerarm_40k.obj"));
+    static const Sample s(test::data_path("rockerarm_40k.ply"));
     return s;
 }
 
@@ -371,7 +371,7 @@ TEST(EndToEnd, DeterministicForSeedAndThreadCount)
 TEST(Tool, NonManifoldInputExitsOneAndWritesNothing)
 {
     const auto out = temp_path("nonmanifold.obj");
-    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path("bad_thingi37989_nonmanifold.obj") +
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path("bad_thingi37989_nonmanifold.ply") +
                             " -o " + out.string() + " --quiet 2>/dev/null";
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
@@ -385,7 +385,7 @@ TEST(Tool, EveryBrokenMeshOfTheDataIsRemeshedWithItsRepairsOrRefusedInOneLine)
     // and, where validate() finds something repairable, a non-empty list of repairs in --stats; or exit 1 with
     // one line on stderr and no output file. Nothing else (a crash is neither).
     std::ifstream manifest(test::data_path("MANIFEST.tsv"));
-    ASSERT_TRUE(manifest) << "the shared data's MANIFEST.tsv";
+    ASSERT_TRUE(manifest) << "data/MANIFEST.tsv (REMESH_DATA_DIR)";
     std::vector<std::string> names;
     for (std::string line; std::getline(manifest, line);)
         if (line.rfind("bad_", 0) == 0)

@@ -1,8 +1,14 @@
-// Gmsh MSH 4.1 ascii writer (triangles, quads, fan-triangulated polygons, $ElementData) and legacy VTK POLYDATA writer.
+// Gmsh MSH 4.1 ascii writer (triangles, quads, fan-triangulated polygons, $ElementData) and legacy VTK POLYDATA writer (binary or ascii, cell data as one FIELD).
 #include "io/text_writer.h"
 #include "io/writers.h"
+#include "remesh/core/errors.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <initializer_list>
 
 namespace remesh::io::detail {
 namespace {
@@ -132,6 +138,54 @@ void append_msh_field(std::string& out, const CellField& field, const MshElement
     out += "$EndElementData\n";
 }
 
+/// Appends the values of a legacy VTK file: ascii text (one item per line), or the big-endian binary that the
+/// format prescribes, in which NaN and infinities load as they are.
+struct VtkSink {
+    explicit VtkSink(bool binary_) : binary(binary_) {}
+
+    template <class T>
+    void put(T value)
+    {
+        if (!binary) {
+            if (!line_start)
+                out += ' ';
+            if constexpr (std::is_floating_point_v<T>)
+                append_number(out, static_cast<double>(value));
+            else
+                append_number(out, static_cast<long long>(value));
+            line_start = false;
+            return;
+        }
+        unsigned char raw[sizeof(T)];
+        std::memcpy(raw, &value, sizeof(T));
+        if constexpr (std::endian::native == std::endian::little)
+            std::reverse(raw, raw + sizeof(T));
+        out.append(reinterpret_cast<const char*>(raw), sizeof(T));
+    }
+    void put_line(std::initializer_list<double> values)
+    {
+        for (double v : values)
+            put(v);
+        end_line();
+    }
+    void end_line()
+    {
+        if (!binary)
+            out += '\n';
+        line_start = true;
+    }
+    /// A binary block ends with a newline before the next keyword.
+    void end_block()
+    {
+        if (binary)
+            out += '\n';
+    }
+
+    bool binary;
+    bool line_start = true;
+    std::string out;
+};
+
 } // namespace
 
 std::string format_msh(const PolygonMesh& mesh, const WriteOptions& options)
@@ -148,42 +202,53 @@ std::string format_msh(const PolygonMesh& mesh, const WriteOptions& options)
 
 std::string format_vtk(const PolygonMesh& mesh, const WriteOptions& options)
 {
-    std::string out = "# vtk DataFile Version 3.0\nquadmesh polygon mesh\nASCII\nDATASET POLYDATA\n";
-    out += "POINTS " + std::to_string(mesh.points.size()) + " double\n";
-    for (const Vec3& p : mesh.points) {
-        append_point(out, p);
-        out += '\n';
-    }
+    const std::vector<CellField> fields = fields_to_write(mesh, options);
+    if (!options.binary)
+        for (const CellField& field : fields)
+            for (std::size_t f = 0; f < field.values.size(); ++f)
+                if (!std::isfinite(field.values[f]))
+                    throw InvalidInput("cannot write ascii VTK: cell field '" + field.name + "' is " +
+                                       (std::isnan(field.values[f]) ? "NaN" : "infinite") + " at face " +
+                                       std::to_string(f) + " (VTK's ascii reader stops there; write binary VTK)");
+    VtkSink sink(options.binary);
+    std::string& out = sink.out;
+    out = "# vtk DataFile Version 3.0\nquadmesh polygon mesh\n";
+    out += options.binary ? "BINARY\n" : "ASCII\n";
+    out += "DATASET POLYDATA\nPOINTS " + std::to_string(mesh.points.size()) + " double\n";
+    for (const Vec3& p : mesh.points)
+        sink.put_line({p.x(), p.y(), p.z()});
+    sink.end_block();
     std::size_t size = 0;
     for (const auto& face : mesh.faces)
         size += face.size() + 1;
     out += "POLYGONS " + std::to_string(mesh.faces.size()) + " " + std::to_string(size) + "\n";
     for (const auto& face : mesh.faces) {
-        append_number(out, face.size());
-        for (int v : face) {
-            out += ' ';
-            append_number(out, v);
-        }
-        out += '\n';
+        sink.put(static_cast<std::int32_t>(face.size()));
+        for (int v : face)
+            sink.put(static_cast<std::int32_t>(v));
+        sink.end_line();
     }
-    const std::vector<CellField> fields = fields_to_write(mesh, options);
+    sink.end_block();
+    // One FIELD with every array: VTK's legacy reader loads each array of a field, while of several SCALARS it
+    // keeps only the first unless told to read all.
     if (!fields.empty())
-        out += "CELL_DATA " + std::to_string(mesh.faces.size()) + "\n";
+        out += "CELL_DATA " + std::to_string(mesh.faces.size()) + "\nFIELD FieldData " + std::to_string(fields.size()) +
+               "\n";
     for (const CellField& field : fields) {
-        out += "SCALARS " + clean_name(field.name) + " double 1\nLOOKUP_TABLE default\n";
+        out += clean_name(field.name) + " 1 " + std::to_string(field.values.size()) + " double\n";
         for (double v : field.values) {
-            append_number(out, v);
-            out += '\n';
+            sink.put(v);
+            sink.end_line();
         }
+        sink.end_block();
     }
     if (options.vertex_normals && !mesh.normals.empty()) {
         out += "POINT_DATA " + std::to_string(mesh.points.size()) + "\nNORMALS normals double\n";
-        for (const Vec3& n : mesh.normals) {
-            append_point(out, n);
-            out += '\n';
-        }
+        for (const Vec3& n : mesh.normals)
+            sink.put_line({n.x(), n.y(), n.z()});
+        sink.end_block();
     }
-    return out;
+    return std::move(out);
 }
 
 } // namespace remesh::io::detail

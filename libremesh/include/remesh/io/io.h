@@ -29,7 +29,7 @@ struct WriteOptions {
     bool face_colors = true;       ///< write per-face colors from PolygonMesh::face_region where the format allows
     bool vertex_normals = false;   ///< write PolygonMesh::normals where present and the format allows
     bool feature_edges = true;     ///< write PolygonMesh::feature_edges (OBJ 'l' lines, PLY edge elements, glTF LINES)
-    bool binary = true;            ///< PLY: binary little endian (false: ascii)
+    bool binary = true;            ///< PLY: binary little endian; VTK: binary big endian (false: ascii for both)
     std::vector<CellField> cell_fields; ///< cell data for .msh and .vtk
 };
 

@@ -12,7 +12,7 @@ namespace remesh::io {
 ///
 /// All counts are computed on the raw indexed face list (no half-edge mesh is built). A face is *usable*
 /// when its indices are in range and it has at least three distinct vertices; only usable faces take part
-/// in the edge and vertex counts. These definitions reproduce every row of ../shared/data/MANIFEST.tsv:
+/// in the edge and vertex counts. These definitions reproduce every row of data/MANIFEST.tsv:
 /// - an edge is an unordered vertex pair that is a side of a usable face; a *boundary* edge has one face,
 ///   a *non-manifold* edge more than two, an *inconsistent orientation* edge exactly two faces that
 ///   traverse it in the same direction;
