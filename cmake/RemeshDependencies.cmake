@@ -1,4 +1,4 @@
-# Finds the Debian-packaged dependencies; see ../shared/DEPENDENCIES.md for why each is found the way it is.
+# Finds the Debian-packaged dependencies; see docs/DEPENDENCIES.md for why each is found the way it is.
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(OpenMesh REQUIRED CONFIG)          # always CONFIG, never a version: Debian ships no version file
 find_package(TBB REQUIRED CONFIG)
