@@ -45,10 +45,10 @@ const Sample& fandisk()
     return s;
 }
 
-/// The paper's rocker arm (40k vertices), from the shared data.
+/// The paper's rocker arm (40k vertices), from data/.
 const Sample& rocker_arm()
 {
-    static const Sample s(test::data_path("rockerarm_40k.obj"));
+    static const Sample s(test::data_path("rockerarm_40k.ply"));
     return s;
 }
 
@@ -371,7 +371,7 @@ TEST(EndToEnd, DeterministicForSeedAndThreadCount)
 TEST(Tool, StrictRefusesANonManifoldInputInOneLineAndWritesNothing)
 {
     const auto out = temp_path("strict.obj"), err = temp_path("strict.err");
-    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path("bad_non_manif_hole.obj") +
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + test::data_path("bad_non_manif_hole.ply") +
                             " -o " + out.string() + " --strict --quiet 2>" + err.string();
     const int status = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(status));
@@ -387,10 +387,10 @@ TEST(Tool, StrictRefusesANonManifoldInputInOneLineAndWritesNothing)
 TEST(Tool, RepairWritesAnOrientedManifoldAndListsWhatItDid)
 {
     const auto out = temp_path("repaired.obj"), json = temp_path("repaired.json");
-    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " repair " + test::data_path("bad_non_manif_hole.obj") +
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " repair " + test::data_path("bad_non_manif_hole.ply") +
                             " -o " + out.string() + " --quiet --json " + json.string();
     ASSERT_EQ(std::system(cmd.c_str()), 0);
-    const io::MeshDiagnosis before = io::validate(io::read_mesh(test::data_path("bad_non_manif_hole.obj")));
+    const io::MeshDiagnosis before = io::validate(io::read_mesh(test::data_path("bad_non_manif_hole.ply")));
     ASSERT_GT(before.non_manifold_vertices, 0);
     const PolygonMesh m = io::read_mesh(out.string());
     const io::MeshDiagnosis d = io::validate(m);
