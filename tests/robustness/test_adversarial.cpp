@@ -140,13 +140,22 @@ TEST(Adversarial, LongThinCylinder)
 
 TEST(Adversarial, StripThinnerThanTheSpacing)
 {
-    // A flat 100 x 1 strip: at the default delta the spacing (5) is five times its width, refused naming delta;
-    // at a spacing of 0.8 it remeshes.
+    // A flat 100 x 1 strip: at the default delta the spacing (5) is five times its width, so the strip is remeshed on
+    // its own at half its width (two faces across) instead of refused; with a given segmentation it cannot be, and
+    // the refusal names delta. At a spacing of 0.8 it remeshes as it is.
     const PolygonMesh strip = test::make_grid(100, 2, 100.0, 1.0);
+    const Outcome apart = remesh_input(strip);
+    expect_valid_remesh(apart);
+    ASSERT_TRUE(apart.result);
+    EXPECT_EQ(apart.result->components_remeshed_apart, 1);
+    EXPECT_EQ(apart.result->components_kept_as_triangles, 0);
+    EXPECT_GT(apart.result->mesh.faces.size(), 2u * 100u / 2u); // about 100 / 0.5 along it, 2 across
+    RemeshOptions given;
+    given.segmentation = std::vector<int>(strip.faces.size(), 0);
     EXPECT_THROW(
         {
             try {
-                remesh::remesh(build_trimesh(strip), RemeshOptions{});
+                remesh::remesh(build_trimesh(strip), given);
             } catch (const InvalidInput& e) {
                 EXPECT_NE(std::string(e.what()).find("thinner"), std::string::npos) << e.what();
                 EXPECT_NE(std::string(e.what()).find("delta"), std::string::npos) << e.what();
@@ -156,7 +165,10 @@ TEST(Adversarial, StripThinnerThanTheSpacing)
         InvalidInput);
     RemeshOptions fine;
     fine.delta = 0.008;
-    expect_valid_remesh(remesh_input(strip, fine));
+    const Outcome whole = remesh_input(strip, fine);
+    expect_valid_remesh(whole);
+    ASSERT_TRUE(whole.result);
+    EXPECT_EQ(whole.result->components_remeshed_apart, 0);
 }
 
 TEST(Adversarial, SliversAndNeedles) { expect_valid_remesh(remesh_input(make_needle_square(200))); }

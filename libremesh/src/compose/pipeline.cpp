@@ -440,8 +440,10 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
         {
             StageProgress progress(options.progress, "compose", n);
             std::vector<PairingResult> paired(n);
+            std::vector<int> bridges(n, 0);
             for_each_region(n, [&](int r) {
                 RegionMesh2D& m = res.selections[r].mesh;
+                bridges[r] = split_bridged_faces(m); // an annulus face no curve reached is no polygon: split it
                 if (options.pair_irregular_faces)
                     paired[r] = pair_irregular_faces(m, pairing);
                 relax(m);
@@ -457,6 +459,8 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
                 }
                 progress.step();
             });
+            for (int b : bridges)
+                res.bridged_faces_split += b;
             for (const PairingResult& p : paired) {
                 res.faces_paired += p.pairs;
                 res.faces_split += p.splits;
@@ -466,6 +470,7 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
         stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
         stitch.collapse_length = options.collapse_fraction * spacing;
         res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
+        res.bridged_faces_split += split_pinched_faces(res.mesh);
         if (options.pair_irregular_faces && options.pair_across_regions)
             res.faces_paired_across = pair_odd_faces_across_regions(res.mesh, pairing).pairs;
         res.folded_quads_split = split_folded_quads(res.mesh);

@@ -1,0 +1,198 @@
+// Splitting of region faces that visit a vertex twice (an annulus left unconnected by the curve selection: a bridge, or a hole touching the outer boundary) into simple polygons, before lifting (paper Section 7).
+#include "remesh/meshing/meshing.h"
+
+#include <optional>
+#include <unordered_map>
+
+namespace remesh {
+namespace {
+
+/// Twice the signed area of a polygon, its points' plane coordinates given by uv(vertex).
+template <typename Uv>
+double doubled_area_2d(const Uv& uv, const std::vector<int>& face)
+{
+    double area = 0.0;
+    for (std::size_t i = 0; i < face.size(); ++i)
+        area += cross2(uv(face[i]), uv(face[(i + 1) % face.size()]));
+    return area;
+}
+
+using FacePair = std::optional<std::pair<std::vector<int>, std::vector<int>>>;
+
+/// Whether the open segments p q and r s cross (touching at an end point does not count).
+bool segments_cross(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s)
+{
+    const double d1 = cross2(q - p, r - p), d2 = cross2(q - p, s - p);
+    const double d3 = cross2(s - r, p - r), d4 = cross2(s - r, q - r);
+    return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+/// The position of a side traversed the other way later in the cycle: face[i] -> face[i+1] and face[j] -> face[j+1]
+/// with face[j] = face[i+1] and face[j+1] = face[i].
+std::optional<std::pair<int, int>> find_bridge(const std::vector<int>& face)
+{
+    const int n = static_cast<int>(face.size());
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            if (face[j] == face[(i + 1) % n] && face[(j + 1) % n] == face[i])
+                return std::make_pair(i, j);
+    return std::nullopt;
+}
+
+/// Two simple polygons for a bridged face, or nothing when no chord fits.
+template <typename Uv>
+FacePair split_at_bridge(const Uv& uv, const std::vector<int>& face, int i, int j)
+{
+    const int n = static_cast<int>(face.size());
+    // The cycle is a O[1..] a b I[1..] b (a): outer loop O from a, inner loop I from b, the bridge a - b twice.
+    std::vector<int> outer, inner;
+    for (int k = j + 1; k != i + n + 1 && static_cast<int>(outer.size()) < n; ++k)
+        outer.push_back(face[k % n]);
+    outer.pop_back(); // face[i] = a again
+    for (int k = i + 1; k < j; ++k)
+        inner.push_back(face[k]);
+    const int ko = static_cast<int>(outer.size()), ki = static_cast<int>(inner.size());
+    if (ko < 2 || ki < 2)
+        return std::nullopt;
+    FacePair best;
+    double best_length = kInf;
+    for (int x = 1; x < ko; ++x)
+        for (int y = 1; y < ki; ++y) {
+            const int o = outer[x], in = inner[y];
+            if (o == in)
+                continue;
+            const double length = (uv(o) - uv(in)).norm();
+            if (!(length < best_length))
+                continue;
+            bool crosses = false;
+            for (int k = 0; k < n && !crosses; ++k) {
+                const int a = face[k], b = face[(k + 1) % n];
+                if (a != o && a != in && b != o && b != in)
+                    crosses = segments_cross(uv(o), uv(in), uv(a), uv(b));
+            }
+            if (crosses)
+                continue;
+            // P1 = O[0..x] I[y..] I[0]; P2 = O[x..] O[0] I[0..y].
+            std::vector<int> first(outer.begin(), outer.begin() + x + 1), second(outer.begin() + x, outer.end());
+            first.insert(first.end(), inner.begin() + y, inner.end());
+            first.push_back(inner[0]);
+            second.push_back(outer[0]);
+            second.insert(second.end(), inner.begin(), inner.begin() + y + 1);
+            if (!(doubled_area_2d(uv, first) > 0.0) || !(doubled_area_2d(uv, second) > 0.0))
+                continue;
+            best_length = length;
+            best.emplace(std::move(first), std::move(second));
+        }
+    return best;
+}
+
+/// The first two positions of a vertex that the face visits twice.
+std::optional<std::pair<int, int>> find_pinch(const std::vector<int>& face)
+{
+    const int n = static_cast<int>(face.size());
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+            if (face[i] == face[j])
+                return std::make_pair(i, j);
+    return std::nullopt;
+}
+
+/// Two simple polygons for a face that touches itself at one vertex v (v A v B: a hole whose boundary meets the
+/// outer one at v), by the shortest chord from A to B that crosses none of its sides, or nothing.
+template <typename Uv>
+FacePair split_at_pinch(const Uv& uv, const std::vector<int>& face, int i, int j)
+{
+    const int n = static_cast<int>(face.size());
+    const int v = face[i];
+    std::vector<int> a(face.begin() + i + 1, face.begin() + j), b;
+    for (int k = j + 1; k < i + n; ++k)
+        b.push_back(face[k % n]);
+    FacePair best;
+    double best_length = kInf;
+    for (std::size_t x = 0; x < a.size(); ++x)
+        for (std::size_t y = 0; y < b.size(); ++y) {
+            const int p = a[x], q = b[y];
+            const double length = (uv(p) - uv(q)).norm();
+            if (p == q || p == v || q == v || !(length < best_length))
+                continue;
+            bool crosses = false;
+            for (int k = 0; k < n && !crosses; ++k) {
+                const int s = face[k], t = face[(k + 1) % n];
+                if (s != p && s != q && t != p && t != q)
+                    crosses = segments_cross(uv(p), uv(q), uv(s), uv(t));
+            }
+            if (crosses)
+                continue;
+            // A[x..] v B[..y] and v A[..x] B[y..].
+            std::vector<int> first(a.begin() + x, a.end()), second{v};
+            first.push_back(v);
+            first.insert(first.end(), b.begin(), b.begin() + y + 1);
+            second.insert(second.end(), a.begin(), a.begin() + x + 1);
+            second.insert(second.end(), b.begin() + y, b.end());
+            if (first.size() < 3 || second.size() < 3 || !(doubled_area_2d(uv, first) > 0.0) ||
+                !(doubled_area_2d(uv, second) > 0.0))
+                continue;
+            best_length = length;
+            best.emplace(std::move(first), std::move(second));
+        }
+    return best;
+}
+
+/// Splits faces[f] until it visits no vertex twice (or no chord fits); returns the chords added, the new parts at
+/// the end of faces.
+template <typename Uv>
+int split_face(std::vector<std::vector<int>>& faces, std::size_t f, const Uv& uv)
+{
+    int chords = 0;
+    while (true) { // a face of several holes has a bridge or pinch for each
+        FacePair parts;
+        if (const auto bridge = find_bridge(faces[f]))
+            parts = split_at_bridge(uv, faces[f], bridge->first, bridge->second);
+        else if (const auto pinch = find_pinch(faces[f]))
+            parts = split_at_pinch(uv, faces[f], pinch->first, pinch->second);
+        if (!parts)
+            return chords;
+        faces[f] = std::move(parts->first);
+        faces.push_back(std::move(parts->second));
+        ++chords;
+    }
+}
+
+} // namespace
+
+int split_bridged_faces(RegionMesh2D& mesh)
+{
+    const auto uv = [&](int v) -> const Vec2& { return mesh.points[v].uv; };
+    int chords = 0;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+        chords += split_face(mesh.faces, f, uv);
+    return chords;
+}
+
+int split_pinched_faces(PolygonMesh& mesh)
+{
+    int chords = 0;
+    const bool regions = mesh.face_region.size() == mesh.faces.size();
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        if (!find_pinch(mesh.faces[f]))
+            continue;
+        // The face in its best-fit plane: Newell's normal, two axes across it, coordinates relative to a corner.
+        const Vec3 normal = doubled_vector_area(mesh.points, mesh.faces[f]).normalized();
+        if (!normal.allFinite())
+            continue;
+        const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
+        const Vec3 origin = mesh.points[mesh.faces[f][0]];
+        std::unordered_map<int, Vec2> plane;
+        for (int p : mesh.faces[f])
+            plane[p] = Vec2((mesh.points[p] - origin).dot(u), (mesh.points[p] - origin).dot(v));
+        const std::size_t before = mesh.faces.size();
+        const int added = split_face(mesh.faces, f, [&](int p) -> const Vec2& { return plane.at(p); });
+        chords += added;
+        if (regions)
+            mesh.face_region.resize(mesh.faces.size(), mesh.face_region[f]);
+        (void)before;
+    }
+    return chords;
+}
+
+} // namespace remesh
