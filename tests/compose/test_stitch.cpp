@@ -189,3 +189,76 @@ TEST(Stitch, EdgeCounts)
     // Edge 0-2 is in three faces; 0->1->2 and 0->2->1 use edges in both directions.
     EXPECT_GT(count_non_manifold_edges(m), 0);
 }
+
+namespace {
+
+/// Two regions that both join samples 0 and 2 by a chord inside them (two regions meeting along two arcs at a narrow
+/// place): a square 0 1 2 3 split by the chord 0 - 2 in each.
+TEST(SeparateSharedChords, TheSecondRegionsChordGetsALiftedMidpoint)
+{
+    std::vector<RegionDomain> domains(2);
+    std::vector<RegionMesh2D> meshes(2);
+    const std::vector<Vec2> corners = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int r = 0; r < 2; ++r) {
+        domains[r].region = r;
+        domains[r].loops.resize(1);
+        for (int i = 0; i < 4; ++i) {
+            BoundaryPoint p;
+            p.uv = corners[i];
+            p.sample = r == 0 ? i : (4 - i) % 4; // the second region walks the samples the other way
+            domains[r].loops[0].points.push_back(p);
+            meshes[r].points.push_back({corners[i], 0, i});
+        }
+        meshes[r].faces = {{0, 1, 2}, {0, 2, 3}};
+    }
+    std::vector<LiftedRegion> lifted(2);
+    std::vector<RegionMesh2D*> pointers;
+    for (int r = 0; r < 2; ++r) {
+        lifted[r].domain = &domains[r];
+        lifted[r].mesh = &meshes[r];
+        for (const Vec2& c : corners)
+            lifted[r].positions.emplace_back(c.x(), c.y(), r);
+        pointers.push_back(&meshes[r]);
+    }
+    std::vector<std::pair<int, Vec2>> lifts;
+    const int added = separate_shared_chords(pointers, lifted, [&](int r, const Vec2& uv) {
+        lifts.emplace_back(r, uv);
+        return Vec3(uv.x(), uv.y(), 10.0 + r);
+    });
+    EXPECT_EQ(added, 1);
+    ASSERT_EQ(lifts.size(), 1u);
+    EXPECT_EQ(lifts[0].first, 1);
+    EXPECT_TRUE(lifts[0].second.isApprox(Vec2(0.5, 0.5)));
+    EXPECT_EQ(meshes[0].faces, (std::vector<std::vector<int>>{{0, 1, 2}, {0, 2, 3}})); // the first keeps its chord
+    ASSERT_EQ(meshes[1].points.size(), 5u);
+    EXPECT_EQ(meshes[1].points[4].loop, -1);
+    EXPECT_EQ(lifted[1].positions.size(), 5u);
+    EXPECT_EQ(meshes[1].faces, (std::vector<std::vector<int>>{{0, 1, 2, 4}, {0, 4, 2, 3}}));
+}
+
+TEST(SeparateSharedChords, ArcSidesAreLeftAlone)
+{
+    // The same two squares without chords: their shared sides are used once per region and stay.
+    std::vector<RegionDomain> domains(2);
+    std::vector<RegionMesh2D> meshes(2);
+    std::vector<LiftedRegion> lifted(2);
+    std::vector<RegionMesh2D*> pointers;
+    for (int r = 0; r < 2; ++r) {
+        domains[r].loops.resize(1);
+        for (int i = 0; i < 4; ++i) {
+            BoundaryPoint p;
+            p.sample = r == 0 ? i : (4 - i) % 4;
+            domains[r].loops[0].points.push_back(p);
+            meshes[r].points.push_back({Vec2(i, 0), 0, i});
+        }
+        meshes[r].faces = {{0, 1, 2, 3}};
+        lifted[r].domain = &domains[r];
+        lifted[r].mesh = &meshes[r];
+        lifted[r].positions.assign(4, Vec3::Zero());
+        pointers.push_back(&meshes[r]);
+    }
+    EXPECT_EQ(separate_shared_chords(pointers, lifted, [](int, const Vec2&) { return Vec3::Zero(); }), 0);
+    EXPECT_EQ(meshes[1].faces, (std::vector<std::vector<int>>{{0, 1, 2, 3}}));
+}
+
+} // namespace

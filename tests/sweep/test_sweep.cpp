@@ -63,11 +63,6 @@ void expect_oriented_manifold(const PolygonMesh& m, bool closed)
     EXPECT_EQ(inverted_quads(m), 0);
 }
 
-// Known open failures of the pipeline (not of the repair), left out until they are fixed: the feline at delta 7%
-// stitches a region mesh with 3 non-manifold edges (TopologyError); the bunny at 3% and the fandisk at 9% come out
-// with a boundary loop of 8 edges (the bunny also with a pinched vertex and a degenerate face).
-const std::set<std::pair<std::string, int>> kKnownPipelineFailures = {{"feline", 7}, {"bunny_closed", 3}, {"fandisk", 9}};
-
 TEST(Sweep, EveryCleanMeshAtFourSpacingsGivesAClosedManifoldWithoutInvertedQuads)
 {
     const std::vector<std::string> files = manifest_files({"cad", "organic"});
@@ -76,10 +71,7 @@ TEST(Sweep, EveryCleanMeshAtFourSpacingsGivesAClosedManifoldWithoutInvertedQuads
         const PolygonMesh input = io::read_mesh(test::data_path(file));
         ASSERT_EQ(io::validate(input).boundary_edges, 0) << file << ": the sweep's meshes are closed";
         const TriMesh mesh = build_trimesh(input);
-        const std::string model = file.substr(0, file.find('.'));
         for (int percent : {3, 4, 7, 9}) {
-            if (kKnownPipelineFailures.count({model, percent}))
-                continue;
             SCOPED_TRACE(file + " at delta " + std::to_string(percent) + "%");
             RemeshOptions options;
             options.delta = percent / 100.0;
@@ -92,14 +84,13 @@ TEST(Sweep, EveryCleanMeshAtFourSpacingsGivesAClosedManifoldWithoutInvertedQuads
 
 TEST(Sweep, EveryBrokenMeshIsRepairedAndRemeshedCloseToItsInput)
 {
-    // Known open failures of the pipeline on repaired meshes, left out until they are fixed:
-    // bad_thingi37989_nonmanifold, repaired into 100 sheets, stitches a region mesh with non-manifold edges
-    // (TopologyError); bad_broken_multicomp's 89 sheets come out with 13 pinched vertices. The 202K-face dragon is
-    // too large for a test.
+    // Known open failure of the pipeline on a repaired mesh, left out until it is fixed: bad_thingi37989_nonmanifold,
+    // repaired into 100 sheets, stitches a region's chord onto an arc of two other regions (TopologyError). The
+    // 202K-face dragon is measured by scripts/repair-table.
     std::vector<std::string> files = manifest_files({"bad-input"});
     ASSERT_GE(files.size(), 8u);
     for (const std::string& file : files) {
-        if (file.rfind("bad_thingi37989", 0) == 0 || file.rfind("bad_broken_multicomp", 0) == 0)
+        if (file.rfind("bad_thingi37989", 0) == 0)
             continue;
         SCOPED_TRACE(file);
         const PolygonMesh input = io::read_mesh(test::data_path(file));

@@ -466,6 +466,14 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
                 res.faces_split += p.splits;
             }
         }
+        {
+            std::vector<RegionMesh2D*> meshes(n);
+            for (int r = 0; r < n; ++r)
+                meshes[r] = &res.selections[r].mesh;
+            res.shared_chords_split = separate_shared_chords(meshes, lifted, [&](int r, const Vec2& uv) {
+                return RegionLifter(input, res.param.params[r]).lift(uv);
+            });
+        }
         StitchOptions stitch;
         stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
         stitch.collapse_length = options.collapse_fraction * spacing;

@@ -158,6 +158,38 @@ int split_face(std::vector<std::vector<int>>& faces, std::size_t f, const Uv& uv
     }
 }
 
+/// For a face too far from planar for a chord test in its plane: the shortest chord in 3D between the two loops at
+/// its first pinch, each part with three vertices at least (combinatorially a split; the parts may be bent).
+FacePair split_at_pinch_3d(const std::vector<Vec3>& points, const std::vector<int>& face)
+{
+    const auto pinch = find_pinch(face);
+    if (!pinch)
+        return std::nullopt;
+    const auto [i, j] = *pinch;
+    const int n = static_cast<int>(face.size());
+    FacePair best;
+    double best_length = kInf;
+    for (int x = i + 1; x < j; ++x)
+        for (int k = j + 1; k < i + n; ++k) {
+            const int p = face[x], q = face[k % n];
+            const double length = (points[p] - points[q]).norm();
+            if (p == q || !(length < best_length))
+                continue;
+            std::vector<int> first, second;
+            for (int t = x; t != k; ++t) // p ... v ... q
+                first.push_back(face[t % n]);
+            first.push_back(q);
+            for (int t = k; t != x + n; ++t) // q ... v ... p
+                second.push_back(face[t % n]);
+            second.push_back(p);
+            if (first.size() < 3 || second.size() < 3)
+                continue;
+            best_length = length;
+            best.emplace(std::move(first), std::move(second));
+        }
+    return best;
+}
+
 } // namespace
 
 int split_bridged_faces(RegionMesh2D& mesh)
@@ -178,19 +210,25 @@ int split_pinched_faces(PolygonMesh& mesh)
             continue;
         // The face in its best-fit plane: Newell's normal, two axes across it, coordinates relative to a corner.
         const Vec3 normal = doubled_vector_area(mesh.points, mesh.faces[f]).normalized();
-        if (!normal.allFinite())
-            continue;
-        const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
-        const Vec3 origin = mesh.points[mesh.faces[f][0]];
-        std::unordered_map<int, Vec2> plane;
-        for (int p : mesh.faces[f])
-            plane[p] = Vec2((mesh.points[p] - origin).dot(u), (mesh.points[p] - origin).dot(v));
         const std::size_t before = mesh.faces.size();
-        const int added = split_face(mesh.faces, f, [&](int p) -> const Vec2& { return plane.at(p); });
-        chords += added;
+        if (normal.allFinite()) {
+            const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
+            const Vec3 origin = mesh.points[mesh.faces[f][0]];
+            std::unordered_map<int, Vec2> plane;
+            for (int p : mesh.faces[f])
+                plane[p] = Vec2((mesh.points[p] - origin).dot(u), (mesh.points[p] - origin).dot(v));
+            chords += split_face(mesh.faces, f, [&](int p) -> const Vec2& { return plane.at(p); });
+        }
+        // What no chord in the plane could split (a face bent too far from its plane) is split in 3D.
+        for (std::size_t g = f; g < mesh.faces.size(); g = g == f ? before : g + 1) { // the face and its new parts
+            while (auto parts = split_at_pinch_3d(mesh.points, mesh.faces[g])) {
+                mesh.faces[g] = std::move(parts->first);
+                mesh.faces.push_back(std::move(parts->second));
+                ++chords;
+            }
+        }
         if (regions)
             mesh.face_region.resize(mesh.faces.size(), mesh.face_region[f]);
-        (void)before;
     }
     return chords;
 }

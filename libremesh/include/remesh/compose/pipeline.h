@@ -77,6 +77,8 @@ struct RemeshResult {
     int folded_quads_split = 0; ///< quads that lifting folded in 3D (scaled Jacobian <= 0), split into two triangles
     int bridged_faces_split = 0; ///< chords added to region faces around a hole that no selected curve reached
                                  ///< (split_bridged_faces)
+    int shared_chords_split = 0; ///< chords of two regions between the same two samples, given a midpoint in one
+                                 ///< (separate_shared_chords)
     int faces_paired = 0;       ///< pairs of neighbouring triangles / pentagons replaced by quads (pair_irregular_faces)
     int faces_split = 0;        ///< faces of 6 or 8 vertices (T-joints included) split into quads (pair_irregular_faces)
     int faces_paired_across = 0; ///< pairs of odd faces of two regions, across a non-feature arc, replaced by quads

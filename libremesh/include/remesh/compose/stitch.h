@@ -6,6 +6,7 @@
 #include "remesh/param/domain.h"
 #include "remesh/selection/selection.h"
 
+#include <functional>
 #include <vector>
 
 namespace remesh {
@@ -34,6 +35,14 @@ struct StitchOptions {
 /// collapsed. Throws TopologyError if the result is not an oriented 2-manifold.
 PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGraph& graph,
                            const std::vector<LiftedRegion>& regions, const StitchOptions& options = {});
+
+/// Pairs of boundary samples that faces of several regions join by an edge inside each (two regions that meet along
+/// two arcs at a narrow place, each with a chord between the same two samples): stitched, that edge would have four
+/// faces. The chord of every such region gets a midpoint vertex (lifted by lift(region, uv)), except where the pair is
+/// also a boundary edge of a region, and except the first region's otherwise. `meshes[r]` is the mesh that
+/// `regions[r].mesh` points to. Returns the number of midpoints added.
+int separate_shared_chords(const std::vector<RegionMesh2D*>& meshes, std::vector<LiftedRegion>& regions,
+                           const std::function<Vec3(int, const Vec2&)>& lift);
 
 /// Per arc: whether it runs along a sharp feature of the input (mean dihedral angle of its mesh edges
 /// above `feature_angle_deg`). Arcs along the mesh boundary are not features.

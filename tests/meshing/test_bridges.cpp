@@ -1,0 +1,110 @@
+// Tests of the splitting of faces that visit a vertex twice (split_bridged_faces, split_pinched_faces), against independent counts of the faces, their areas and their sides (paper Section 7).
+#include "remesh/io/validate.h"
+#include "remesh/meshing/meshing.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+namespace remesh {
+namespace {
+
+double bridged_face_area(const RegionMesh2D& m, const std::vector<int>& f)
+{
+    double a = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+        a += cross2(m.points[f[i]].uv, m.points[f[(i + 1) % f.size()]].uv);
+    return 0.5 * a;
+}
+
+/// Every face simple and counter-clockwise, every side used once each way at most (an oriented manifold).
+void expect_simple_ccw_manifold(const RegionMesh2D& m)
+{
+    std::map<std::pair<int, int>, int> directed;
+    for (const auto& f : m.faces) {
+        EXPECT_EQ(std::set<int>(f.begin(), f.end()).size(), f.size()) << "a face visits a vertex twice";
+        EXPECT_GT(bridged_face_area(m, f), 0.0);
+        for (std::size_t i = 0; i < f.size(); ++i)
+            {
+                const std::pair<int, int> side(f[i], f[(i + 1) % f.size()]);
+                EXPECT_EQ(++directed[side], 1);
+            }
+    }
+}
+
+/// A square annulus: outer loop 0-3 (counter-clockwise), hole 4-7 (clockwise), one face around the hole joined to
+/// the outer loop by the bridge 0 - 4, as the selection leaves it when no curve reaches the hole.
+RegionMesh2D bridged_annulus()
+{
+    RegionMesh2D m;
+    for (const Vec2& p : {Vec2(0, 0), Vec2(4, 0), Vec2(4, 4), Vec2(0, 4)})
+        m.points.push_back({p, 0, static_cast<int>(m.points.size())});
+    for (const Vec2& p : {Vec2(1, 1), Vec2(1, 3), Vec2(3, 3), Vec2(3, 1)})
+        m.points.push_back({p, 1, static_cast<int>(m.points.size()) - 4});
+    m.faces = {{0, 1, 2, 3, 0, 4, 5, 6, 7, 4}};
+    return m;
+}
+
+TEST(SplitBridgedFaces, AnnulusFaceBecomesTwoSimplePolygonsOfTheSameArea)
+{
+    RegionMesh2D m = bridged_annulus();
+    const double before = bridged_face_area(m, m.faces[0]); // the bridge cancels: 16 - 4
+    ASSERT_DOUBLE_EQ(before, 12.0);
+    EXPECT_EQ(split_bridged_faces(m), 1);
+    ASSERT_EQ(m.faces.size(), 2u);
+    expect_simple_ccw_manifold(m);
+    EXPECT_DOUBLE_EQ(bridged_face_area(m, m.faces[0]) + bridged_face_area(m, m.faces[1]), before);
+    EXPECT_EQ(m.points.size(), 8u); // a chord, no new point
+}
+
+TEST(SplitBridgedFaces, HoleTouchingTheOuterLoopAtOneVertex)
+{
+    // Outer square 0-3 and a triangular hole 0 5 4 that touches it at corner 0: the face is 0 1 2 3 0 4 5.
+    RegionMesh2D m;
+    for (const Vec2& p : {Vec2(0, 0), Vec2(4, 0), Vec2(4, 4), Vec2(0, 4), Vec2(2, 1), Vec2(1, 2)})
+        m.points.push_back({p, -1, -1});
+    m.faces = {{0, 1, 2, 3, 0, 5, 4}};
+    const double before = bridged_face_area(m, m.faces[0]);
+    EXPECT_EQ(split_bridged_faces(m), 1);
+    ASSERT_EQ(m.faces.size(), 2u);
+    expect_simple_ccw_manifold(m);
+    EXPECT_DOUBLE_EQ(bridged_face_area(m, m.faces[0]) + bridged_face_area(m, m.faces[1]), before);
+}
+
+TEST(SplitBridgedFaces, SimpleFacesAreLeftAsTheyAre)
+{
+    RegionMesh2D m = bridged_annulus();
+    m.faces = {{0, 1, 2, 3}};
+    EXPECT_EQ(split_bridged_faces(m), 0);
+    EXPECT_EQ(m.faces, (std::vector<std::vector<int>>{{0, 1, 2, 3}}));
+}
+
+TEST(SplitPinchedFaces, StitchedFaceTouchingItselfIsSplitInItsPlane)
+{
+    // The same pinched face in 3D, tilted out of z = 0, with a region label that both parts keep, and the face of
+    // the region in its hole (0 4 5), which touches the outer loop at vertex 0.
+    PolygonMesh m;
+    for (const Vec3& p : {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(4, 4, 4), Vec3(0, 4, 4), Vec3(2, 1, 1), Vec3(1, 2, 2)})
+        m.points.push_back(p);
+    m.faces = {{0, 1, 2, 3, 0, 5, 4}, {0, 4, 5}};
+    m.face_region = {7, 8};
+    const Vec3 before = doubled_vector_area(m.points, m.faces[0]);
+    EXPECT_EQ(split_pinched_faces(m), 1);
+    ASSERT_EQ(m.faces.size(), 3u);
+    EXPECT_EQ(m.faces[1], (std::vector<int>{0, 4, 5}));
+    EXPECT_EQ(m.face_region, (std::vector<int>{7, 8, 7}));
+    Vec3 after = Vec3::Zero();
+    for (const auto& f : {m.faces[0], m.faces[2]}) {
+        EXPECT_EQ(std::set<int>(f.begin(), f.end()).size(), f.size());
+        after += doubled_vector_area(m.points, f);
+        EXPECT_GT(doubled_vector_area(m.points, f).dot(before), 0.0) << "a part turned over";
+    }
+    EXPECT_LT((after - before).norm(), 1e-12);
+    const io::MeshDiagnosis d = io::validate(m);
+    EXPECT_EQ(d.non_manifold_vertices, 0);
+    EXPECT_EQ(d.inconsistent_orientation_edges, 0);
+}
+
+} // namespace
+} // namespace remesh
