@@ -12,6 +12,9 @@ foreach(name ${REMESH_FUZZ_TARGETS})
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
+# The check target also runs the CGAL repair stage on what it reads.
+target_link_libraries(fuzz_check PRIVATE remesh_repair)
+
 # The whole remesh path on fuzzed OBJ input (slow per input: remesh runs every stage).
 add_executable(fuzz_remesh fuzz_remesh.cpp)
 target_include_directories(fuzz_remesh PRIVATE ${PROJECT_SOURCE_DIR}/libremesh/src)

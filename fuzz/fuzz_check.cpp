@@ -2,6 +2,7 @@
 #include "fuzz_common.h"
 
 #include "remesh/io/validate.h"
+#include "remesh/repair/repair.h"
 
 namespace {
 
@@ -55,6 +56,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             (void)remesh::build_trimesh(repaired);
     } catch (const remesh::InvalidInput&) {
     } catch (const remesh::TopologyError&) {
+    }
+
+    // The repair stage (remesh/repair/repair.h) that `remesh` runs by default: an oriented manifold or a typed error.
+    if (d.faces > 0 && d.non_finite_coordinates == 0 && d.out_of_range_indices == 0) {
+        try {
+            const remesh::RepairResult r = remesh::repair_mesh(m);
+            const remesh::io::MeshDiagnosis after = remesh::io::validate(r.mesh);
+            require(after.non_manifold_edges == 0 && after.non_manifold_vertices == 0, "repair_mesh left a non-manifold mesh");
+            require(after.inconsistent_orientation_edges == 0 && after.orientable, "repair_mesh left an inconsistent orientation");
+        } catch (const remesh::InvalidInput&) {
+        } catch (const remesh::TopologyError&) {
+        }
     }
     return 0;
 }

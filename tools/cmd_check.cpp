@@ -1,8 +1,10 @@
-// quadmesh check: reads a mesh and prints its diagnosis (counts of every problem); exit 0 clean, 1 problems, 2 unreadable.
+// quadmesh check: reads a mesh and prints its diagnosis (counts of every problem) and what repair would do; exit 0 clean, 1 problems, 2 unreadable.
 #include "commands.h"
+#include "input.h"
 
 #include "remesh/io/io.h"
 #include "remesh/io/validate.h"
+#include "remesh/repair/repair.h"
 
 #include <nlohmann/json.hpp>
 
@@ -87,14 +89,42 @@ void print_text(const std::string& path, const remesh::PolygonMesh& mesh, const 
     std::cout << (d.is_clean_manifold() ? "clean manifold mesh\n" : "the mesh has problems\n");
 }
 
+/// What `quadmesh repair` (and so `remesh`) would do to the mesh: its list of repairs, or why it cannot.
+nlohmann::json repair_preview(const remesh::PolygonMesh& mesh, const remesh::io::MeshDiagnosis& d)
+{
+    if (d.faces == 0 || d.non_finite_coordinates > 0 || d.out_of_range_indices > 0)
+        return {{"possible", false}, {"messages", {"the mesh has no faces, non-finite coordinates or indices out of range"}}};
+    try {
+        nlohmann::json j = repair_json(remesh::repair_mesh(mesh));
+        j["possible"] = true;
+        return j;
+    } catch (const remesh::Error& e) {
+        return {{"possible", false}, {"messages", {e.what()}}};
+    }
+}
+
 int run_check(const CheckArgs& args)
 {
     const remesh::PolygonMesh mesh = remesh::io::read_mesh(args.input);
     const remesh::io::MeshDiagnosis d = remesh::io::validate(mesh);
-    if (args.json)
-        std::cout << diagnosis_json(args.input, mesh, d).dump(2) << "\n";
-    else
+    const nlohmann::json repair = repair_preview(mesh, d);
+    if (args.json) {
+        nlohmann::json j = diagnosis_json(args.input, mesh, d);
+        j["repair"] = repair;
+        std::cout << j.dump(2) << "\n";
+    } else {
         print_text(args.input, mesh, d);
+        const auto& lines = repair["messages"];
+        if (!repair["possible"].get<bool>())
+            std::cout << "repair is not possible: " << lines[0].get<std::string>() << "\n";
+        else if (lines.empty())
+            std::cout << "repair would change nothing\n";
+        else {
+            std::cout << "what repair (and remesh) would do:\n";
+            for (const auto& line : lines)
+                std::cout << "  - " << line.get<std::string>() << "\n";
+        }
+    }
     return d.is_clean_manifold() ? 0 : 1;
 }
 
@@ -104,8 +134,8 @@ Command register_check(CLI::App& parent)
 {
     auto args = std::make_shared<CheckArgs>();
     Command cmd;
-    cmd.app = parent.add_subcommand("check", "Diagnose a mesh (.obj .off .ply .stl): exit 0 if it is a clean manifold, "
-                                             "1 if it has problems, 2 if it cannot be read");
+    cmd.app = parent.add_subcommand("check", "Diagnose a mesh (.obj .off .ply .stl) and say what repair would do: exit 0 if it "
+                                             "is a clean manifold, 1 if it has problems, 2 if it cannot be read");
     cmd.app->add_option("mesh", args->input, "the mesh file")->required();
     cmd.app->add_flag("--json", args->json, "print the diagnosis as JSON");
     cmd.run = [args] { return run_check(*args); };
