@@ -79,8 +79,20 @@ if(REMESH_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
+# The install: libraries, headers, the quadmesh tool and a relocatable CMake package (every path relative to the
+# prefix), so that another project can find_package(remesh) and link remesh::remesh; examples/consumer is one,
+# built against the installed tree by the test Install.ConsumerBuildsAgainstTheMovedPackage.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+# The installed targets keep the names of the in-tree aliases: remesh::remesh, remesh::<stage>, remesh::evaluation.
+foreach(target ${REMESH_STAGE_TARGETS})
+  string(REGEX REPLACE "^remesh_" "" stage ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${stage})
+endforeach()
+set_target_properties(remesh_evaluation PROPERTIES EXPORT_NAME evaluation)
+if(TARGET quadmesh)
+  install(TARGETS quadmesh RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(TARGETS remesh ${REMESH_STAGE_TARGETS} remesh_evaluation EXPORT remeshTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -91,4 +103,4 @@ configure_package_config_file(cmake/remeshConfig.cmake.in ${PROJECT_BINARY_DIR}/
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/remesh)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/remeshConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/remeshConfig.cmake ${PROJECT_BINARY_DIR}/remeshConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/remesh)
+  cmake/RemeshOpenSubdiv.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/remesh)

@@ -5,12 +5,9 @@ find_package(TBB REQUIRED CONFIG)
 find_package(TinyGLTF 2.7 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 
-# Debian's OpenSubdivTargets.cmake names static libraries the package does not ship: build the target by hand.
+# Debian's OpenSubdivTargets.cmake names static libraries the package does not ship: build the target by hand
+# (the installed package does the same with this file).
+include(${CMAKE_CURRENT_LIST_DIR}/RemeshOpenSubdiv.cmake)
 if(NOT TARGET OpenSubdiv::osdCPU)
-  find_path(OPENSUBDIV_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
-  find_library(OPENSUBDIV_CPU_LIBRARY NAMES osdCPU REQUIRED)
-  add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
-  set_target_properties(OpenSubdiv::osdCPU PROPERTIES
-    IMPORTED_LOCATION ${OPENSUBDIV_CPU_LIBRARY}
-    INTERFACE_INCLUDE_DIRECTORIES ${OPENSUBDIV_INCLUDE_DIR})
+  message(FATAL_ERROR "OpenSubdiv's osdCPU library or headers not found (Debian: libosd-dev; scripts/install-deps)")
 endif()

@@ -1,4 +1,5 @@
-# The README's library example, built and run by the test suite so that it keeps compiling and working.
+# The README's library example, built and run by the test suite so that it keeps compiling and working; and
+# examples/consumer, a separate project built against the installed package (not part of this build).
 add_executable(example_minimal minimal.cpp)
 target_link_libraries(example_minimal PRIVATE remesh remesh_evaluation)
 if(REMESH_BUILD_TESTS)
@@ -7,4 +8,15 @@ if(REMESH_BUILD_TESTS)
   # It prints the face count, the share of quads and the distance; most faces of the fandisk at 5% are quads.
   set_tests_properties(Example.MinimalRemeshesTheSample PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "^[0-9]+ faces, (9[0-9]|8[0-9]|100)(\\.[0-9]+)?% quads, Hausdorff distance [0-9.e-]+% of the diagonal")
+  # cmake --install into a folder, move the folder, build examples/consumer against it and run it.
+  set(consumer_link_flags "")
+  if(REMESH_SANITIZE)
+    set(consumer_link_flags "-fsanitize=address,undefined") # the installed static libraries are instrumented
+  endif()
+  add_test(NAME Install.ConsumerBuildsAgainstTheMovedPackage
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test -DSAMPLE=${PROJECT_SOURCE_DIR}/samples/fandisk.obj
+      -DGENERATOR=${CMAKE_GENERATOR} -DLINKER_FLAGS=${consumer_link_flags}
+      -P ${PROJECT_SOURCE_DIR}/examples/consumer/test-install.cmake)
+  set_tests_properties(Install.ConsumerBuildsAgainstTheMovedPackage PROPERTIES TIMEOUT 900)
 endif()

@@ -1,0 +1,51 @@
+# CTest script: installs the build tree, moves the installed tree elsewhere, builds examples/consumer against it and runs it on a sample.
+# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DSAMPLE=... [-DGENERATOR=...] [-DLINKER_FLAGS=...] -P test-install.cmake
+# Fails when a step fails, when the installed package names the build or source tree (it would not be
+# relocatable), when the consumer finds another remesh package, or when its output is not a remeshing.
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK_DIR})
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/installed)
+# Relocatable: the tree works after a move, and its CMake files name neither the build nor the source tree.
+file(RENAME ${WORK_DIR}/installed ${WORK_DIR}/moved)
+set(prefix ${WORK_DIR}/moved)
+file(GLOB_RECURSE package_files ${prefix}/*.cmake)
+if(NOT package_files)
+  message(FATAL_ERROR "no CMake package files under ${prefix}")
+endif()
+foreach(f ${package_files})
+  file(READ ${f} text)
+  foreach(tree ${BUILD_DIR} ${SOURCE_DIR} ${WORK_DIR}/installed)
+    string(FIND "${text}" "${tree}" at)
+    if(NOT at EQUAL -1)
+      message(FATAL_ERROR "${f} names ${tree}: the package is not relocatable")
+    endif()
+  endforeach()
+endforeach()
+
+set(generator)
+if(GENERATOR)
+  set(generator -G ${GENERATOR})
+endif()
+run(${CMAKE_COMMAND} ${generator} -S ${SOURCE_DIR}/examples/consumer -B ${WORK_DIR}/build
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+  "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}")
+file(STRINGS ${WORK_DIR}/build/CMakeCache.txt found REGEX "^remesh_DIR:")
+if(NOT found MATCHES "^remesh_DIR:PATH=${prefix}/")
+  message(FATAL_ERROR "the consumer found another remesh package: ${found}")
+endif()
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run(${WORK_DIR}/build/consumer ${SAMPLE} ${WORK_DIR}/result.obj)
+message(STATUS "${run_output}")
+if(NOT run_output MATCHES "^consumer: [1-9][0-9]* faces, [1-9][0-9]* vertices, regular faces [0-9.]+%")
+  message(FATAL_ERROR "unexpected consumer output: ${run_output}")
+endif()
+if(NOT EXISTS ${WORK_DIR}/result.obj)
+  message(FATAL_ERROR "the consumer wrote no ${WORK_DIR}/result.obj")
+endif()
