@@ -8,6 +8,8 @@ if(REMESH_BUILD_TESTS)
   # It prints the face count, the share of quads and the distance; most faces of the fandisk at 5% are quads.
   set_tests_properties(Example.MinimalRemeshesTheSample PROPERTIES TIMEOUT 300
     PASS_REGULAR_EXPRESSION "^[0-9]+ faces, (9[0-9]|8[0-9]|100)(\\.[0-9]+)?% quads, Hausdorff distance [0-9.e-]+% of the diagonal")
+  add_test(NAME Example.ReadmeShowsMinimalCpp COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+    -DEXAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/minimal.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/readme-example.cmake)
   # cmake --install into a folder, move the folder, build examples/consumer against it and run it.
   set(consumer_link_flags "")
   if(REMESH_SANITIZE)

@@ -25,7 +25,8 @@ int main(int argc, char** argv)
 
         const remesh::eval::Report report = remesh::eval::evaluate(result.mesh, &input);
         std::cout << report.topology.faces << " faces, " << report.topology.regular_faces_percent
-                  << "% quads, Hausdorff distance " << report.distances->percent(report.distances->hausdorff) << "% of the diagonal\n";
+                  << "% quads, Hausdorff distance " << report.distances->percent(report.distances->hausdorff)
+                  << "% of the diagonal\n";
     } catch (const remesh::Error& e) { // every error of the library: IoError, InvalidInput, ...
         std::cerr << e.what() << "\n";
         return 1;

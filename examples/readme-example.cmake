@@ -1,0 +1,18 @@
+# CTest script: the README's C++ example is examples/minimal.cpp (after its first line, the file's description), so the code users read is the code the tests compile and run.
+# cmake -DREADME=README.md -DEXAMPLE=examples/minimal.cpp -P readme-example.cmake
+file(READ ${README} readme)
+string(FIND "${readme}" "```cpp\n" begin)
+if(begin EQUAL -1)
+  message(FATAL_ERROR "${README} has no ```cpp block")
+endif()
+math(EXPR begin "${begin} + 7")
+string(SUBSTRING "${readme}" ${begin} -1 rest)
+string(FIND "${rest}" "```" end)
+string(SUBSTRING "${rest}" 0 ${end} block)
+file(READ ${EXAMPLE} example)
+string(FIND "${example}" "\n" first_line_end)
+math(EXPR first_line_end "${first_line_end} + 1")
+string(SUBSTRING "${example}" ${first_line_end} -1 code)
+if(NOT block STREQUAL code)
+  message(FATAL_ERROR "the C++ block of ${README} differs from ${EXAMPLE} (after its first line): update one of them")
+endif()
