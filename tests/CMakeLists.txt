@@ -35,12 +35,16 @@ foreach(dir ${STAGE_DIRS})
   endif()
 endforeach()
 
+# Every file of data/MANIFEST.tsv has the listed size and sha256.
+find_program(REMESH_PYTHON3 NAMES python3 REQUIRED)
+add_test(NAME Data.ManifestSizesAndChecksumsMatchTheFiles
+  COMMAND ${REMESH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/data_manifest.py ${REMESH_DATA_DIR})
+
 # VTK reads `quadmesh report --cells X.vtk`, and its VERDICT arrays equal vtkMeshQuality's on every quad
 # (tools/vtk_cells.py, with Debian's python3-vtk9). The Python is the first of these that imports VTK.
 if(TARGET quadmesh)
   if(NOT REMESH_VTK_PYTHON)
-    find_program(REMESH_PATH_PYTHON3 python3)
-    foreach(candidate /usr/bin/python3 ${REMESH_PATH_PYTHON3})
+    foreach(candidate /usr/bin/python3 ${REMESH_PYTHON3})
       if(NOT REMESH_VTK_PYTHON AND EXISTS ${candidate})
         execute_process(COMMAND ${candidate} -c "import vtkmodules.vtkIOLegacy, vtkmodules.vtkFiltersVerdict"
           RESULT_VARIABLE vtk_import OUTPUT_QUIET ERROR_QUIET)
