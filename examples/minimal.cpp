@@ -3,9 +3,9 @@
 #include "remesh/core/errors.h"
 #include "remesh/evaluation/report.h"
 #include "remesh/io/io.h"
-#include "remesh/io/validate.h"
 
 #include <iostream>
+#include <string>
 
 int main(int argc, char** argv)
 {
@@ -14,13 +14,15 @@ int main(int argc, char** argv)
         return 2;
     }
     try {
-        remesh::PolygonMesh input = remesh::io::read_mesh(argv[1]); // .obj .off .ply .stl
-        remesh::io::repair(input); // duplicate and unused vertices, degenerate faces, orientation
+        const remesh::PolygonMesh input = remesh::io::read_mesh(argv[1]); // .obj .off .ply .stl
 
         remesh::RemeshOptions options;
         options.regions = 30;  // S, the number of VSA regions (0: chosen from the surface)
         options.delta = 0.05;  // boundary sample spacing: 5% of the bounding-box diagonal
-        const remesh::RemeshResult result = remesh::remesh(remesh::build_trimesh(input), options);
+        // Repairs the mesh as read (options.repair; strict: refuse instead), triangulates it and remeshes it.
+        const remesh::RemeshResult result = remesh::remesh(input, options);
+        for (const std::string& line : result.repair.messages)
+            std::cerr << "repaired: " << line << "\n";
         remesh::io::write_mesh(result.mesh, argv[2]); // .obj .off .ply .glb .gltf .msh .vtk
 
         const remesh::eval::Report report = remesh::eval::evaluate(result.mesh, &input);
