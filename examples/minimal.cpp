@@ -1,8 +1,5 @@
 // The library in a few lines (the README's example): read a mesh, repair it, remesh it (paper Sections 3-7), measure the result, write it.
-#include "remesh/compose/pipeline.h"
-#include "remesh/core/errors.h"
-#include "remesh/evaluation/report.h"
-#include "remesh/io/io.h"
+#include <remesh/remesh.h>
 
 #include <iostream>
 #include <string>
@@ -14,7 +11,7 @@ int main(int argc, char** argv)
         return 2;
     }
     try {
-        const remesh::PolygonMesh input = remesh::io::read_mesh(argv[1]); // .obj .off .ply .stl
+        const remesh::PolygonMesh input = remesh::read_mesh(argv[1]); // .obj .off .ply .stl
 
         remesh::RemeshOptions options;
         options.regions = 30;  // S, the number of VSA regions (0: chosen from the surface)
@@ -23,7 +20,7 @@ int main(int argc, char** argv)
         const remesh::RemeshResult result = remesh::remesh(input, options);
         for (const std::string& line : result.repair.messages)
             std::cerr << "repaired: " << line << "\n";
-        remesh::io::write_mesh(result.mesh, argv[2]); // .obj .off .ply .glb .gltf .msh .vtk
+        remesh::write_mesh(result.mesh, argv[2]); // .obj .off .ply .glb .gltf .msh .vtk
 
         const remesh::eval::Report report = remesh::eval::evaluate(result.mesh, &input);
         std::cout << report.topology.faces << " faces, " << report.topology.regular_faces_percent

@@ -61,4 +61,5 @@ set(REMESH_STAGE_TARGETS ${REMESH_STAGE_TARGETS} remesh_repair CACHE INTERNAL ""
 
 add_library(remesh INTERFACE)
 add_library(remesh::remesh ALIAS remesh)
-target_link_libraries(remesh INTERFACE remesh_compose remesh_repair remesh_io remesh_subdiv)
+# remesh::remesh is everything <remesh/remesh.h> offers: the stages, repair, I/O, subdivision and the evaluation.
+target_link_libraries(remesh INTERFACE remesh_compose remesh_repair remesh_io remesh_subdiv remesh_evaluation)

@@ -23,7 +23,8 @@ foreach(dir ${STAGE_DIRS})
       target_compile_definitions(test_${stage} PRIVATE
         REMESH_DATA_DIR="${REMESH_DATA_DIR}"
         REMESH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
-        REMESH_QUADMESH_EXE="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/quadmesh")
+        REMESH_QUADMESH_EXE="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/quadmesh"
+        REMESH_VERSION="${PROJECT_VERSION}")
       if(NOT REMESH_TEST_PCH_OWNER)
         set(REMESH_TEST_PCH_OWNER test_${stage})
         remesh_use_pch(test_${stage} <gtest/gtest.h>)

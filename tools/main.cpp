@@ -4,11 +4,13 @@
 #include "remesh/core/errors.h"
 
 #include <iostream>
+#include <string>
 #include <vector>
 
 int main(int argc, char** argv)
 {
     CLI::App app{"quadmesh: quad-dominant remeshing after Marinov & Kobbelt, and its evaluation"};
+    app.set_version_flag("--version", std::string("quadmesh ") + REMESH_VERSION);
     app.require_subcommand(1);
     std::vector<quadmesh::Command> commands = {
         quadmesh::register_check(app),   quadmesh::register_repair(app), quadmesh::register_report(app), quadmesh::register_segment(app),
@@ -18,9 +20,9 @@ int main(int argc, char** argv)
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::ParseError& e) { // --version ends here too, with exit code 0
         app.exit(e);
-        return 2;
+        return e.get_exit_code() == 0 ? 0 : 2;
     }
     for (const auto& cmd : commands) {
         if (cmd.app->parsed()) {

@@ -384,6 +384,15 @@ TEST(Tool, StrictRefusesANonManifoldInputInOneLineAndWritesNothing)
     std::filesystem::remove(err);
 }
 
+TEST(Tool, VersionIsTheProjectsAndExitsZero)
+{
+    const auto out = temp_path("version.txt");
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " --version >" + out.string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    EXPECT_EQ(read_file(out.string()), std::string("quadmesh ") + REMESH_VERSION + "\n");
+    std::filesystem::remove(out);
+}
+
 TEST(Tool, RepairWritesAnOrientedManifoldAndListsWhatItDid)
 {
     const auto out = temp_path("repaired.obj"), json = temp_path("repaired.json");
