@@ -58,9 +58,9 @@ int main(int argc, char** argv)
         RemeshOptions o;
         o.regions = row.regions;
         o.delta = row.delta;
-        o.w_tri = row.w_tri;
-        o.w_pent = row.w_pent;
-        o.w_t = row.w_t;
+        o.energy.w_tri = row.w_tri;
+        o.energy.w_pent = row.w_pent;
+        o.energy.w_t = row.w_t;
         o.reduce_defects = false;
         const PolygonMesh stitched = remesh::remesh(input, o).mesh;
         std::printf("%-18s %5.0f%% %7d", row.file, 100 * row.delta, count_defects(stitched));

@@ -28,8 +28,8 @@ struct RemeshArgs {
     // The library's defaults, so that the help text and the library agree.
     static inline const remesh::RemeshOptions defaults{};
     int regions = defaults.regions, faces = 0, threads = defaults.threads, anneal = defaults.anneal_rounds;
-    double w_tri = defaults.w_tri, w_pent = defaults.w_pent, w_t = defaults.w_t, psi = defaults.psi_deg,
-           odd_offset = defaults.odd_face_offset,
+    double w_tri = defaults.energy.w_tri, w_pent = defaults.energy.w_pent, w_t = defaults.energy.w_t,
+           psi = defaults.psi_deg, odd_offset = defaults.energy.odd_face_offset,
            budget = defaults.selection_time_budget_s;
     double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
     bool paper_spacing = defaults.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
@@ -118,10 +118,10 @@ int run_remesh(const RemeshArgs& args)
     remesh::RemeshOptions opt;
     opt.regions = args.regions;
     opt.delta = parse_fraction(args.delta, "--delta");
-    opt.w_tri = args.w_tri;
-    opt.w_pent = args.w_pent;
-    opt.w_t = args.w_t;
-    opt.odd_face_offset = args.odd_offset;
+    opt.energy.w_tri = args.w_tri;
+    opt.energy.w_pent = args.w_pent;
+    opt.energy.w_t = args.w_t;
+    opt.energy.odd_face_offset = args.odd_offset;
     opt.psi_deg = args.psi;
     opt.corner_window_fraction = args.corner_window;
     opt.arc_fit_fraction = args.arc_fit;

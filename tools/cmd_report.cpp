@@ -32,6 +32,7 @@ struct ReportArgs {
     double w_tri = remesh::ElementEnergyOptions{}.w_tri;
     double w_pent = remesh::ElementEnergyOptions{}.w_pent;
     double w_t = remesh::ElementEnergyOptions{}.w_t;
+    double odd_offset = remesh::ElementEnergyOptions{}.odd_face_offset;
     std::uint64_t seed = 1;
     int threads = 0;
     bool per_element = false, quiet = false;
@@ -187,6 +188,7 @@ int run_report(const ReportArgs& args)
     options.energy.w_tri = args.w_tri;
     options.energy.w_pent = args.w_pent;
     options.energy.w_t = args.w_t;
+    options.energy.odd_face_offset = args.odd_offset;
     ProgressBar bar(!args.quiet);
     options.progress = bar.callback();
     const remesh::eval::Report report = remesh::eval::evaluate(result, input.get(), options);
@@ -235,6 +237,9 @@ Command register_report(CLI::App& parent)
     app->add_option("--w-tri", args->w_tri, "w_Delta of E(f): weight of triangles");
     app->add_option("--w-pent", args->w_pent, "w_PT of E(f): weight of pentagons");
     app->add_option("--w-t", args->w_t, "w_T of E(f): weight of a T-joint");
+    app->add_option("--odd-offset", args->odd_offset,
+                    "radians added to a triangle's or pentagon's angle deviation before its weight (as remesh's option)")
+        ->check(CLI::Range(0.0, 10.0));
     app->add_option("--seed", args->seed, "seed of the distance sampling");
     app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it")
         ->check(CLI::NonNegativeNumber);

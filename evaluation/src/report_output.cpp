@@ -233,6 +233,7 @@ std::string to_json(const Report& r, bool per_element)
     j["energy_options"] = Json{{"w_tri", r.energy_options.w_tri},
                                {"w_pent", r.energy_options.w_pent},
                                {"w_t", r.energy_options.w_t},
+                               {"odd_face_offset", r.energy_options.odd_face_offset},
                                {"t_joint_tolerance", r.energy_options.t_joint_tolerance}};
     if (r.has_reference)
         j["input"] = Json{{"faces", r.reference_faces}, {"vertices", r.reference_vertices}};

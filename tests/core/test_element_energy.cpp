@@ -41,11 +41,17 @@ TEST(ElementEnergy, Rhombus45IsPi)
     EXPECT_NEAR(element_energy(std::span<const Vec2>(q)).energy, kPi, 1e-12);
 }
 
-TEST(ElementEnergy, RegularTriangleAndPentagonAreZero)
+TEST(ElementEnergy, RegularTriangleAndPentagonAreZeroUnderTheMeasureAsPrinted)
 {
     const auto t = regular_polygon(3), p = regular_polygon(5);
-    EXPECT_NEAR(element_energy(std::span<const Vec2>(t)).energy, 0.0, 1e-12);
-    EXPECT_NEAR(element_energy(std::span<const Vec2>(p)).energy, 0.0, 1e-12);
+    ElementEnergyOptions printed;
+    printed.odd_face_offset = 0.0;
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(t), printed).energy, 0.0, 1e-12);
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(p), printed).energy, 0.0, 1e-12);
+    // The default offset (the one remesh uses) makes them cost w times it.
+    const ElementEnergyOptions defaults;
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(t)).energy, defaults.w_tri * defaults.odd_face_offset, 1e-12);
+    EXPECT_NEAR(element_energy(std::span<const Vec2>(p)).energy, defaults.w_pent * defaults.odd_face_offset, 1e-12);
 }
 
 TEST(ElementEnergy, TriangleWeight)
@@ -54,6 +60,7 @@ TEST(ElementEnergy, TriangleWeight)
     const std::vector<Vec2> t = {{0, 0}, {1, 0}, {0, 1}};
     ElementEnergyOptions opt;
     opt.w_tri = 7.0;
+    opt.odd_face_offset = 0.0; // the measure as printed
     EXPECT_NEAR(element_energy(std::span<const Vec2>(t), opt).energy, 7.0 * kPi / 3, 1e-12);
 }
 

@@ -9,6 +9,7 @@
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 
@@ -382,6 +383,23 @@ TEST(Tool, StrictRefusesANonManifoldInputInOneLineAndWritesNothing)
     EXPECT_EQ(message.rfind("quadmesh remesh: ", 0), 0u) << message;
     EXPECT_NE(message.find("vertex"), std::string::npos) << "names the first offending element: " << message;
     std::filesystem::remove(err);
+}
+
+TEST(Tool, ReportRatesFacesWithTheEnergyRemeshMinimizesAndSaysWhich)
+{
+    const auto json = temp_path("energy.json");
+    const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " report " + test::sample_path("chassis_upright.obj") +
+                            " --samples 100 --quiet --json " + json.string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const auto report = nlohmann::json::parse(read_file(json.string()));
+    const ElementEnergyOptions& e = RemeshOptions{}.energy;
+    const auto& echoed = report.at("energy_options");
+    EXPECT_EQ(echoed.at("w_tri").get<double>(), e.w_tri);
+    EXPECT_EQ(echoed.at("w_pent").get<double>(), e.w_pent);
+    EXPECT_EQ(echoed.at("w_t").get<double>(), e.w_t);
+    EXPECT_EQ(echoed.at("odd_face_offset").get<double>(), e.odd_face_offset);
+    EXPECT_GT(e.odd_face_offset, 0.0); // the selection's offset, not the measure as printed
+    std::filesystem::remove(json);
 }
 
 TEST(Tool, VersionIsTheProjectsAndExitsZero)

@@ -49,10 +49,10 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("the region count must be positive (or 0 to choose it automatically)");
     if (!(o.psi_deg > 0.0) || !(o.psi_deg < 180.0))
         throw InvalidInput("psi must be in (0, 180) degrees, got " + std::to_string(o.psi_deg));
-    if (o.w_tri < 0 || o.w_pent < 0 || o.w_t < 0)
-        throw InvalidInput("the weights w_tri, w_pent and w_t must not be negative");
-    if (!(o.odd_face_offset >= 0 && o.odd_face_offset <= 10))
-        throw InvalidInput("odd_face_offset must lie in [0, 10] radians");
+    if (o.energy.w_tri < 0 || o.energy.w_pent < 0 || o.energy.w_t < 0)
+        throw InvalidInput("the weights energy.w_tri, energy.w_pent and energy.w_t must not be negative");
+    if (!(o.energy.odd_face_offset >= 0 && o.energy.odd_face_offset <= 10))
+        throw InvalidInput("energy.odd_face_offset must lie in [0, 10] radians");
     if (!(o.corner_window_fraction >= 0.0) || !(o.arc_fit_fraction >= 0.0) || !(o.collapse_fraction >= 0.0) || !(o.collapse_fraction < 0.5))
         throw InvalidInput("corner_window_fraction and arc_fit_fraction must not be negative and collapse_fraction must be in [0, 0.5)");
     if (!(o.min_corner_window_fraction >= 0.0))
@@ -406,11 +406,7 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
         res.times.candidates_s = seconds_since(t0);
 
         // Section 6: curve selection; pairing rates faces the same way.
-        ElementEnergyOptions energy;
-        energy.w_tri = options.w_tri;
-        energy.w_pent = options.w_pent;
-        energy.w_t = options.w_t;
-        energy.odd_face_offset = options.odd_face_offset;
+        const ElementEnergyOptions& energy = options.energy;
         t0 = Clock::now();
         res.selections.resize(n);
         {

@@ -19,13 +19,8 @@ namespace remesh {
 struct RemeshOptions {
     int regions = 0;                  ///< S: region count; 0 = chosen from the surface's structure
     double delta = 0.05;              ///< delta: boundary sample spacing as a fraction of the bounding-box diagonal
-    double w_tri = 40.0;              ///< w_Delta of Section 6
-    double w_pent = 40.0;             ///< w_PT of Section 6
-    double w_t = 100.0;               ///< w_T of Section 6
-    double odd_face_offset = 0.5;     ///< radians added to a triangle's / pentagon's angle deviation before w_Delta / w_PT
-                                      ///< apply (ElementEnergyOptions): Section 6 says high weights make the selection
-                                      ///< prefer distorted quads even to isometric triangles, which the printed measure
-                                      ///< rates 0 at any weight; 0 = the measure as printed
+    ElementEnergyOptions energy;      ///< E(f) of Section 6 (w_tri, w_pent, w_t, odd_face_offset), which the selection
+                                      ///< minimizes, pairing rates faces by, and the evaluation reports
     double psi_deg = 100.0;           ///< psi of Section 5, degrees
     std::uint64_t seed = 1;           ///< seeds every randomized step
     int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)

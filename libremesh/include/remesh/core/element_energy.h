@@ -15,9 +15,10 @@ struct ElementEnergyOptions {
     double w_tri = 40.0;   ///< w_Delta: weight of a triangle's angle deviation sum |g_i - pi/3|
     double w_pent = 40.0;  ///< w_PT: weight of a pentagon's angle deviation sum |g_i - 3pi/5|
     double w_t = 100.0;    ///< w_T: added once per T-joint of a face
-    /// Radians added to the angle deviation of a triangle or pentagon before its weight applies, so that an isometric
-    /// one costs w * offset rather than nothing. 0 is the measure as printed; see RemeshOptions::odd_face_offset.
-    double odd_face_offset = 0.0;
+    /// Radians added to a triangle's or pentagon's angle deviation before its weight applies, so that an isometric one
+    /// costs w * offset rather than nothing: Section 6 says high weights make the selection prefer distorted quads even
+    /// to isometric triangles, which the measure as printed rates 0 at any weight. 0 is the measure as printed.
+    double odd_face_offset = 0.5;
     double t_joint_tolerance = std::numbers::pi / 9; ///< a corner of a face with n > 4 whose angle is within this of pi is a T-joint
     double high_valence_penalty = 1e4; ///< energy per corner beyond 5 (or below 3) of a face that no T-joint rule makes a quad, triangle or pentagon
 };
