@@ -141,32 +141,8 @@ int run_remesh(const RemeshArgs& args)
         opt.segmentation = read_labels(args.segmentation_file);
 
     const auto t0 = std::chrono::steady_clock::now();
-    if (args.faces > 0) {
-        // An output face covers about delta^2 / 2 of the surface (measured on the paper's models: the corners and
-        // short arcs of the boundaries add samples): start from there. The region count is chosen on this first
-        // run and kept while delta is corrected.
-        const double diag = remesh::bounding_box_diagonal(in.mesh);
-        opt.delta = std::clamp(std::sqrt(2.0 * remesh::surface_area(in.mesh) / args.faces) / diag, 1e-4, 0.5);
-    }
+    opt.target_faces = args.faces; // 0: delta as given
     remesh::RemeshResult res = remesh::remesh(in.mesh, opt);
-    if (args.faces > 0) {
-        // Output size goes as delta^-k: k = 2 for faces of size delta, less where short arcs keep a minimum of
-        // samples. Correct delta with k = 2 first, then with k measured from the last two runs (a secant in
-        // log-log), until the face count is within 10%.
-        opt.segmentation = res.segmentation.face_region;
-        double previous_delta = 0.0, previous_faces = 0.0, k = 2.0;
-        for (int iter = 0; iter < 6; ++iter) {
-            const double f = static_cast<double>(res.mesh.faces.size());
-            if (std::abs(f - args.faces) <= 0.1 * args.faces)
-                break;
-            if (previous_delta > 0.0 && previous_delta != opt.delta && previous_faces > 0.0 && f > 0.0 && f != previous_faces)
-                k = std::clamp(-std::log(f / previous_faces) / std::log(opt.delta / previous_delta), 0.5, 4.0);
-            previous_delta = opt.delta;
-            previous_faces = f;
-            opt.delta = std::clamp(opt.delta * std::pow(std::max(f, 1.0) / args.faces, 1.0 / k), 1e-4, 0.5);
-            res = remesh::remesh(in.mesh, opt);
-        }
-    }
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bar.finish();
 
@@ -174,7 +150,8 @@ int run_remesh(const RemeshArgs& args)
 
     nlohmann::json row = table1_row(res.mesh, res.segmentation.num_regions);
     row["time_s"] = total;
-    row["delta"] = opt.delta;
+    row["delta"] = res.delta;
+    row["runs"] = res.runs;
     if (!args.quiet)
         std::cout << "regions " << row["regions"] << ", output F/V " << row["output_faces"] << " / " << row["output_vertices"]
                   << ", regular F/V " << std::round(row["regular_faces_pct"].get<double>()) << "% / "

@@ -504,16 +504,16 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
         if (res.mesh.faces.empty())
             throw InvalidInput("remeshing left no faces: the sample spacing (delta " + std::to_string(options.delta) +
                                " of the bounding-box diagonal, " + std::to_string(spacing) +
-                               ") is too coarse for the regions of this surface; use a smaller delta or --faces");
+                               ") is too coarse for the regions of this surface; use a smaller delta or target_faces");
     });
 
     res.times.total_s = seconds_since(t_total);
+    res.delta = options.delta;
     return res;
 }
 
-} // namespace
-
-RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
+/// All components: those that fit the spacing together, each of the others at a spacing of its own.
+RemeshResult remesh_components(const TriMesh& input, const RemeshOptions& options)
 {
     check_options(input, options);
     const auto t_total = Clock::now();
@@ -536,27 +536,92 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
         res = remesh_fitting(sub_mesh(input, faces), options);
     }
     int regions = res.segmentation.num_regions;
-    for (int c : small) {
-        const InputComponent& component = components[c];
-        const TriMesh part = sub_mesh(input, component.faces);
-        // Half its width: a strip gets two faces across, a tube a few around; never coarser than asked for.
-        RemeshOptions own = options;
-        own.regions = 0;
-        own.delta = std::min(spacing, 0.5 * std::min(component.width, component.diagonal)) / component.diagonal;
-        try {
-            if (!(own.delta > 0.0))
-                throw InvalidInput("a component of zero width");
-            const RemeshResult r = remesh_fitting(part, own);
-            regions = append_mesh(res.mesh, r.mesh, regions);
-            res.faces_against_input += r.faces_against_input;
-            res.folded_quads_split += r.folded_quads_split;
-            ++res.components_remeshed_apart;
-        } catch (const Error&) {
-            regions = append_mesh(res.mesh, to_polygon_mesh(part), regions) + 1;
-            ++res.components_kept_as_triangles;
-        }
+    // Each small component alone, in parallel (one thread each; the results do not depend on it), appended in order.
+    struct Part {
+        PolygonMesh mesh;
+        bool remeshed = false;
+        int against = 0, folded = 0;
+    };
+    std::vector<Part> parts(small.size());
+    const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
+    tbb::task_arena arena(threads);
+    StageProgress progress(options.progress, "small components", static_cast<int>(small.size()));
+    arena.execute([&] {
+        tbb::parallel_for(0, static_cast<int>(small.size()), [&](int i) {
+            const InputComponent& component = components[small[i]];
+            const TriMesh part = sub_mesh(input, component.faces);
+            // Half its width: a strip gets two faces across, a tube a few around; never coarser than asked for.
+            RemeshOptions own = options;
+            own.regions = 0;
+            own.threads = 1;
+            own.progress = nullptr;
+            own.delta = std::min(spacing, 0.5 * std::min(component.width, component.diagonal)) / component.diagonal;
+            try {
+                if (!(own.delta > 0.0))
+                    throw InvalidInput("a component of zero width");
+                RemeshResult r = remesh_fitting(part, own);
+                parts[i] = {std::move(r.mesh), true, r.faces_against_input, r.folded_quads_split};
+            } catch (const Error&) {
+                parts[i].mesh = to_polygon_mesh(part);
+            }
+            progress.step();
+        });
+    });
+    for (const Part& part : parts) {
+        regions = append_mesh(res.mesh, part.mesh, regions) + (part.remeshed ? 0 : 1);
+        res.faces_against_input += part.against;
+        res.folded_quads_split += part.folded;
+        ++(part.remeshed ? res.components_remeshed_apart : res.components_kept_as_triangles);
     }
     res.times.total_s = seconds_since(t_total);
+    res.delta = options.delta;
+    return res;
+}
+
+/// An output face covers about delta^2 / 2 of the surface (measured on the paper's models: the corners and short arcs
+/// of the boundaries add samples): the first run starts from there and keeps its regions while delta is corrected.
+/// Output size goes as delta^-k: k = 2 for faces of size delta, less where short arcs keep a minimum of samples.
+/// delta is corrected with k = 2 first, then with k measured from the last two runs (a secant in log-log), until
+/// the face count is within 10%.
+RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& options)
+{
+    const auto t_total = Clock::now();
+    RemeshOptions o = options;
+    o.target_faces = 0;
+    const double target = options.target_faces;
+    const double diag = bounding_box_diagonal(input);
+    if (!(diag > 0.0))
+        throw InvalidInput("the input's bounding-box diagonal is 0");
+    o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / diag, 1e-4, 0.5);
+    RemeshResult res = remesh_components(input, o);
+    // The regions stay those of the first run, unless components were split off (the labels cover the others only).
+    if (!o.segmentation && res.components_remeshed_apart + res.components_kept_as_triangles == 0)
+        o.segmentation = res.segmentation.face_region;
+    double previous_delta = 0.0, previous_faces = 0.0, k = 2.0;
+    int runs = 1;
+    for (; runs < 7; ++runs) {
+        const double f = static_cast<double>(res.mesh.faces.size());
+        if (std::abs(f - target) <= 0.1 * target)
+            break;
+        if (previous_delta > 0.0 && previous_delta != o.delta && previous_faces > 0.0 && f > 0.0 && f != previous_faces)
+            k = std::clamp(-std::log(f / previous_faces) / std::log(o.delta / previous_delta), 0.5, 4.0);
+        previous_delta = o.delta;
+        previous_faces = f;
+        o.delta = std::clamp(o.delta * std::pow(std::max(f, 1.0) / target, 1.0 / k), 1e-4, 0.5);
+        res = remesh_components(input, o);
+    }
+    res.runs = std::min(runs, 7);
+    res.times.total_s = seconds_since(t_total);
+    return res;
+}
+
+} // namespace
+
+RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
+{
+    if (options.target_faces < 0)
+        throw InvalidInput("target_faces must not be negative (0: use delta)");
+    RemeshResult res = options.target_faces > 0 ? remesh_to_face_count(input, options) : remesh_components(input, options);
     return res;
 }
 

@@ -19,6 +19,8 @@ namespace remesh {
 struct RemeshOptions {
     int regions = 0;                  ///< S: region count; 0 = chosen from the surface's structure
     double delta = 0.05;              ///< delta: boundary sample spacing as a fraction of the bounding-box diagonal
+    int target_faces = 0;             ///< > 0: about this many output faces (within 10% where six runs reach it): delta is
+                                      ///< chosen for it (RemeshResult::delta) and the first run's regions are kept
     ElementEnergyOptions energy;      ///< E(f) of Section 6 (w_tri, w_pent, w_t, odd_face_offset), which the selection
                                       ///< minimizes, pairing rates faces by, and the evaluation reports
     double psi_deg = 100.0;           ///< psi of Section 5, degrees
@@ -62,6 +64,8 @@ struct StageTimes {
 
 struct RemeshResult {
     PolygonMesh mesh;                 ///< the conforming quad-dominant mesh (face_region and feature_edges filled)
+    double delta = 0.0;               ///< the delta used (RemeshOptions::delta, or the one target_faces chose)
+    int runs = 1;                     ///< runs of the method: more than one when target_faces corrected delta
     Segmentation segmentation;
     SegmentationGraph graph;
     Constraints constraints;
