@@ -42,6 +42,7 @@ struct RemeshArgs {
     std::string cage_file;       ///< --cage FILE: with --subdiv, the control cage
     bool no_creases = false, fit = false;
     RepairArgs repair;           ///< --strict, --fill-holes
+    bool help_all = false;       ///< never set: main turns --help-all into --help with the experiment switches listed
 };
 
 /// Writes the result, or with --subdiv K its level-K limit surface (creases from the feature edges and the
@@ -213,38 +214,52 @@ Command register_remesh(CLI::App& parent)
     app->add_option("--w-tri", args->w_tri, "w_Delta: weight of triangles");
     app->add_option("--w-pent", args->w_pent, "w_PT: weight of pentagons");
     app->add_option("--w-t", args->w_t, "w_T: weight of a T-joint");
-    app->add_option("--odd-offset", args->odd_offset,
-                    "radians added to a triangle's or pentagon's angle deviation before its weight (0 = the paper's measure as printed)")
-        ->check(CLI::Range(0.0, 10.0));
-    app->add_option("--psi", args->psi, "psi: smallest boundary angle (degrees) that takes a curve");
-    app->add_option("--corner-window", args->corner_window,
-                    "split region boundaries where they turn by over 60 degrees measured over this times delta (0 = three edges)")
-        ->check(CLI::NonNegativeNumber);
-    app->add_option("--arc-fit", args->arc_fit,
-                    "split region boundaries whose cubic misses them by more than this times delta (0 = never)")
-        ->check(CLI::NonNegativeNumber);
-    app->add_flag("--rough-boundaries", args->rough_boundaries,
-                  "keep the segmentation's zigzag boundaries (no smoothing of faces that jut into a neighbour region)");
-    app->add_flag("--paper-spacing", args->paper_spacing,
-                  "sample every boundary arc at the spacing closest to delta, none inside arcs under 1.5 delta (default: one at least)");
-    app->add_flag("--unpaired", args->unpaired,
-                  "keep the selection's triangles and pentagons (default: two neighbouring ones whose union splits into quads of less energy become those quads)");
-    app->add_flag("--no-cross-pairing", args->no_cross_pairing,
-                  "pair triangles and pentagons only within a region (default: also across region boundaries that are no sharp feature)");
-    app->add_flag("--keep-defects", args->keep_defects,
-                  "no merges and diagonal splits after pairing (default: those that lower the count of faces and vertices of valence other than 4)");
-    app->add_option("--defect-tolerance", args->defect_tolerance,
-                    "every face the defect reduction makes stays within this times the sample spacing of the stitched mesh")
-        ->check(CLI::PositiveNumber);
-    app->add_flag("--no-prefer-quads", args->no_prefer_quads,
-                  "defect reduction: no move that trades two triangles or pentagons for two irregular vertices (default: such a move is made, quads count first at an equal defect count)");
     args->repair.add_to(app);
     app->add_option("--seed", args->seed, "random seed");
     app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
+    app->add_flag("--help-all", args->help_all, "list the experiment switches too");
+    // The experiment switches (what each step beyond the paper buys: docs/experiments.md): listed by --help-all.
+    const char* experimental = experimental_group();
+    app->add_option("--odd-offset", args->odd_offset,
+                    "radians added to a triangle's or pentagon's angle deviation before its weight (0 = the paper's measure as printed)")
+        ->check(CLI::Range(0.0, 10.0))->group(experimental);
+    app->add_option("--psi", args->psi, "psi: smallest boundary angle (degrees) that takes a curve")->group(experimental);
+    app->add_option("--corner-window", args->corner_window,
+                    "split region boundaries where they turn by over 60 degrees measured over this times delta (0 = three edges)")
+        ->check(CLI::NonNegativeNumber)->group(experimental);
+    app->add_option("--arc-fit", args->arc_fit,
+                    "split region boundaries whose cubic misses them by more than this times delta (0 = never)")
+        ->check(CLI::NonNegativeNumber)->group(experimental);
+    app->add_flag("--no-boundary-smoothing", args->rough_boundaries,
+                  "keep the segmentation's zigzag boundaries (no smoothing of faces that jut into a neighbour region)")
+        ->group(experimental);
+    app->add_flag("--paper-spacing", args->paper_spacing,
+                  "sample every boundary arc at the spacing closest to delta, none inside arcs under 1.5 delta (default: one at least)")
+        ->group(experimental);
+    app->add_flag("--no-pairing", args->unpaired,
+                  "keep the selection's triangles and pentagons (default: two neighbouring ones whose union splits into quads of less energy become those quads)")
+        ->group(experimental);
+    app->add_flag("--no-cross-pairing", args->no_cross_pairing,
+                  "pair triangles and pentagons only within a region (default: also across region boundaries that are no sharp feature)")
+        ->group(experimental);
+    app->add_flag("--no-defect-reduction", args->keep_defects,
+                  "no merges and diagonal splits after pairing (default: those that lower the count of faces and vertices of valence other than 4)")
+        ->group(experimental);
+    app->add_option("--defect-tolerance", args->defect_tolerance,
+                    "every face the defect reduction makes stays within this times the sample spacing of the stitched mesh")
+        ->check(CLI::PositiveNumber)->group(experimental);
+    app->add_flag("--no-prefer-quads", args->no_prefer_quads,
+                  "defect reduction: no move that trades two triangles or pentagons for two irregular vertices (default: such a move is made, quads count first at an equal defect count)")
+        ->group(experimental);
     app->add_option("--anneal", args->anneal,
                     "rounds of an annealing search after the paper's phase III (kick, descend, keep the best; 0 = off)")
-        ->check(CLI::NonNegativeNumber);
-    app->add_option("--selection-budget", args->budget, "time budget of the curve selection per region, seconds");
+        ->check(CLI::NonNegativeNumber)->group(experimental);
+    app->add_option("--selection-budget", args->budget, "time budget of the curve selection per region, seconds")
+        ->group(experimental);
+    // The earlier spellings of three switches, kept for scripts, never listed.
+    app->add_flag("--rough-boundaries", args->rough_boundaries)->group("");
+    app->add_flag("--unpaired", args->unpaired)->group("");
+    app->add_flag("--keep-defects", args->keep_defects)->group("");
     app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
     app->add_option("--stats", args->stats_file, "write the Table 1 row and stage times as JSON");
     app->add_option("--subdiv", args->subdiv,

@@ -7,6 +7,10 @@
 
 namespace quadmesh {
 
+/// The option group of the experiment switches: hidden from --help, listed by --help-all (main sets which).
+const char* experimental_group();
+void show_experimental_options(bool show);
+
 struct Command {
     CLI::App* app = nullptr;
     std::function<int()> run; ///< returns the process exit code

@@ -7,8 +7,26 @@
 #include <string>
 #include <vector>
 
+namespace quadmesh {
+namespace {
+bool show_experimental = false;
+}
+const char* experimental_group() { return show_experimental ? "Experimental options (--help-all)" : ""; }
+void show_experimental_options(bool show) { show_experimental = show; }
+} // namespace quadmesh
+
 int main(int argc, char** argv)
 {
+    // --help-all is --help with the experiment switches listed too.
+    std::vector<char*> args(argv, argv + argc);
+    std::string help = "--help";
+    for (char*& a : args)
+        if (std::string(a) == "--help-all") {
+            quadmesh::show_experimental_options(true);
+            a = help.data();
+        }
+    argc = static_cast<int>(args.size());
+    argv = args.data();
     CLI::App app{"quadmesh: quad-dominant remeshing after Marinov & Kobbelt, and its evaluation"};
     app.set_version_flag("--version", std::string("quadmesh ") + REMESH_VERSION);
     app.require_subcommand(1);

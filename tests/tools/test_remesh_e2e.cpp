@@ -447,3 +447,50 @@ TEST(Tool, RemeshWritesStatsJson)
     std::filesystem::remove(out);
     std::filesystem::remove(stats);
 }
+
+TEST(Tool, HelpListsWhatAUserSetsAndHelpAllTheExperimentsToo)
+{
+    const auto help = temp_path("help.txt"), all = temp_path("help-all.txt");
+    ASSERT_EQ(std::system((std::string(REMESH_QUADMESH_EXE) + " remesh --help >" + help.string()).c_str()), 0);
+    ASSERT_EQ(std::system((std::string(REMESH_QUADMESH_EXE) + " remesh --help-all >" + all.string()).c_str()), 0);
+    const auto option_lines = [](const std::string& text) {
+        std::vector<std::string> names;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);)
+            if (line.rfind("  -", 0) == 0)
+                names.push_back(line.substr(2, line.find(' ', 3) - 2));
+        return names;
+    };
+    const std::vector<std::string> short_list = option_lines(read_file(help.string()));
+    const std::vector<std::string> long_list = option_lines(read_file(all.string()));
+    EXPECT_LE(short_list.size(), 22u);
+    EXPECT_GT(long_list.size(), short_list.size());
+    for (const std::string& name : short_list)
+        EXPECT_NE(std::find(long_list.begin(), long_list.end(), name), long_list.end()) << name;
+    for (const char* experiment : {"--no-pairing", "--no-defect-reduction", "--no-boundary-smoothing", "--odd-offset"}) {
+        EXPECT_EQ(std::find(short_list.begin(), short_list.end(), std::string(experiment)), short_list.end()) << experiment;
+        EXPECT_NE(std::find(long_list.begin(), long_list.end(), std::string(experiment)), long_list.end()) << experiment;
+    }
+    // Every switch that turns a step off is spelled --no-...; the earlier spellings are aliases, never listed.
+    for (const char* old : {"--unpaired", "--keep-defects", "--rough-boundaries"})
+        EXPECT_EQ(std::find(long_list.begin(), long_list.end(), std::string(old)), long_list.end()) << old;
+    std::filesystem::remove(help);
+    std::filesystem::remove(all);
+}
+
+TEST(Tool, EarlierSpellingsOfTheOffSwitchesDoWhatTheNewOnesDo)
+{
+    const auto a = temp_path("old.obj"), b = temp_path("new.obj");
+    const std::string in = test::sample_path("chassis_upright.obj");
+    ASSERT_EQ(std::system((std::string(REMESH_QUADMESH_EXE) + " remesh " + in + " -o " + a.string() +
+                           " --delta 8% --unpaired --keep-defects --rough-boundaries --quiet").c_str()), 0);
+    ASSERT_EQ(std::system((std::string(REMESH_QUADMESH_EXE) + " remesh " + in + " -o " + b.string() +
+                           " --delta 8% --no-pairing --no-defect-reduction --no-boundary-smoothing --quiet").c_str()), 0);
+    EXPECT_EQ(read_file(a.string()), read_file(b.string()));
+    // ... and they do something: without them the mesh differs.
+    const auto c = temp_path("default.obj");
+    ASSERT_EQ(std::system((std::string(REMESH_QUADMESH_EXE) + " remesh " + in + " -o " + c.string() + " --delta 8% --quiet").c_str()), 0);
+    EXPECT_NE(read_file(a.string()), read_file(c.string()));
+    for (const auto& p : {a, b, c})
+        std::filesystem::remove(p);
+}
