@@ -1,6 +1,7 @@
-// The pipeline of the whole method: segmentation (Sec. 3), constraints and parametrization (Sec. 4), candidates (Sec. 5), selection (Sec. 6), relaxation, lifting and stitching (Sec. 7).
+// The method on a surface whose components all fit the sample spacing: segmentation (Sec. 3), constraints and parametrization (Sec. 4), candidates (Sec. 5), selection (Sec. 6), relaxation, lifting and stitching (Sec. 7).
 #include "remesh/compose/pipeline.h"
 
+#include "compose/pipeline_stages.h"
 #include "remesh/compose/stitch.h"
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
@@ -25,21 +26,20 @@ namespace remesh {
 
 namespace {
 
+using detail::Clock;
+using detail::seconds_since;
+using detail::StageProgress;
+
 // The automatic region count is at most the expected output face count (area / delta^2) over this. The paper's
 // own counts give 6 (feline 5%) to 16 (fandisk 5%) faces per region; with 16 the feline at 5% got 30 regions and
 // a Hausdorff distance of 5.3% of the diagonal, with 8 46 regions and 2.0% (and a selection twice as fast).
 constexpr double kFacesPerRegion = 8.0;
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0)
-{
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
 constexpr double kMinDiagonal = 1e-50, kMaxDiagonal = 1e50;
 
-void check_options(const TriMesh& input, const RemeshOptions& o)
+} // namespace
+
+void detail::check_remesh_options(const TriMesh& input, const RemeshOptions& o)
 {
     if (input.n_faces() == 0)
         throw InvalidInput("the input mesh has no faces");
@@ -78,116 +78,7 @@ void check_options(const TriMesh& input, const RemeshOptions& o)
                            std::to_string(input.n_faces()) + " faces");
 }
 
-/// A connected component of the input: its faces, its bounding-box diagonal and its width (area over diagonal: the
-/// width of a strip, the circumference of a tube).
-struct InputComponent {
-    std::vector<int> faces;
-    double diagonal = 0.0, width = 0.0;
-    /// Whether boundary samples `spacing` apart can describe it: below, its output would collapse or fold over.
-    bool fits(double spacing) const { return diagonal >= spacing && width >= spacing; }
-};
-
-std::vector<InputComponent> input_components(const TriMesh& input)
-{
-    std::vector<int> component(input.n_faces(), -1);
-    std::vector<InputComponent> components;
-    std::vector<int> stack;
-    for (auto start : input.faces()) {
-        if (component[start.idx()] >= 0)
-            continue;
-        InputComponent c;
-        Eigen::AlignedBox3d box;
-        double area = 0.0;
-        const int id = static_cast<int>(components.size());
-        component[start.idx()] = id;
-        stack.assign(1, start.idx());
-        while (!stack.empty()) {
-            const TriMesh::FaceHandle f(stack.back());
-            stack.pop_back();
-            c.faces.push_back(f.idx());
-            area += input.calc_face_area(f);
-            for (auto v : input.fv_range(f))
-                box.extend(to_eigen(input.point(v)));
-            for (auto g : input.ff_range(f))
-                if (component[g.idx()] < 0) {
-                    component[g.idx()] = id;
-                    stack.push_back(g.idx());
-                }
-        }
-        std::sort(c.faces.begin(), c.faces.end());
-        c.diagonal = box.diagonal().norm();
-        c.width = c.diagonal > 0.0 ? area / c.diagonal : 0.0;
-        components.push_back(std::move(c));
-    }
-    return components;
-}
-
-/// With a given segmentation the input cannot be split: a component smaller or thinner than the spacing is refused.
-void refuse_small_components(const std::vector<InputComponent>& components, double spacing, double delta)
-{
-    int too_small = 0, too_thin = 0;
-    double smallest = kInf, thinnest = kInf;
-    for (const InputComponent& c : components) {
-        smallest = std::min(smallest, c.diagonal);
-        too_small += c.diagonal < spacing ? 1 : 0;
-        if (c.diagonal >= spacing) {
-            thinnest = std::min(thinnest, c.width);
-            too_thin += c.width < spacing ? 1 : 0;
-        }
-    }
-    const std::string of = " of the input's " + std::to_string(components.size()) + " components are ";
-    const std::string spacing_text = " the sample spacing (delta " + std::to_string(delta) + ", " + std::to_string(spacing) + ")";
-    if (too_small > 0)
-        throw InvalidInput(std::to_string(too_small) + of + "smaller than" + spacing_text +
-                           " and the given segmentation keeps them in one run; the smallest has a bounding-box diagonal of " +
-                           std::to_string(smallest) + ": use a smaller delta or target_faces, or no segmentation");
-    if (too_thin > 0)
-        throw InvalidInput(std::to_string(too_thin) + of + "thinner than" + spacing_text +
-                           " and the given segmentation keeps them in one run; the thinnest has an area over bounding-box "
-                           "diagonal of " + std::to_string(thinnest) + ": use a smaller delta, or no segmentation");
-}
-
-/// The triangle mesh of some faces of `input` (their vertices renumbered in order).
-TriMesh sub_mesh(const TriMesh& input, const std::vector<int>& faces)
-{
-    PolygonMesh part;
-    std::vector<int> index(input.n_vertices(), -1);
-    for (int f : faces) {
-        std::vector<int> face;
-        for (auto v : input.fv_range(TriMesh::FaceHandle(f))) {
-            if (index[v.idx()] < 0) {
-                index[v.idx()] = static_cast<int>(part.points.size());
-                part.points.push_back(to_eigen(input.point(v)));
-            }
-            face.push_back(index[v.idx()]);
-        }
-        part.faces.push_back(std::move(face));
-    }
-    return build_trimesh(part);
-}
-
-/// Appends `part` to `mesh`, its region labels after `regions` (returns the new label count).
-int append_mesh(PolygonMesh& mesh, const PolygonMesh& part, int regions)
-{
-    const int offset = static_cast<int>(mesh.points.size());
-    mesh.points.insert(mesh.points.end(), part.points.begin(), part.points.end());
-    if (mesh.face_region.size() != mesh.faces.size())
-        mesh.face_region.assign(mesh.faces.size(), 0);
-    int labels = regions;
-    for (std::size_t f = 0; f < part.faces.size(); ++f) {
-        std::vector<int> face = part.faces[f];
-        for (int& v : face)
-            v += offset;
-        mesh.faces.push_back(std::move(face));
-        const int r = f < part.face_region.size() ? part.face_region[f] : 0;
-        mesh.face_region.push_back(regions + r);
-        labels = std::max(labels, regions + r + 1);
-    }
-    for (const auto& [a, b] : part.feature_edges)
-        mesh.feature_edges.push_back({a + offset, b + offset});
-    mesh.normals.clear();
-    return labels;
-}
+namespace {
 
 /// Output faces whose normal (their area vector) points against the area-weighted normal of their region's
 /// input faces.
@@ -250,30 +141,6 @@ void for_each_region(int n, const Body& body)
             std::rethrow_exception(e);
 }
 
-/// Serializes progress reports from worker threads.
-class StageProgress {
-public:
-    StageProgress(const ProgressCallback& cb, std::string_view stage, int total) : cb_(cb), stage_(stage), total_(total)
-    {
-        report_progress(cb_, stage_, 0.0);
-    }
-    void step()
-    {
-        const int done = ++done_;
-        if (!cb_)
-            return;
-        std::lock_guard lock(mutex_);
-        cb_(stage_, total_ > 0 ? static_cast<double>(done) / total_ : 1.0);
-    }
-
-private:
-    const ProgressCallback& cb_;
-    std::string_view stage_;
-    int total_;
-    std::atomic<int> done_{0};
-    std::mutex mutex_;
-};
-
 std::string region_context(int r, const std::exception& e) { return "region " + std::to_string(r) + ": " + e.what(); }
 
 } // namespace
@@ -295,12 +162,9 @@ int region_cap(const TriMesh& mesh, double delta)
     return std::max(1, static_cast<int>(std::lround(expected_faces / kFacesPerRegion)));
 }
 
-namespace {
-
-/// The method on components that all fit the sample spacing (Sections 3-7).
-RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
+RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& options)
 {
-    check_options(input, options);
+    detail::check_remesh_options(input, options);
     const double spacing = options.delta * bounding_box_diagonal(input); // delta in mesh units
     const auto t_total = Clock::now();
     RemeshResult res;
@@ -509,129 +373,6 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options)
 
     res.times.total_s = seconds_since(t_total);
     res.delta = options.delta;
-    return res;
-}
-
-/// All components: those that fit the spacing together, each of the others at a spacing of its own.
-RemeshResult remesh_components(const TriMesh& input, const RemeshOptions& options)
-{
-    check_options(input, options);
-    const auto t_total = Clock::now();
-    const double spacing = options.delta * bounding_box_diagonal(input);
-    const std::vector<InputComponent> components = input_components(input);
-    std::vector<int> fitting, small;
-    for (std::size_t c = 0; c < components.size(); ++c)
-        (components[c].fits(spacing) ? fitting : small).push_back(static_cast<int>(c));
-    if (small.empty())
-        return remesh_fitting(input, options);
-    if (options.segmentation)
-        refuse_small_components(components, spacing, options.delta);
-
-    RemeshResult res;
-    if (!fitting.empty()) {
-        std::vector<int> faces;
-        for (int c : fitting)
-            faces.insert(faces.end(), components[c].faces.begin(), components[c].faces.end());
-        std::sort(faces.begin(), faces.end());
-        res = remesh_fitting(sub_mesh(input, faces), options);
-    }
-    int regions = res.segmentation.num_regions;
-    // Each small component alone, in parallel (one thread each; the results do not depend on it), appended in order.
-    struct Part {
-        PolygonMesh mesh;
-        bool remeshed = false;
-        int against = 0, folded = 0;
-    };
-    std::vector<Part> parts(small.size());
-    const int threads = options.threads > 0 ? options.threads : tbb::this_task_arena::max_concurrency();
-    tbb::task_arena arena(threads);
-    StageProgress progress(options.progress, "small components", static_cast<int>(small.size()));
-    arena.execute([&] {
-        tbb::parallel_for(0, static_cast<int>(small.size()), [&](int i) {
-            const InputComponent& component = components[small[i]];
-            const TriMesh part = sub_mesh(input, component.faces);
-            // Half its width: a strip gets two faces across, a tube a few around; never coarser than asked for.
-            RemeshOptions own = options;
-            own.regions = 0;
-            own.threads = 1;
-            own.progress = nullptr;
-            own.delta = std::min(spacing, 0.5 * std::min(component.width, component.diagonal)) / component.diagonal;
-            try {
-                if (!(own.delta > 0.0))
-                    throw InvalidInput("a component of zero width");
-                RemeshResult r = remesh_fitting(part, own);
-                parts[i] = {std::move(r.mesh), true, r.faces_against_input, r.folded_quads_split};
-            } catch (const Error&) {
-                parts[i].mesh = to_polygon_mesh(part);
-            }
-            progress.step();
-        });
-    });
-    for (const Part& part : parts) {
-        regions = append_mesh(res.mesh, part.mesh, regions) + (part.remeshed ? 0 : 1);
-        res.faces_against_input += part.against;
-        res.folded_quads_split += part.folded;
-        ++(part.remeshed ? res.components_remeshed_apart : res.components_kept_as_triangles);
-    }
-    res.times.total_s = seconds_since(t_total);
-    res.delta = options.delta;
-    return res;
-}
-
-/// An output face covers about delta^2 / 2 of the surface (measured on the paper's models: the corners and short arcs
-/// of the boundaries add samples): the first run starts from there and keeps its regions while delta is corrected.
-/// Output size goes as delta^-k: k = 2 for faces of size delta, less where short arcs keep a minimum of samples.
-/// delta is corrected with k = 2 first, then with k measured from the last two runs (a secant in log-log), until
-/// the face count is within 10%.
-RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& options)
-{
-    const auto t_total = Clock::now();
-    RemeshOptions o = options;
-    o.target_faces = 0;
-    const double target = options.target_faces;
-    const double diag = bounding_box_diagonal(input);
-    if (!(diag > 0.0))
-        throw InvalidInput("the input's bounding-box diagonal is 0");
-    o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / diag, 1e-4, 0.5);
-    RemeshResult res = remesh_components(input, o);
-    // The regions stay those of the first run, unless components were split off (the labels cover the others only).
-    if (!o.segmentation && res.components_remeshed_apart + res.components_kept_as_triangles == 0)
-        o.segmentation = res.segmentation.face_region;
-    double previous_delta = 0.0, previous_faces = 0.0, k = 2.0;
-    int runs = 1;
-    for (; runs < 7; ++runs) {
-        const double f = static_cast<double>(res.mesh.faces.size());
-        if (std::abs(f - target) <= 0.1 * target)
-            break;
-        if (previous_delta > 0.0 && previous_delta != o.delta && previous_faces > 0.0 && f > 0.0 && f != previous_faces)
-            k = std::clamp(-std::log(f / previous_faces) / std::log(o.delta / previous_delta), 0.5, 4.0);
-        previous_delta = o.delta;
-        previous_faces = f;
-        o.delta = std::clamp(o.delta * std::pow(std::max(f, 1.0) / target, 1.0 / k), 1e-4, 0.5);
-        res = remesh_components(input, o);
-    }
-    res.runs = std::min(runs, 7);
-    res.times.total_s = seconds_since(t_total);
-    return res;
-}
-
-} // namespace
-
-RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
-{
-    if (options.target_faces < 0)
-        throw InvalidInput("target_faces must not be negative (0: use delta)");
-    RemeshResult res = options.target_faces > 0 ? remesh_to_face_count(input, options) : remesh_components(input, options);
-    return res;
-}
-
-RemeshResult remesh(const PolygonMesh& input, const RemeshOptions& options)
-{
-    RepairResult repaired = repair_mesh(input, options.repair);
-    const TriMesh mesh = build_trimesh(repaired.mesh);
-    repaired.mesh = {};
-    RemeshResult res = remesh(mesh, options);
-    res.repair = std::move(repaired);
     return res;
 }
 

@@ -27,6 +27,19 @@ bool segments_cross(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s)
     return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
+/// Whether the chord p q crosses a side of the face that does not end at p or q.
+template <typename Uv>
+bool chord_crosses_a_side(const Uv& uv, const std::vector<int>& face, int p, int q)
+{
+    const std::size_t n = face.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const int s = face[k], t = face[(k + 1) % n];
+        if (s != p && s != q && t != p && t != q && segments_cross(uv(p), uv(q), uv(s), uv(t)))
+            return true;
+    }
+    return false;
+}
+
 /// The position of a side traversed the other way later in the cycle: face[i] -> face[i+1] and face[j] -> face[j+1]
 /// with face[j] = face[i+1] and face[j+1] = face[i].
 std::optional<std::pair<int, int>> find_bridge(const std::vector<int>& face)
@@ -64,13 +77,7 @@ FacePair split_at_bridge(const Uv& uv, const std::vector<int>& face, int i, int 
             const double length = (uv(o) - uv(in)).norm();
             if (!(length < best_length))
                 continue;
-            bool crosses = false;
-            for (int k = 0; k < n && !crosses; ++k) {
-                const int a = face[k], b = face[(k + 1) % n];
-                if (a != o && a != in && b != o && b != in)
-                    crosses = segments_cross(uv(o), uv(in), uv(a), uv(b));
-            }
-            if (crosses)
+            if (chord_crosses_a_side(uv, face, o, in))
                 continue;
             // P1 = O[0..x] I[y..] I[0]; P2 = O[x..] O[0] I[0..y].
             std::vector<int> first(outer.begin(), outer.begin() + x + 1), second(outer.begin() + x, outer.end());
@@ -115,13 +122,7 @@ FacePair split_at_pinch(const Uv& uv, const std::vector<int>& face, int i, int j
             const double length = (uv(p) - uv(q)).norm();
             if (p == q || p == v || q == v || !(length < best_length))
                 continue;
-            bool crosses = false;
-            for (int k = 0; k < n && !crosses; ++k) {
-                const int s = face[k], t = face[(k + 1) % n];
-                if (s != p && s != q && t != p && t != q)
-                    crosses = segments_cross(uv(p), uv(q), uv(s), uv(t));
-            }
-            if (crosses)
+            if (chord_crosses_a_side(uv, face, p, q))
                 continue;
             // A[x..] v B[..y] and v A[..x] B[y..].
             std::vector<int> first(a.begin() + x, a.end()), second{v};

@@ -1,0 +1,47 @@
+// Internal to compose/: the method on components that fit the sample spacing (pipeline.cpp, paper Sections 3-7) and what the handling of components and face counts around it (components.cpp) shares with it.
+#pragma once
+
+#include "remesh/compose/pipeline.h"
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <string_view>
+
+namespace remesh::detail {
+
+using Clock = std::chrono::steady_clock;
+
+inline double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Throws InvalidInput for bad options or an input the method cannot take (no faces, a diagonal out of range).
+void check_remesh_options(const TriMesh& input, const RemeshOptions& options);
+
+/// The method on a surface whose components all fit the sample spacing (Sections 3-7).
+RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options);
+
+/// Serializes progress reports from worker threads.
+class StageProgress {
+public:
+    StageProgress(const ProgressCallback& cb, std::string_view stage, int total) : cb_(cb), stage_(stage), total_(total)
+    {
+        report_progress(cb_, stage_, 0.0);
+    }
+    void step()
+    {
+        const int done = ++done_;
+        if (!cb_)
+            return;
+        std::lock_guard lock(mutex_);
+        cb_(stage_, total_ > 0 ? static_cast<double>(done) / total_ : 1.0);
+    }
+
+private:
+    const ProgressCallback& cb_;
+    std::string_view stage_;
+    int total_;
+    std::atomic<int> done_{0};
+    std::mutex mutex_;
+};
+
+} // namespace remesh::detail
