@@ -90,11 +90,10 @@ void print_text(const std::string& path, const remesh::PolygonMesh& mesh, const 
 }
 
 /// What `quadmesh repair` (and so `remesh`) would do to the mesh: its list of repairs, or why it cannot.
-nlohmann::json repair_preview(const remesh::PolygonMesh& mesh, const remesh::io::MeshDiagnosis& d)
+nlohmann::json repair_preview(const std::string& path, const remesh::PolygonMesh& mesh, const remesh::io::MeshDiagnosis& d)
 {
-    if (d.faces == 0 || d.non_finite_coordinates > 0 || d.out_of_range_indices > 0)
-        return {{"possible", false}, {"messages", {"the mesh has no faces, non-finite coordinates or indices out of range"}}};
     try {
+        require_repairable(d, path);
         nlohmann::json j = repair_json(remesh::repair_mesh(mesh));
         j["possible"] = true;
         return j;
@@ -107,7 +106,7 @@ int run_check(const CheckArgs& args)
 {
     const remesh::PolygonMesh mesh = remesh::io::read_mesh(args.input);
     const remesh::io::MeshDiagnosis d = remesh::io::validate(mesh);
-    const nlohmann::json repair = repair_preview(mesh, d);
+    const nlohmann::json repair = repair_preview(args.input, mesh, d);
     if (args.json) {
         nlohmann::json j = diagnosis_json(args.input, mesh, d);
         j["repair"] = repair;

@@ -47,11 +47,8 @@ remesh::RepairOptions RepairArgs::options() const
     return o;
 }
 
-LoadedInput load_input(const std::string& path, const remesh::RepairOptions& repair)
+void require_repairable(const remesh::io::MeshDiagnosis& diag, const std::string& path)
 {
-    LoadedInput in;
-    const remesh::PolygonMesh read = remesh::io::read_mesh(path);
-    const remesh::io::MeshDiagnosis diag = remesh::io::validate(read);
     if (diag.faces == 0)
         throw remesh::InvalidInput(path + ": the mesh has no faces");
     if (diag.non_finite_coordinates > 0)
@@ -59,6 +56,13 @@ LoadedInput load_input(const std::string& path, const remesh::RepairOptions& rep
                                    " vertices have NaN or infinite coordinates");
     if (diag.out_of_range_indices > 0)
         throw remesh::InvalidInput(path + ": " + std::to_string(diag.out_of_range_indices) + " face indices are out of range");
+}
+
+LoadedInput load_input(const std::string& path, const remesh::RepairOptions& repair)
+{
+    LoadedInput in;
+    const remesh::PolygonMesh read = remesh::io::read_mesh(path);
+    require_repairable(remesh::io::validate(read), path);
     try {
         in.repair = remesh::repair_mesh(read, repair);
     } catch (const remesh::TopologyError& e) {

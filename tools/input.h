@@ -2,6 +2,7 @@
 #pragma once
 
 #include "remesh/core/mesh.h"
+#include "remesh/io/validate.h"
 #include "remesh/repair/repair.h"
 
 #include <CLI/CLI.hpp>
@@ -30,6 +31,10 @@ struct RepairArgs {
     void add_to(CLI::App* app);
     remesh::RepairOptions options() const;
 };
+
+/// Throws InvalidInput, naming `path`, for what no repair can mend: no face, a non-finite coordinate, an index out
+/// of range.
+void require_repairable(const remesh::io::MeshDiagnosis& diagnosis, const std::string& path);
 
 /// Reads a surface and repairs it (remesh::repair_mesh). Throws IoError for an unreadable file, InvalidInput for
 /// non-finite coordinates, out-of-range indices or an empty mesh, TopologyError with `strict` for a non-manifold

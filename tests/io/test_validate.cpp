@@ -29,35 +29,6 @@ PolygonMesh make_torus(int nu, int nv, double big = 2.0, double small = 0.5)
     return m;
 }
 
-/// A Moebius strip of n quads (non-orientable, one boundary loop).
-PolygonMesh make_moebius(int n)
-{
-    PolygonMesh m;
-    for (int i = 0; i < n; ++i) {
-        const double t = 2 * std::numbers::pi * i / n;
-        for (double s : {-0.3, 0.3})
-            m.points.emplace_back((1 + s * std::cos(t / 2)) * std::cos(t), (1 + s * std::cos(t / 2)) * std::sin(t),
-                                  s * std::sin(t / 2));
-    }
-    for (int i = 0; i < n; ++i) {
-        const int a = 2 * i, b = 2 * i + 1;
-        const bool last = i + 1 == n; // the last quad joins the start with the strip's two sides swapped
-        const int c = last ? 0 : 2 * i + 3, d = last ? 1 : 2 * i + 2;
-        m.faces.push_back({a, d, c, b});
-    }
-    return m;
-}
-
-/// Six times the enclosed volume (divergence theorem over a fan triangulation).
-double six_volume(const PolygonMesh& m)
-{
-    double v = 0;
-    for (const auto& f : m.faces)
-        for (std::size_t k = 1; k + 1 < f.size(); ++k)
-            v += m.points[f[0]].dot(m.points[f[k]].cross(m.points[f[k + 1]]));
-    return v;
-}
-
 PolygonMesh two_triangles_sharing_a_vertex()
 {
     PolygonMesh m;
@@ -153,7 +124,7 @@ TEST(Validate, AFlippedTriangleMakesItsThreeEdgesInconsistent)
 
 TEST(Validate, MoebiusStripIsNotOrientable)
 {
-    const io::MeshDiagnosis d = io::validate(make_moebius(12));
+    const io::MeshDiagnosis d = io::validate(test::make_moebius(12));
     EXPECT_FALSE(d.orientable);
     EXPECT_EQ(d.boundary_loops, 1);
     EXPECT_EQ(d.boundary_edges, 24);
@@ -215,20 +186,20 @@ TEST(Repair, TriangleSoupIsWeldedBackIntoTheSurface)
 TEST(Repair, OrientationIsMadeConsistentAndOutward)
 {
     PolygonMesh m = test::make_sphere(8);
-    const double volume = six_volume(m);
+    const double volume = test::six_volume(m);
     ASSERT_GT(volume, 0);
     for (std::size_t f = 0; f < m.faces.size(); f += 3)
         std::reverse(m.faces[f].begin(), m.faces[f].end());
     io::RepairReport report = io::repair(m);
     EXPECT_EQ(report.orientation_flips, static_cast<int>((m.faces.size() + 2) / 3));
     EXPECT_EQ(io::validate(m).inconsistent_orientation_edges, 0);
-    EXPECT_NEAR(six_volume(m), volume, 1e-9 * volume);
+    EXPECT_NEAR(test::six_volume(m), volume, 1e-9 * volume);
     // Turned entirely inside out, a closed surface is turned back outward.
     for (auto& f : m.faces)
         std::reverse(f.begin(), f.end());
     report = io::repair(m);
     EXPECT_EQ(report.orientation_flips, static_cast<int>(m.faces.size()));
-    EXPECT_NEAR(six_volume(m), volume, 1e-9 * volume);
+    EXPECT_NEAR(test::six_volume(m), volume, 1e-9 * volume);
 }
 
 TEST(Repair, OpenSurfaceKeepsTheOrientationOfMostFaces)
@@ -307,7 +278,7 @@ TEST(Repair, NonManifoldInputThrowsAndIsLeftUnchanged)
     EXPECT_EQ(fin.faces, before.faces);
     PolygonMesh pinch = two_triangles_sharing_a_vertex();
     EXPECT_THROW(io::repair(pinch), TopologyError);
-    PolygonMesh moebius = make_moebius(10);
+    PolygonMesh moebius = test::make_moebius(10);
     EXPECT_THROW(io::repair(moebius), TopologyError);
 }
 

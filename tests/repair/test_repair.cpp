@@ -13,6 +13,8 @@ namespace remesh {
 namespace {
 
 using test::make_cube;
+using test::make_moebius;
+using test::six_volume;
 using test::make_sphere;
 using test::make_union;
 
@@ -23,16 +25,6 @@ double area(const PolygonMesh& m)
         for (std::size_t i = 1; i + 1 < f.size(); ++i)
             a += 0.5 * (m.points[f[i]] - m.points[f[0]]).cross(m.points[f[i + 1]] - m.points[f[0]]).norm();
     return a;
-}
-
-/// Six times the signed volume enclosed by the faces (measured from the origin).
-double signed_volume(const PolygonMesh& m)
-{
-    double v = 0.0;
-    for (const auto& f : m.faces)
-        for (std::size_t i = 1; i + 1 < f.size(); ++i)
-            v += m.points[f[0]].dot(m.points[f[i]].cross(m.points[f[i + 1]]));
-    return v;
 }
 
 /// The promise of repair_mesh, counted on the result's own indices.
@@ -72,7 +64,7 @@ TEST(Repair, BowtieVertexBecomesTwoSheets)
     EXPECT_EQ(r.mesh.faces.size(), 8u);
     EXPECT_EQ(r.points_duplicated, 1);
     EXPECT_EQ(r.components, 2);
-    EXPECT_GT(signed_volume(r.mesh), 0.0);
+    EXPECT_GT(six_volume(r.mesh), 0.0);
     EXPECT_NEAR(area(r.mesh), area(input), 1e-12);
 }
 
@@ -91,7 +83,7 @@ TEST(Repair, EdgeOfFourFacesBetweenTwoCubesSeparatesThem)
     EXPECT_EQ(r.mesh.faces.size(), input.faces.size());
     EXPECT_GT(r.duplicate_vertices_merged, 0); // the coincident points were welded first, then cut apart
     EXPECT_GT(r.points_duplicated, 0);
-    EXPECT_NEAR(signed_volume(r.mesh), 6.0 * 2.0, 1e-9); // both cubes outward: 2 unit volumes
+    EXPECT_NEAR(six_volume(r.mesh), 6.0 * 2.0, 1e-9); // both cubes outward: 2 unit volumes
 }
 
 TEST(Repair, BookOfFourPagesAroundOneEdge)
@@ -108,30 +100,9 @@ TEST(Repair, BookOfFourPagesAroundOneEdge)
     EXPECT_NEAR(area(r.mesh), area(m), 1e-12);
 }
 
-/// A Moebius strip of n quads around a circle of radius 2, width 1, with one half twist.
-PolygonMesh moebius(int n)
-{
-    PolygonMesh m;
-    for (int i = 0; i < n; ++i) {
-        const double t = 2.0 * std::numbers::pi * i / n;
-        const Vec3 centre(2.0 * std::cos(t), 2.0 * std::sin(t), 0.0);
-        const Vec3 across = std::cos(t / 2) * Vec3(std::cos(t), std::sin(t), 0.0) + std::sin(t / 2) * Vec3(0, 0, 1);
-        m.points.push_back(centre - 0.5 * across);
-        m.points.push_back(centre + 0.5 * across);
-    }
-    for (int i = 0; i < n; ++i) {
-        const int a = 2 * i, b = 2 * i + 1;
-        if (i + 1 < n)
-            m.faces.push_back({a, a + 2, a + 3, b});
-        else // the half twist: the last quad meets the first one's sides swapped
-            m.faces.push_back({a, 1, 0, b});
-    }
-    return m;
-}
-
 TEST(Repair, MoebiusStripIsCutIntoAnOrientableStrip)
 {
-    const PolygonMesh input = moebius(24);
+    const PolygonMesh input = make_moebius(24);
     ASSERT_FALSE(io::validate(input).orientable);
     const RepairResult r = repair_mesh(input);
     expect_oriented_manifold_triangles(r.mesh);
@@ -168,7 +139,7 @@ TEST(Repair, UnweldedSoupWithFlippedFacesBecomesOneOutwardCube)
     EXPECT_EQ(r.duplicate_vertices_merged, 36 - 8); // 12 triangles of 3 own points, 8 corners
     EXPECT_EQ(r.duplicate_faces_removed, 1);
     EXPECT_EQ(r.orientation_flips, 4); // faces 0, 3, 6, 9
-    EXPECT_NEAR(signed_volume(r.mesh), 6.0, 1e-12);
+    EXPECT_NEAR(six_volume(r.mesh), 6.0, 1e-12);
 }
 
 TEST(Repair, InsideOutClosedSurfaceIsTurnedOutward)
@@ -176,9 +147,9 @@ TEST(Repair, InsideOutClosedSurfaceIsTurnedOutward)
     PolygonMesh sphere = make_sphere(8);
     for (auto& f : sphere.faces)
         std::reverse(f.begin(), f.end());
-    ASSERT_LT(signed_volume(sphere), 0.0);
+    ASSERT_LT(six_volume(sphere), 0.0);
     const RepairResult r = repair_mesh(sphere);
-    EXPECT_GT(signed_volume(r.mesh), 0.0);
+    EXPECT_GT(six_volume(r.mesh), 0.0);
     EXPECT_EQ(r.orientation_flips, static_cast<int>(sphere.faces.size()));
 }
 
@@ -209,7 +180,7 @@ TEST(Repair, SmallHolesAreFilledAndLargeOpeningsKept)
     EXPECT_EQ(io::validate(filled.mesh).boundary_edges, 0);
     EXPECT_EQ(filled.holes_filled, 1);
     EXPECT_GT(filled.hole_faces_added, 0);
-    EXPECT_GT(signed_volume(filled.mesh), 0.0);
+    EXPECT_GT(six_volume(filled.mesh), 0.0);
 
     const PolygonMesh open = sphere_with_cap_removed(0.0); // a hemisphere: its rim spans the whole diagonal
     const RepairResult kept = repair_mesh(open, fill);
@@ -252,7 +223,7 @@ TEST(Repair, StrictRefusesWhatItWouldHaveToCut)
     RepairOptions strict;
     strict.strict = true;
     EXPECT_THROW(repair_mesh(two_tetrahedra_at_a_vertex(), strict), TopologyError);
-    EXPECT_THROW(repair_mesh(moebius(24), strict), TopologyError);
+    EXPECT_THROW(repair_mesh(make_moebius(24), strict), TopologyError);
     try {
         repair_mesh(make_union(make_cube(2), make_cube(2), Vec3(1, 1, 0)), strict);
         FAIL() << "an edge of four faces was accepted";

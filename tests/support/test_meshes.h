@@ -152,4 +152,33 @@ inline PolygonMesh make_union(const PolygonMesh& a, const PolygonMesh& b, const 
     return m;
 }
 
+/// A Moebius strip of n quads (non-orientable, one boundary loop).
+inline PolygonMesh make_moebius(int n)
+{
+    PolygonMesh m;
+    for (int i = 0; i < n; ++i) {
+        const double t = 2 * std::numbers::pi * i / n;
+        for (double s : {-0.3, 0.3})
+            m.points.emplace_back((1 + s * std::cos(t / 2)) * std::cos(t), (1 + s * std::cos(t / 2)) * std::sin(t),
+                                  s * std::sin(t / 2));
+    }
+    for (int i = 0; i < n; ++i) {
+        const int a = 2 * i, b = 2 * i + 1;
+        const bool last = i + 1 == n; // the last quad joins the start with the strip's two sides swapped
+        const int c = last ? 0 : 2 * i + 3, d = last ? 1 : 2 * i + 2;
+        m.faces.push_back({a, d, c, b});
+    }
+    return m;
+}
+
+/// Six times the enclosed volume (divergence theorem over a fan triangulation).
+inline double six_volume(const PolygonMesh& m)
+{
+    double v = 0;
+    for (const auto& f : m.faces)
+        for (std::size_t k = 1; k + 1 < f.size(); ++k)
+            v += m.points[f[0]].dot(m.points[f[k]].cross(m.points[f[k + 1]]));
+    return v;
+}
+
 } // namespace remesh::test

@@ -227,7 +227,7 @@ RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& opt
         o.delta = std::clamp(o.delta * std::pow(std::max(f, 1.0) / target, 1.0 / k), 1e-4, 0.5);
         res = remesh_components(input, o);
     }
-    res.runs = std::min(runs, 7);
+    res.runs = runs;
     res.times.total_s = seconds_since(t_total);
     return res;
 }
@@ -238,8 +238,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
 {
     if (options.target_faces < 0)
         throw InvalidInput("target_faces must not be negative (0: use delta)");
-    RemeshResult res = options.target_faces > 0 ? remesh_to_face_count(input, options) : remesh_components(input, options);
-    return res;
+    return options.target_faces > 0 ? remesh_to_face_count(input, options) : remesh_components(input, options);
 }
 
 RemeshResult remesh(const PolygonMesh& input, const RemeshOptions& options)

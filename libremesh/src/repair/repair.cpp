@@ -39,16 +39,37 @@ struct OrientationCounter : PMP::Default_orientation_visitor {
 
 std::string plural(int n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
 
-/// Fan triangulation of every polygon (as build_trimesh does), in the soup's form.
+/// Every polygon fan-triangulated from its first vertex (as build_trimesh does).
+void fan_triangulate(PolygonMesh& mesh)
+{
+    std::vector<std::vector<int>> triangles;
+    triangles.reserve(mesh.faces.size());
+    for (const auto& face : mesh.faces)
+        for (std::size_t i = 1; i + 1 < face.size(); ++i)
+            triangles.push_back({face[0], face[i], face[i + 1]});
+    mesh.faces = std::move(triangles);
+}
+
+/// A triangle mesh in the soup's form.
 void to_triangle_soup(const PolygonMesh& mesh, std::vector<Point>& points, std::vector<Polygon>& triangles)
 {
     points.reserve(mesh.points.size());
     for (const Vec3& p : mesh.points)
         points.emplace_back(p.x(), p.y(), p.z());
-    for (const auto& face : mesh.faces)
-        for (std::size_t i = 1; i + 1 < face.size(); ++i)
-            triangles.push_back({static_cast<std::size_t>(face[0]), static_cast<std::size_t>(face[i]),
-                                 static_cast<std::size_t>(face[i + 1])});
+    triangles.reserve(mesh.faces.size());
+    for (const auto& t : mesh.faces)
+        triangles.push_back({static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]), static_cast<std::size_t>(t[2])});
+}
+
+/// The counts of the steps that leave the surface as it is (io::repair, io::clean).
+void take_counts(const io::RepairReport& report, RepairResult& result)
+{
+    result.duplicate_vertices_merged = report.duplicate_vertices_merged;
+    result.degenerate_faces_removed = report.degenerate_faces_removed;
+    result.slits_zipped = report.slits_zipped;
+    result.unreferenced_vertices_removed = report.unreferenced_vertices_removed;
+    result.orientation_flips = report.orientation_flips;
+    result.messages = report.messages;
 }
 
 class SurfaceRepairer {
@@ -291,30 +312,17 @@ RepairResult repair_mesh(const PolygonMesh& input, const RepairOptions& options)
         } catch (const TopologyError& e) { // names the first offending element
             throw TopologyError(std::string("strict repair refuses to cut the surface: ") + e.what());
         }
-        result.duplicate_vertices_merged = report.duplicate_vertices_merged;
-        result.degenerate_faces_removed = report.degenerate_faces_removed;
-        result.slits_zipped = report.slits_zipped;
-        result.unreferenced_vertices_removed = report.unreferenced_vertices_removed;
-        result.orientation_flips = report.orientation_flips;
-        result.messages = report.messages;
-        std::vector<Point> points;
-        std::vector<Polygon> triangles;
-        to_triangle_soup(mesh, points, triangles);
-        result.mesh.points = std::move(mesh.points);
-        for (const Polygon& t : triangles)
-            result.mesh.faces.push_back({static_cast<int>(t[0]), static_cast<int>(t[1]), static_cast<int>(t[2])});
+        take_counts(report, result);
+        fan_triangulate(mesh);
+        result.mesh = std::move(mesh);
         result.components = io::validate(result.mesh).components;
         report_progress(options.progress, "repair", 1.0);
         return result;
     }
-    const io::RepairReport cleaned = io::clean(mesh);
-    result.duplicate_vertices_merged = cleaned.duplicate_vertices_merged;
-    result.degenerate_faces_removed = cleaned.degenerate_faces_removed;
-    result.slits_zipped = cleaned.slits_zipped;
-    result.unreferenced_vertices_removed = cleaned.unreferenced_vertices_removed;
-    result.messages = cleaned.messages;
+    take_counts(io::clean(mesh), result); // no orientation yet: its flips are counted by the repairer
     if (mesh.faces.empty())
         throw InvalidInput("repair: every face of the mesh is degenerate");
+    fan_triangulate(mesh);
     std::vector<Point> points;
     std::vector<Polygon> triangles;
     to_triangle_soup(mesh, points, triangles);
