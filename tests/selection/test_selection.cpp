@@ -231,6 +231,17 @@ TEST(Selection, IncrementalEnergyEqualsFromScratchWithAHole)
     check_random_moves(d, tangent_cubics(d), 300, 13);
 }
 
+TEST(Selection, IncrementalEnergyEqualsFromScratchWithThreeHoles)
+{
+    // Curves between holes make components of holes and curves that touch the outer loop or not.
+    DomainLoop outer = polygon_loop({{0, 0}, {7, 0}, {7, 3}, {0, 3}}, {8, 4, 8, 4}, 0.2, 5);
+    DomainLoop a = polygon_loop({{1, 1}, {1, 2}, {2, 2}, {2, 1}}, {1, 1, 1, 1}, 0.2, 7); // clockwise
+    DomainLoop b = polygon_loop({{3, 1}, {3, 2}, {4, 2}, {4, 1}}, {1, 1, 1, 1}, 0.2, 9);
+    DomainLoop c = polygon_loop({{5, 1}, {5, 2}, {6, 2}, {6, 1}}, {1, 1, 1, 1}, 0.2, 11);
+    const RegionDomain d = make_domain({outer, a, b, c});
+    check_random_moves(d, tangent_cubics(d), 400, 17);
+}
+
 TEST(Selection, SelectionWithAHoleConnectsIt)
 {
     DomainLoop outer = polygon_loop({{0, 0}, {3, 0}, {3, 3}, {0, 3}}, {5, 5, 5, 5});

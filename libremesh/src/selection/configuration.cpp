@@ -57,10 +57,15 @@ void Configuration::reset(std::vector<int> selected)
     }
     selected_ = std::move(selected);
     rebuild();
-    energy_ = full_energy();
+    energy_ = current_energy();
+}
+
+double Configuration::current_energy() const
+{
     for (int c : selected_)
         if (!geometry_.usable(c))
-            energy_ = kInf;
+            return kInf;
+    return full_energy();
 }
 
 double Configuration::full_energy() const
@@ -281,7 +286,7 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
     return result;
 }
 
-void Configuration::apply(std::span<const int> removed, std::span<const int> added, double delta)
+double Configuration::apply(std::span<const int> removed, std::span<const int> added)
 {
     std::vector<int> next;
     for (int c : selected_)
@@ -298,15 +303,11 @@ void Configuration::apply(std::span<const int> removed, std::span<const int> add
     std::sort(next.begin(), next.end());
     selected_ = std::move(next);
     rebuild();
-    energy_ += delta;
-    if (!std::isfinite(delta) || !std::isfinite(energy_))
-        energy_ = full_energy();
-#ifdef REMESH_CHECK_INVARIANTS
-    const double full = full_energy();
-    if (std::abs(full - energy_) > 1e-7 * std::max(1.0, std::abs(full)))
-        throw Error("selection: incremental energy " + std::to_string(energy_) + " differs from the full energy " +
-                    std::to_string(full));
-#endif
+    const double before = energy_;
+    energy_ = current_energy();
+    if (std::isfinite(before) && std::isfinite(energy_))
+        return energy_ - before;
+    return energy_ == before ? 0.0 : energy_ < before ? -kInf : kInf;
 }
 
 std::vector<std::vector<int>> Configuration::face_cycles() const

@@ -26,10 +26,12 @@ public:
 
     /// Replaces the selection and recomputes everything from scratch.
     void reset(std::vector<int> selected);
-    /// E(L) maintained incrementally (sum of applied deltas since the last reset).
+    /// E(L) of the current arrangement (summed over its faces after every change).
     double energy() const { return energy_; }
     /// E(L) summed over the faces of the current full arrangement.
     double full_energy() const;
+    /// full_energy(), or infinity while an unusable curve is selected.
+    double current_energy() const;
     const std::vector<int>& selected() const { return selected_; }
     bool is_selected(int curve) const { return slot_.count(curve) != 0; }
     int port_owner(int port) const { return port_owner_[port]; }
@@ -40,8 +42,9 @@ public:
 
     /// The energy change of removing `removed` (selected) and adding `added`, from the faces it touches only.
     MoveEvaluation evaluate(std::span<const int> removed, std::span<const int> added);
-    /// Applies a move whose delta was evaluated: rebuilds the arrangement, energy += delta.
-    void apply(std::span<const int> removed, std::span<const int> added, double delta);
+    /// Applies a move: rebuilds the arrangement and returns the change of E(L) it made, which the delta of
+    /// evaluate() predicts.
+    double apply(std::span<const int> removed, std::span<const int> added);
 
     /// The mesh of the current arrangement (concave faces split) and its energy from the face energies.
     RegionMesh2D mesh(double* energy) const;

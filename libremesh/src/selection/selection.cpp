@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace remesh {
 
@@ -95,9 +96,24 @@ public:
         const double d = delta(m);
         if (!(d < kInf)) // -infinity (from an invalid configuration to a valid one) is applied
             return false;
-        config_.apply(m.removed, m.added, d);
+        config_.apply(m.removed, m.added);
         ++stats_.moves_accepted;
         return true;
+    }
+
+    /// A step of phase II: kept only if the rebuilt arrangement confirms a change below `limit`; otherwise
+    /// undone and not tried again in this descent. The change predicted from the touched faces alone can
+    /// miss faces on regions with many holes; the check makes every kept step a true descent, so phase II ends.
+    bool descend(const Move& m, double limit)
+    {
+        if (config_.apply(m.removed, m.added) < limit) {
+            ++stats_.moves_accepted;
+            return true;
+        }
+        config_.apply(m.added, m.removed);
+        refuted_.insert(move_key(m));
+        ++stats_.moves_refuted;
+        return false;
     }
 
     void phase1()
@@ -122,18 +138,23 @@ public:
     void phase2()
     {
         const auto t0 = Clock::now();
+        refuted_.clear();
         while (stats_.moves_accepted < options_.max_moves && !out_of_time()) {
             Move best;
-            double best_delta = -1e-10 * std::max(1.0, std::abs(energy()));
+            const double limit = -1e-10 * std::max(1.0, std::abs(energy()));
+            double best_delta = limit;
             for_each_move([&](Move&& m) {
+                if (refuted_.count(move_key(m)) != 0)
+                    return;
                 const double d = delta(m);
                 if (d < best_delta) {
                     best_delta = d;
                     best = std::move(m);
                 }
             });
-            if ((best.removed.empty() && best.added.empty()) || !apply(best))
+            if (best.removed.empty() && best.added.empty())
                 break;
+            descend(best, limit);
         }
         stats_.phase2_s += seconds_since(t0);
         stats_.energy_phase2 = energy();
@@ -384,6 +405,7 @@ private:
         MoveEvaluation eval;
     };
     std::unordered_map<std::uint64_t, CachedMove> cache_;
+    std::unordered_set<std::uint64_t> refuted_; ///< moves of this descent whose predicted decrease did not hold
 };
 
 CurveSelector::CurveSelector(const RegionDomain& domain, const CandidateSet& candidates, const SelectionOptions& options)

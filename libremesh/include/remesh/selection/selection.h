@@ -52,6 +52,7 @@ struct SelectionStats {
     long long moves_evaluated = 0;    ///< moves whose energy change was computed (cache hits excluded)
     long long moves_cached = 0;       ///< moves whose energy change was reused from the move cache
     int moves_accepted = 0;
+    int moves_refuted = 0;            ///< phase II moves undone: the rebuilt arrangement did not confirm their predicted decrease
     double phase1_s = 0, phase2_s = 0, phase3_s = 0, anneal_s = 0;
     double energy_phase1 = 0, energy_phase2 = 0, energy_phase3 = 0, energy_final = 0; ///< energy_phase3: after phase III (before the annealing search)
     int anneal_improvements = 0;      ///< annealing rounds that found a new best selection
