@@ -162,6 +162,29 @@ int region_cap(const TriMesh& mesh, double delta)
     return std::max(1, static_cast<int>(std::lround(expected_faces / kFacesPerRegion)));
 }
 
+namespace {
+
+/// A closed input gives a closed output: a boundary edge after stitching is a hole that a region's selection
+/// left unconnected, or a face lost to it. Throws TopologyError naming the regions whose selection kept a
+/// face that is not a simple polygon (energy at or above the topology penalty).
+void refuse_opened_surface(const TriMesh& input, const RemeshResult& res)
+{
+    for (auto e : input.edges())
+        if (input.is_boundary(e))
+            return;
+    const int open = count_boundary_edges(res.mesh);
+    if (open == 0)
+        return;
+    std::string regions;
+    for (std::size_t r = 0; r < res.selections.size(); ++r)
+        if (!(res.selections[r].energy < SelectionOptions{}.topology_penalty))
+            regions += (regions.empty() ? "" : ", ") + std::to_string(res.param.domains[r].region);
+    throw TopologyError("the input is closed but the stitched mesh has " + std::to_string(open) + " boundary edges" +
+                        (regions.empty() ? std::string() : "; the selection left a hole unconnected or a face invalid in regions " + regions));
+}
+
+} // namespace
+
 RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& options)
 {
     detail::check_remesh_options(input, options);
@@ -339,6 +362,7 @@ RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& o
         stitch.collapse_length = options.collapse_fraction * spacing;
         res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
         res.bridged_faces_split += split_pinched_faces(res.mesh);
+        refuse_opened_surface(input, res);
         if (options.pair_irregular_faces && options.pair_across_regions)
             res.faces_paired_across = pair_odd_faces_across_regions(res.mesh, pairing).pairs;
         res.folded_quads_split = split_folded_quads(res.mesh);
