@@ -185,6 +185,233 @@ void refuse_opened_surface(const TriMesh& input, const RemeshResult& res)
 
 } // namespace
 
+namespace {
+
+/// Section 3: the VSA segmentation (its region count chosen from the surface when options.regions is 0), or the
+/// given labels.
+void segment(const TriMesh& input, const RemeshOptions& options, RemeshResult& res)
+{
+    const auto t0 = Clock::now();
+    if (options.segmentation) {
+        res.segmentation = given_segmentation(input, *options.segmentation);
+    } else {
+        VsaOptions vsa = options.vsa;
+        vsa.regions = options.regions;
+        vsa.seed = options.seed;
+        vsa.progress = options.progress;
+        if (vsa.regions == 0) {
+            // The count follows the surface's structure (an L2,1 tolerance), kept between a quarter of the
+            // cap and the cap: a region should carry at least about 8 output faces at this delta (or its
+            // samples leave no room for curves), and not so many that it is far from flat (organic shapes).
+            if (!(vsa.tolerance > 0.0))
+                vsa.tolerance = 0.05;
+            // A region holds at least one face: a tiny mesh (a tetrahedron) caps the count at its faces.
+            const int cap = std::min(region_cap(input, options.delta), static_cast<int>(input.n_faces()));
+            vsa.max_regions = cap; // a noisy surface never reaches the tolerance
+            res.segmentation = segment_vsa(input, vsa);
+            const int floor = std::max(1, cap / 4);
+            if (res.segmentation.num_regions > cap || res.segmentation.num_regions < floor) {
+                vsa.regions = std::clamp(res.segmentation.num_regions, floor, cap);
+                vsa.tolerance = 0.0;
+                res.segmentation = segment_vsa(input, vsa);
+            }
+        } else {
+            res.segmentation = segment_vsa(input, vsa);
+        }
+    }
+    res.times.segmentation_s = seconds_since(t0);
+}
+
+/// Section 4: the segmentation graph, its arc cubics and their samples, an LSCM map of every region with its 2D
+/// pre-image cubics, angles and tangents; regions too far from flat are split first.
+void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, double spacing, int threads, RemeshResult& res)
+{
+    GraphOptions gopt;
+    gopt.corner_window = options.corner_window_fraction * spacing;
+    gopt.min_corner_window = options.min_corner_window_fraction * spacing;
+    gopt.fit_tolerance = options.arc_fit_fraction * spacing;
+    ConstraintOptions copt;
+    copt.delta = options.delta;
+    copt.inner_sample_on_short_arcs = !options.paper_spacing;
+    copt.progress = options.progress;
+    ParamOptions popt;
+    popt.domain.psi = options.psi_deg * std::numbers::pi / 180.0;
+    popt.threads = threads;
+    popt.progress = options.progress;
+    const auto map_regions = [&] {
+        auto t = Clock::now();
+        res.graph = build_segmentation_graph(input, res.segmentation.face_region, res.segmentation.num_regions, gopt);
+        res.constraints = compute_constraints(input, res.graph, copt);
+        res.times.constraints_s += seconds_since(t);
+        t = Clock::now();
+        res.param = parametrize_regions(input, res.segmentation.face_region, res.graph, res.constraints, popt);
+        res.times.parametrization_s += seconds_since(t);
+    };
+    map_regions();
+    // A VSA region too far from flat for a conformal map (its angle distortion is above the limit, which the
+    // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
+    // in 3D: it is split in two and everything from the graph on is computed again.
+    for (int round = 0; !options.segmentation && round < options.max_flatness_splits; ++round) {
+        std::vector<int> bent;
+        for (const RegionParam& p : res.param.params)
+            if (p.angle_distortion > options.max_angle_distortion)
+                bent.push_back(p.region);
+        if (bent.empty())
+            break;
+        const auto t = Clock::now();
+        VsaOptions vsa = options.vsa;
+        vsa.seed = options.seed;
+        res.segmentation = split_regions(input, res.segmentation, bent, vsa);
+        res.regions_split_for_flatness += static_cast<int>(bent.size());
+        res.times.segmentation_s += seconds_since(t);
+        const std::vector<RegionParam> earlier = std::move(res.param.params); // regions left whole keep their map
+        popt.reuse = earlier;
+        map_regions();
+        popt.reuse = {};
+    }
+}
+
+/// Section 5: the candidate curves of every region.
+void generate_candidates(const RemeshOptions& options, RemeshResult& res)
+{
+    const auto t0 = Clock::now();
+    const int n = static_cast<int>(res.param.domains.size());
+    res.candidates.resize(n);
+    {
+        StageProgress progress(options.progress, "candidates", n);
+        for_each_region(n, [&](int r) {
+            try {
+                res.candidates[r] = compute_candidates(res.param.domains[r]);
+            } catch (const Error& e) {
+                throw Error(region_context(r, e));
+            }
+            progress.step();
+        });
+    }
+    res.times.candidates_s = seconds_since(t0);
+}
+
+/// Section 6: the curve selection of every region (phases I-III).
+void select_region_curves(const RemeshOptions& options, RemeshResult& res)
+{
+    const auto t0 = Clock::now();
+    const int n = static_cast<int>(res.param.domains.size());
+    const ElementEnergyOptions& energy = options.energy; // pairing rates faces the same way
+    res.selections.resize(n);
+    {
+        StageProgress progress(options.progress, "selection", n);
+        SelectionOptions sopt;
+        sopt.energy = energy;
+        sopt.seed = options.seed;
+        sopt.time_budget_s = options.selection_time_budget_s;
+        sopt.anneal_rounds = options.anneal_rounds;
+        for_each_region(n, [&](int r) {
+            try {
+                res.selections[r] = select_curves(res.param.domains[r], res.candidates[r], sopt);
+            } catch (const Error& e) {
+                throw Error(region_context(r, e));
+            }
+            progress.step();
+        });
+    }
+    res.times.selection_s = seconds_since(t0);
+}
+
+PairingOptions pairing_options(const RemeshOptions& options)
+{
+    PairingOptions pairing;
+    pairing.energy = options.energy;
+    pairing.max_dihedral_deg = options.feature_angle_deg; // a sharper bend is a feature: no quad across it
+    return pairing;
+}
+
+/// Section 7: every region's mesh with its odd faces paired, relaxed in the parameter domain and lifted to 3D;
+/// chords that two regions lay on one input edge are separated.
+std::vector<LiftedRegion> lift_regions(const TriMesh& input, const RemeshOptions& options, RemeshResult& res)
+{
+    const int n = static_cast<int>(res.param.domains.size());
+    std::vector<LiftedRegion> lifted(n);
+    const PairingOptions pairing = pairing_options(options);
+    {
+        StageProgress progress(options.progress, "compose", n);
+        std::vector<PairingResult> paired(n);
+        std::vector<int> bridges(n, 0);
+        for_each_region(n, [&](int r) {
+            RegionMesh2D& m = res.selections[r].mesh;
+            bridges[r] = split_bridged_faces(m); // an annulus face no curve reached is no polygon: split it
+            if (options.pair_irregular_faces)
+                paired[r] = pair_irregular_faces(m, pairing);
+            relax(m);
+            const RegionLifter lifter(input, res.param.params[r]);
+            LiftedRegion& out = lifted[r];
+            out.domain = &res.param.domains[r];
+            out.mesh = &m;
+            out.positions.resize(m.points.size());
+            for (std::size_t i = 0; i < m.points.size(); ++i) {
+                const MeshPoint2D& p = m.points[i];
+                out.positions[i] = p.loop >= 0 ? res.constraints.points.at(out.domain->loops[p.loop].points[p.index].sample)
+                                               : lifter.lift(p.uv);
+            }
+            progress.step();
+        });
+        for (int b : bridges)
+            res.bridged_faces_split += b;
+        for (const PairingResult& p : paired) {
+            res.faces_paired += p.pairs;
+            res.faces_split += p.splits;
+        }
+    }
+    {
+        std::vector<RegionMesh2D*> meshes(n);
+        for (int r = 0; r < n; ++r)
+            meshes[r] = &res.selections[r].mesh;
+        res.shared_chords_split = separate_shared_chords(meshes, lifted, [&](int r, const Vec2& uv) {
+            return RegionLifter(input, res.param.params[r]).lift(uv);
+        });
+    }
+    return lifted;
+}
+
+/// Section 7: the regions stitched into one conforming mesh.
+void stitch_mesh(const TriMesh& input, const RemeshOptions& options, double spacing, const std::vector<LiftedRegion>& lifted,
+                 RemeshResult& res)
+{
+    StitchOptions stitch;
+    stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
+    stitch.collapse_length = options.collapse_fraction * spacing;
+    res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
+    res.bridged_faces_split += split_pinched_faces(res.mesh);
+    refuse_opened_surface(input, res);
+}
+
+/// Beyond the paper: odd faces paired across regions, folded quads split, and the defect reduction.
+void reduce_irregular_elements(const TriMesh& input, const RemeshOptions& options, double spacing, RemeshResult& res)
+{
+    const PairingOptions pairing = pairing_options(options);
+    if (options.pair_irregular_faces && options.pair_across_regions)
+        res.faces_paired_across = pair_odd_faces_across_regions(res.mesh, pairing).pairs;
+    res.folded_quads_split = split_folded_quads(res.mesh);
+    if (options.reduce_defects) { // it makes no folded quad (its corners all turn the same way in 3D)
+        DefectOptions defects;
+        defects.max_dihedral_deg = options.feature_angle_deg;
+        defects.max_surface_distance = options.defect_surface_tolerance * spacing;
+        std::optional<NearSurface> near_input;
+        if (std::isfinite(defects.max_surface_distance)) {
+            near_input.emplace(input, defects.max_surface_distance);
+            defects.surface = &*near_input;
+        }
+        defects.prefer_quads = options.defect_prefer_quads;
+        const DefectResult reduced = reduce_defects(res.mesh, defects);
+        res.defect_merges = reduced.merges;
+        res.defect_splits = reduced.splits;
+        res.defect_rotations = reduced.rotations;
+        res.defect_shifts = reduced.shifts;
+        res.defect_dissolved = reduced.dissolved;
+    }
+}
+
+} // namespace
+
 RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& options)
 {
     detail::check_remesh_options(input, options);
@@ -197,192 +424,14 @@ RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& o
     tbb::task_arena arena(threads);
 
     arena.execute([&] {
-        // Section 3: segmentation.
-        auto t0 = Clock::now();
-        if (options.segmentation) {
-            res.segmentation = given_segmentation(input, *options.segmentation);
-        } else {
-            VsaOptions vsa = options.vsa;
-            vsa.regions = options.regions;
-            vsa.seed = options.seed;
-            vsa.progress = options.progress;
-            if (vsa.regions == 0) {
-                // The count follows the surface's structure (an L2,1 tolerance), kept between a quarter of the
-                // cap and the cap: a region should carry at least about 8 output faces at this delta (or its
-                // samples leave no room for curves), and not so many that it is far from flat (organic shapes).
-                if (!(vsa.tolerance > 0.0))
-                    vsa.tolerance = 0.05;
-                // A region holds at least one face: a tiny mesh (a tetrahedron) caps the count at its faces.
-                const int cap = std::min(region_cap(input, options.delta), static_cast<int>(input.n_faces()));
-                vsa.max_regions = cap; // a noisy surface never reaches the tolerance
-                res.segmentation = segment_vsa(input, vsa);
-                const int floor = std::max(1, cap / 4);
-                if (res.segmentation.num_regions > cap || res.segmentation.num_regions < floor) {
-                    vsa.regions = std::clamp(res.segmentation.num_regions, floor, cap);
-                    vsa.tolerance = 0.0;
-                    res.segmentation = segment_vsa(input, vsa);
-                }
-            } else {
-                res.segmentation = segment_vsa(input, vsa);
-            }
-        }
-        res.times.segmentation_s = seconds_since(t0);
-
-        // Section 4: segmentation graph, arc cubics and their samples; LSCM per region, 2D pre-image cubics,
-        // angles and tangents.
-        GraphOptions gopt;
-        gopt.corner_window = options.corner_window_fraction * spacing;
-        gopt.min_corner_window = options.min_corner_window_fraction * spacing;
-        gopt.fit_tolerance = options.arc_fit_fraction * spacing;
-        ConstraintOptions copt;
-        copt.delta = options.delta;
-        copt.inner_sample_on_short_arcs = !options.paper_spacing;
-        copt.progress = options.progress;
-        ParamOptions popt;
-        popt.domain.psi = options.psi_deg * std::numbers::pi / 180.0;
-        popt.threads = threads;
-        popt.progress = options.progress;
-        const auto map_regions = [&] {
-            auto t = Clock::now();
-            res.graph = build_segmentation_graph(input, res.segmentation.face_region, res.segmentation.num_regions, gopt);
-            res.constraints = compute_constraints(input, res.graph, copt);
-            res.times.constraints_s += seconds_since(t);
-            t = Clock::now();
-            res.param = parametrize_regions(input, res.segmentation.face_region, res.graph, res.constraints, popt);
-            res.times.parametrization_s += seconds_since(t);
-        };
-        map_regions();
-        // A VSA region too far from flat for a conformal map (its angle distortion is above the limit, which the
-        // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
-        // in 3D: it is split in two and everything from the graph on is computed again.
-        for (int round = 0; !options.segmentation && round < options.max_flatness_splits; ++round) {
-            std::vector<int> bent;
-            for (const RegionParam& p : res.param.params)
-                if (p.angle_distortion > options.max_angle_distortion)
-                    bent.push_back(p.region);
-            if (bent.empty())
-                break;
-            const auto t = Clock::now();
-            VsaOptions vsa = options.vsa;
-            vsa.seed = options.seed;
-            res.segmentation = split_regions(input, res.segmentation, bent, vsa);
-            res.regions_split_for_flatness += static_cast<int>(bent.size());
-            res.times.segmentation_s += seconds_since(t);
-            const std::vector<RegionParam> earlier = std::move(res.param.params); // regions left whole keep their map
-            popt.reuse = earlier;
-            map_regions();
-            popt.reuse = {};
-        }
-
-        const int n = static_cast<int>(res.param.domains.size());
-
-        // Section 5: candidate curves.
-        t0 = Clock::now();
-        res.candidates.resize(n);
-        {
-            StageProgress progress(options.progress, "candidates", n);
-            for_each_region(n, [&](int r) {
-                try {
-                    res.candidates[r] = compute_candidates(res.param.domains[r]);
-                } catch (const Error& e) {
-                    throw Error(region_context(r, e));
-                }
-                progress.step();
-            });
-        }
-        res.times.candidates_s = seconds_since(t0);
-
-        // Section 6: curve selection; pairing rates faces the same way.
-        const ElementEnergyOptions& energy = options.energy;
-        t0 = Clock::now();
-        res.selections.resize(n);
-        {
-            StageProgress progress(options.progress, "selection", n);
-            SelectionOptions sopt;
-            sopt.energy = energy;
-            sopt.seed = options.seed;
-            sopt.time_budget_s = options.selection_time_budget_s;
-            sopt.anneal_rounds = options.anneal_rounds;
-            for_each_region(n, [&](int r) {
-                try {
-                    res.selections[r] = select_curves(res.param.domains[r], res.candidates[r], sopt);
-                } catch (const Error& e) {
-                    throw Error(region_context(r, e));
-                }
-                progress.step();
-            });
-        }
-        res.times.selection_s = seconds_since(t0);
-
-        // Section 7: relaxation in the parameter domain, lifting, stitching.
-        t0 = Clock::now();
-        std::vector<LiftedRegion> lifted(n);
-        PairingOptions pairing;
-        pairing.energy = energy;
-        pairing.max_dihedral_deg = options.feature_angle_deg; // a sharper bend is a feature: no quad across it
-        {
-            StageProgress progress(options.progress, "compose", n);
-            std::vector<PairingResult> paired(n);
-            std::vector<int> bridges(n, 0);
-            for_each_region(n, [&](int r) {
-                RegionMesh2D& m = res.selections[r].mesh;
-                bridges[r] = split_bridged_faces(m); // an annulus face no curve reached is no polygon: split it
-                if (options.pair_irregular_faces)
-                    paired[r] = pair_irregular_faces(m, pairing);
-                relax(m);
-                const RegionLifter lifter(input, res.param.params[r]);
-                LiftedRegion& out = lifted[r];
-                out.domain = &res.param.domains[r];
-                out.mesh = &m;
-                out.positions.resize(m.points.size());
-                for (std::size_t i = 0; i < m.points.size(); ++i) {
-                    const MeshPoint2D& p = m.points[i];
-                    out.positions[i] = p.loop >= 0 ? res.constraints.points.at(out.domain->loops[p.loop].points[p.index].sample)
-                                                   : lifter.lift(p.uv);
-                }
-                progress.step();
-            });
-            for (int b : bridges)
-                res.bridged_faces_split += b;
-            for (const PairingResult& p : paired) {
-                res.faces_paired += p.pairs;
-                res.faces_split += p.splits;
-            }
-        }
-        {
-            std::vector<RegionMesh2D*> meshes(n);
-            for (int r = 0; r < n; ++r)
-                meshes[r] = &res.selections[r].mesh;
-            res.shared_chords_split = separate_shared_chords(meshes, lifted, [&](int r, const Vec2& uv) {
-                return RegionLifter(input, res.param.params[r]).lift(uv);
-            });
-        }
-        StitchOptions stitch;
-        stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
-        stitch.collapse_length = options.collapse_fraction * spacing;
-        res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
-        res.bridged_faces_split += split_pinched_faces(res.mesh);
-        refuse_opened_surface(input, res);
-        if (options.pair_irregular_faces && options.pair_across_regions)
-            res.faces_paired_across = pair_odd_faces_across_regions(res.mesh, pairing).pairs;
-        res.folded_quads_split = split_folded_quads(res.mesh);
-        if (options.reduce_defects) { // it makes no folded quad (its corners all turn the same way in 3D)
-            DefectOptions defects;
-            defects.max_dihedral_deg = options.feature_angle_deg;
-            defects.max_surface_distance = options.defect_surface_tolerance * spacing;
-            std::optional<NearSurface> near_input;
-            if (std::isfinite(defects.max_surface_distance)) {
-                near_input.emplace(input, defects.max_surface_distance);
-                defects.surface = &*near_input;
-            }
-            defects.prefer_quads = options.defect_prefer_quads;
-            const DefectResult reduced = reduce_defects(res.mesh, defects);
-            res.defect_merges = reduced.merges;
-            res.defect_splits = reduced.splits;
-            res.defect_rotations = reduced.rotations;
-            res.defect_shifts = reduced.shifts;
-            res.defect_dissolved = reduced.dissolved;
-        }
+        segment(input, options, res);
+        map_regions_to_plane(input, options, spacing, threads, res);
+        generate_candidates(options, res);
+        select_region_curves(options, res);
+        const auto t0 = Clock::now();
+        const std::vector<LiftedRegion> lifted = lift_regions(input, options, res);
+        stitch_mesh(input, options, spacing, lifted, res);
+        reduce_irregular_elements(input, options, spacing, res);
 #ifdef REMESH_CHECK_INVARIANTS
         check_feature_edges(res.mesh, "remesh");
 #endif
