@@ -3,9 +3,11 @@
 #include "commands.h"
 #include "input.h"
 #include "progress_bar.h"
+#include "remesh_settings.h"
 
 #include "remesh/compose/pipeline.h"
 #include "remesh/core/errors.h"
+#include "remesh/evaluation/report.h"
 #include "remesh/evaluation/topology.h"
 #include "remesh/io/io.h"
 
@@ -24,25 +26,12 @@ namespace quadmesh {
 namespace {
 
 struct RemeshArgs {
-    std::string input, output, segmentation_file, stats_file, delta = "5%";
-    // The library's defaults, so that the help text and the library agree.
-    static inline const remesh::RemeshOptions defaults{};
-    int regions = defaults.regions, faces = 0, threads = defaults.threads, anneal = defaults.anneal_rounds;
-    double w_tri = defaults.energy.w_tri, w_pent = defaults.energy.w_pent, w_t = defaults.energy.w_t,
-           psi = defaults.psi_deg, odd_offset = defaults.energy.odd_face_offset,
-           budget = defaults.selection_time_budget_s;
-    double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
-    bool paper_spacing = defaults.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
-    bool unpaired = !defaults.pair_irregular_faces, no_cross_pairing = !defaults.pair_across_regions;
-    bool keep_defects = !defaults.reduce_defects, no_prefer_quads = !defaults.defect_prefer_quads;
-    double defect_tolerance = defaults.defect_surface_tolerance;
-    std::uint64_t seed = defaults.seed;
+    std::string input, output, segmentation_file, stats_file;
+    RemeshSettings method;       ///< the options of the method (shared with quadmesh batch)
     bool quiet = false;
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
     std::string cage_file;       ///< --cage FILE: with --subdiv, the control cage
     bool no_creases = false, fit = false;
-    RepairArgs repair;           ///< --strict, --fill-holes
-    bool help_all = false;       ///< never set: main turns --help-all into --help with the experiment switches listed
 };
 
 /// Writes the result, or with --subdiv K its level-K limit surface (creases from the feature edges and the
@@ -93,10 +82,9 @@ double peak_memory_mb()
     return usage.ru_maxrss / 1024.0;
 }
 
-/// The Table 1 columns of the result, counted by the evaluation module exactly as `quadmesh report` does.
-nlohmann::json table1_row(const remesh::PolygonMesh& m, int regions)
+/// The Table 1 columns of the result under the names of the first --stats files (scripts read them).
+nlohmann::json legacy_table1_row(const remesh::eval::TopologyStats& t, int regions)
 {
-    const remesh::eval::TopologyStats t = remesh::eval::topology_stats(m);
     return {{"regions", regions},
             {"output_faces", t.faces},
             {"output_vertices", t.vertices},
@@ -110,46 +98,26 @@ int run_remesh(const RemeshArgs& args)
 {
     if (args.subdiv <= 0 && (!args.cage_file.empty() || args.fit || args.no_creases))
         throw remesh::InvalidInput("--cage, --fit and --no-creases need --subdiv K");
-    LoadedInput in = load_input(args.input, args.repair.options());
+    LoadedInput in = load_input(args.input, args.method.repair.options());
     if (!args.quiet)
         for (const auto& r : in.repairs)
             std::cerr << "repaired: " << r << "\n";
 
     ProgressBar bar(!args.quiet);
-    remesh::RemeshOptions opt;
-    opt.regions = args.regions;
-    opt.delta = parse_fraction(args.delta, "--delta");
-    opt.energy.w_tri = args.w_tri;
-    opt.energy.w_pent = args.w_pent;
-    opt.energy.w_t = args.w_t;
-    opt.energy.odd_face_offset = args.odd_offset;
-    opt.psi_deg = args.psi;
-    opt.corner_window_fraction = args.corner_window;
-    opt.arc_fit_fraction = args.arc_fit;
-    opt.paper_spacing = args.paper_spacing;
-    opt.pair_irregular_faces = !args.unpaired;
-    opt.pair_across_regions = !args.no_cross_pairing;
-    opt.reduce_defects = !args.keep_defects;
-    opt.defect_prefer_quads = !args.no_prefer_quads;
-    opt.defect_surface_tolerance = args.defect_tolerance;
-    opt.anneal_rounds = args.anneal;
-    opt.vsa.smooth_boundaries = !args.rough_boundaries;
-    opt.seed = args.seed;
-    opt.threads = args.threads;
-    opt.selection_time_budget_s = args.budget;
+    remesh::RemeshOptions opt = args.method.options();
     opt.progress = bar.callback();
     if (!args.segmentation_file.empty())
         opt.segmentation = read_labels(args.segmentation_file);
 
     const auto t0 = std::chrono::steady_clock::now();
-    opt.target_faces = args.faces; // 0: delta as given
     remesh::RemeshResult res = remesh::remesh(in.mesh, opt);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bar.finish();
 
     write_result(res.mesh, in, args, bar);
 
-    nlohmann::json row = table1_row(res.mesh, res.segmentation.num_regions);
+    const remesh::eval::TopologyStats topology = remesh::eval::topology_stats(res.mesh);
+    nlohmann::json row = legacy_table1_row(topology, res.segmentation.num_regions);
     row["time_s"] = total;
     row["delta"] = res.delta;
     row["runs"] = res.runs;
@@ -160,6 +128,11 @@ int run_remesh(const RemeshArgs& args)
                   << row["max_face_valence"] << " / " << row["max_vertex_valence"] << ", " << total << " s\n";
     if (!args.stats_file.empty()) {
         const auto& t = res.times;
+        // The row as `quadmesh report INPUT OUTPUT --json` prints it, counted by the evaluation module.
+        remesh::eval::Table1Row table1 = remesh::eval::table1_row(topology);
+        table1.input_faces = in.read_faces;
+        table1.input_vertices = in.read_vertices;
+        row["table1"] = nlohmann::json::parse(remesh::eval::to_json(table1));
         row["stages"] = {{"segmentation_s", t.segmentation_s}, {"constraints_s", t.constraints_s},
                          {"parametrization_s", t.parametrization_s}, {"candidates_s", t.candidates_s},
                          {"selection_s", t.selection_s}, {"compose_s", t.compose_s}};
@@ -208,58 +181,7 @@ Command register_remesh(CLI::App& parent)
     app->option_defaults()->always_capture_default(); // --help shows every default
     app->add_option("input", args->input, "input mesh (.obj .off .ply .stl)")->required();
     app->add_option("-o,--output", args->output, "output mesh (.obj .off .ply .glb .gltf .msh .vtk)")->required();
-    app->add_option("--regions", args->regions, "S: number of regions (0 = chosen from the surface)");
-    app->add_option("--delta", args->delta, "delta: boundary sample spacing, fraction (0.05) or percent (5%) of the bbox diagonal");
-    app->add_option("--faces", args->faces, "ask for about this many output faces (chooses delta)");
-    app->add_option("--w-tri", args->w_tri, "w_Delta: weight of triangles");
-    app->add_option("--w-pent", args->w_pent, "w_PT: weight of pentagons");
-    app->add_option("--w-t", args->w_t, "w_T: weight of a T-joint");
-    args->repair.add_to(app);
-    app->add_option("--seed", args->seed, "random seed");
-    app->add_option("--threads", args->threads, "worker threads (0 = all cores); the result does not depend on it");
-    app->add_flag("--help-all", args->help_all, "list the experiment switches too");
-    // The experiment switches (what each step beyond the paper buys: docs/experiments.md): listed by --help-all.
-    const char* experimental = experimental_group();
-    app->add_option("--odd-offset", args->odd_offset,
-                    "radians added to a triangle's or pentagon's angle deviation before its weight (0 = the paper's measure as printed)")
-        ->check(CLI::Range(0.0, 10.0))->group(experimental);
-    app->add_option("--psi", args->psi, "psi: smallest boundary angle (degrees) that takes a curve")->group(experimental);
-    app->add_option("--corner-window", args->corner_window,
-                    "split region boundaries where they turn by over 60 degrees measured over this times delta (0 = three edges)")
-        ->check(CLI::NonNegativeNumber)->group(experimental);
-    app->add_option("--arc-fit", args->arc_fit,
-                    "split region boundaries whose cubic misses them by more than this times delta (0 = never)")
-        ->check(CLI::NonNegativeNumber)->group(experimental);
-    app->add_flag("--no-boundary-smoothing", args->rough_boundaries,
-                  "keep the segmentation's zigzag boundaries (no smoothing of faces that jut into a neighbour region)")
-        ->group(experimental);
-    app->add_flag("--paper-spacing", args->paper_spacing,
-                  "sample every boundary arc at the spacing closest to delta, none inside arcs under 1.5 delta (default: one at least)")
-        ->group(experimental);
-    app->add_flag("--no-pairing", args->unpaired,
-                  "keep the selection's triangles and pentagons (default: two neighbouring ones whose union splits into quads of less energy become those quads)")
-        ->group(experimental);
-    app->add_flag("--no-cross-pairing", args->no_cross_pairing,
-                  "pair triangles and pentagons only within a region (default: also across region boundaries that are no sharp feature)")
-        ->group(experimental);
-    app->add_flag("--no-defect-reduction", args->keep_defects,
-                  "no merges and diagonal splits after pairing (default: those that lower the count of faces and vertices of valence other than 4)")
-        ->group(experimental);
-    app->add_option("--defect-tolerance", args->defect_tolerance,
-                    "every face the defect reduction makes stays within this times the sample spacing of the stitched mesh")
-        ->check(CLI::PositiveNumber)->group(experimental);
-    app->add_flag("--no-prefer-quads", args->no_prefer_quads,
-                  "defect reduction: no move that trades two triangles or pentagons for two irregular vertices (default: such a move is made, quads count first at an equal defect count)")
-        ->group(experimental);
-    app->add_option("--anneal", args->anneal,
-                    "rounds of an annealing search after the paper's phase III (kick, descend, keep the best; 0 = off)")
-        ->check(CLI::NonNegativeNumber)->group(experimental);
-    app->add_option("--selection-budget", args->budget, "time budget of the curve selection per region, seconds")
-        ->group(experimental);
-    // The earlier spellings of three switches, kept for scripts, never listed.
-    app->add_flag("--rough-boundaries", args->rough_boundaries)->group("");
-    app->add_flag("--unpaired", args->unpaired)->group("");
-    app->add_flag("--keep-defects", args->keep_defects)->group("");
+    args->method.add_to(app);
     app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
     app->add_option("--stats", args->stats_file, "write the Table 1 row and stage times as JSON");
     app->add_option("--subdiv", args->subdiv,

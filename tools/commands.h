@@ -22,5 +22,6 @@ Command register_segment(CLI::App& parent); // cmd_segment.cpp
 Command register_remesh(CLI::App& parent);  // cmd_remesh.cpp
 Command register_repair(CLI::App& parent);  // cmd_repair.cpp
 Command register_subdiv(CLI::App& parent);  // cmd_subdiv.cpp
+Command register_batch(CLI::App& parent);   // cmd_batch.cpp
 
 } // namespace quadmesh

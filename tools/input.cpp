@@ -28,13 +28,13 @@ double parse_fraction(const std::string& text, const std::string& option)
     return percent ? v / 100.0 : v;
 }
 
-void RepairArgs::add_to(CLI::App* app)
+std::vector<CLI::Option*> RepairArgs::add_to(CLI::App* app)
 {
-    app->add_flag("--strict", strict,
+    return {app->add_flag("--strict", strict,
                   "do not alter the input beyond welding coincident points, dropping degenerate faces and orienting "
-                  "consistently: a non-manifold or non-orientable input is refused (exit 1)");
-    app->add_option("--fill-holes", fill_holes,
-                    "fill holes whose boundary fits in this fraction (0.05) or percent (5%) of the diagonal; 0 keeps all");
+                  "consistently: a non-manifold or non-orientable input is refused (exit 1)"),
+            app->add_option("--fill-holes", fill_holes,
+                            "fill holes whose boundary fits in this fraction (0.05) or percent (5%) of the diagonal; 0 keeps all")};
 }
 
 remesh::RepairOptions RepairArgs::options() const
@@ -62,7 +62,10 @@ LoadedInput load_input(const std::string& path, const remesh::RepairOptions& rep
 {
     LoadedInput in;
     const remesh::PolygonMesh read = remesh::io::read_mesh(path);
-    require_repairable(remesh::io::validate(read), path);
+    const remesh::io::MeshDiagnosis diagnosis = remesh::io::validate(read);
+    require_repairable(diagnosis, path);
+    in.read_faces = static_cast<std::size_t>(diagnosis.faces);
+    in.read_vertices = static_cast<std::size_t>(diagnosis.vertices - diagnosis.unreferenced_vertices);
     try {
         in.repair = remesh::repair_mesh(read, repair);
     } catch (const remesh::TopologyError& e) {

@@ -19,6 +19,8 @@ struct LoadedInput {
     remesh::TriMesh mesh;              ///< its half-edge form
     remesh::RepairResult repair;       ///< what the repair did (its mesh moved to `polygons`)
     std::vector<std::string> repairs;  ///< one line per repair that was made
+    std::size_t read_faces = 0;        ///< faces of the mesh as read (Table 1's input F)
+    std::size_t read_vertices = 0;     ///< its referenced vertices (Table 1's input V)
 };
 
 /// "0.05" or "5%" -> 0.05; throws InvalidInput naming `option` for anything else.
@@ -28,7 +30,7 @@ double parse_fraction(const std::string& text, const std::string& option);
 struct RepairArgs {
     bool strict = false;
     std::string fill_holes = "5%";
-    void add_to(CLI::App* app);
+    std::vector<CLI::Option*> add_to(CLI::App* app); ///< returns the two options
     remesh::RepairOptions options() const;
 };
 

@@ -1,4 +1,4 @@
-// quadmesh: command-line entry point that dispatches to the subcommands (check, repair, report, segment, remesh, subdiv).
+// quadmesh: command-line entry point that dispatches to the subcommands (check, repair, report, segment, remesh, subdiv, batch).
 #include "commands.h"
 
 #include "remesh/core/errors.h"
@@ -32,7 +32,7 @@ int main(int argc, char** argv)
     app.require_subcommand(1);
     std::vector<quadmesh::Command> commands = {
         quadmesh::register_check(app),   quadmesh::register_repair(app), quadmesh::register_report(app), quadmesh::register_segment(app),
-        quadmesh::register_remesh(app),  quadmesh::register_subdiv(app),
+        quadmesh::register_remesh(app),  quadmesh::register_subdiv(app), quadmesh::register_batch(app),
     };
     try {
         app.parse(argc, argv);

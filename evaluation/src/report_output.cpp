@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <type_traits>
+#include <variant>
 
 namespace remesh::eval {
 
@@ -118,6 +120,19 @@ Json per_element_json(const Report& r)
     return Json{{"faces", std::move(faces)}, {"vertices", Json{{"valence", r.vertices.valence}, {"distance", dist}}}};
 }
 
+Json table1_json(const Table1Row& row)
+{
+    Json j = Json::object();
+    for (const auto& [name, value] : table1_columns(row))
+        std::visit([&j, &name](const auto& v) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::monostate>)
+                j[name] = nullptr;
+            else
+                j[name] = v;
+        }, value);
+    return j;
+}
+
 /// printf into a std::string.
 template <typename... Args>
 std::string format(const char* fmt, Args... args)
@@ -217,17 +232,53 @@ std::string reference_table(const Report& r)
 
 } // namespace
 
+Table1Row table1_row(const TopologyStats& result, const TopologyStats* input)
+{
+    Table1Row row;
+    if (input) {
+        row.input_faces = input->faces;
+        row.input_vertices = input->vertices;
+    }
+    row.output_faces = result.faces;
+    row.output_vertices = result.vertices;
+    row.regular_faces_percent = result.regular_faces_percent;
+    row.regular_vertices_percent = result.regular_vertices_percent;
+    row.max_face_valence = result.max_face_valence;
+    row.max_vertex_valence = result.max_vertex_valence;
+    return row;
+}
+
+Table1Row table1_row(const Report& r)
+{
+    Table1Row row = table1_row(r.topology);
+    if (r.has_reference) {
+        row.input_faces = r.reference_faces;
+        row.input_vertices = r.reference_vertices;
+    }
+    return row;
+}
+
+std::vector<std::pair<std::string, Table1Value>> table1_columns(const Table1Row& row)
+{
+    const auto count = [](std::optional<std::size_t> n) {
+        return n ? Table1Value(static_cast<long long>(*n)) : Table1Value();
+    };
+    return {{"input_faces", count(row.input_faces)},
+            {"input_vertices", count(row.input_vertices)},
+            {"output_faces", count(row.output_faces)},
+            {"output_vertices", count(row.output_vertices)},
+            {"regular_faces_percent", row.regular_faces_percent},
+            {"regular_vertices_percent", row.regular_vertices_percent},
+            {"max_face_valence", static_cast<long long>(row.max_face_valence)},
+            {"max_vertex_valence", static_cast<long long>(row.max_vertex_valence)}};
+}
+
+std::string to_json(const Table1Row& row) { return table1_json(row).dump(); }
+
 std::string to_json(const Report& r, bool per_element)
 {
     Json j;
-    j["table1"] = Json{{"input_faces", r.has_reference ? Json(r.reference_faces) : Json(nullptr)},
-                       {"input_vertices", r.has_reference ? Json(r.reference_vertices) : Json(nullptr)},
-                       {"output_faces", r.topology.faces},
-                       {"output_vertices", r.topology.vertices},
-                       {"regular_faces_percent", r.topology.regular_faces_percent},
-                       {"regular_vertices_percent", r.topology.regular_vertices_percent},
-                       {"max_face_valence", r.topology.max_face_valence},
-                       {"max_vertex_valence", r.topology.max_vertex_valence}};
+    j["table1"] = table1_json(table1_row(r));
     j["topology"] = topology_json(r.topology);
     j["quality"] = quality_json(r.quality);
     j["energy_options"] = Json{{"w_tri", r.energy_options.w_tri},

@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 namespace remesh::eval {
@@ -93,6 +95,28 @@ struct Report {
     double feature_angle_deg = 0.0;     ///< options echoed for the output
     ElementEnergyOptions energy_options;
 };
+
+/// The paper's Table 1 row of a result: its input's and its own counts, regularity and maximal valences.
+struct Table1Row {
+    std::optional<std::size_t> input_faces;    ///< Table 1 "input F" (unknown without the input)
+    std::optional<std::size_t> input_vertices; ///< Table 1 "input V": referenced vertices
+    std::size_t output_faces = 0, output_vertices = 0;
+    double regular_faces_percent = 0.0, regular_vertices_percent = 0.0;
+    int max_face_valence = 0, max_vertex_valence = 0;
+};
+
+/// The row of a result's statistics; with `input`, the input columns too.
+Table1Row table1_row(const TopologyStats& result, const TopologyStats* input = nullptr);
+Table1Row table1_row(const Report& report);
+
+/// A column's value: none (an unknown input count), a count or a percentage.
+using Table1Value = std::variant<std::monostate, long long, double>;
+/// The columns of a row in Table 1's order, named as in the JSON of the report ("table1"), the `--stats` of
+/// `quadmesh remesh`, the summary of `quadmesh batch` and the Python module.
+std::vector<std::pair<std::string, Table1Value>> table1_columns(const Table1Row& row);
+
+/// The row as a JSON object (an unknown input count is null).
+std::string to_json(const Table1Row& row);
 
 /// Measures result, against reference when it is not null (distances and feature preservation), otherwise
 /// topology and element quality only. Throws InvalidInput for an empty or invalid mesh.

@@ -1,0 +1,23 @@
+# Finds what the Python module needs: a Python 3 with its headers (preferring one that imports numpy, as Debian's
+# /usr/bin/python3 with python3-numpy does, over another python3 on PATH) and pybind11 (pybind11-dev); sets
+# REMESH_PYTHON_FOUND.
+set(REMESH_PYTHON_FOUND OFF)
+if(NOT Python_EXECUTABLE)
+  find_program(REMESH_PATH_PYTHON3 NAMES python3)
+  foreach(candidate /usr/bin/python3 ${REMESH_PATH_PYTHON3})
+    if(NOT Python_EXECUTABLE AND EXISTS ${candidate})
+      execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE numpy_import OUTPUT_QUIET ERROR_QUIET)
+      if(numpy_import EQUAL 0)
+        set(Python_EXECUTABLE ${candidate} CACHE FILEPATH "The Python of the quadmesh module and its tests")
+      endif()
+    endif()
+  endforeach()
+endif()
+find_package(Python 3.7 COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(REMESH_PYTHON_FOUND ON)
+  endif()
+endif()
