@@ -121,10 +121,11 @@ Mesh subdivide(const Mesh& cage, const py::kwargs& kwargs)
     return Mesh{remesh::subdivide(cage.mesh, options).mesh};
 }
 
-std::string describe(const Mesh& m)
+std::string describe(const py::object& self)
 {
-    return "<quadmesh.Mesh: " + std::to_string(m.mesh.num_faces()) + " faces, " +
-           std::to_string(m.mesh.num_vertices()) + " points>";
+    const Mesh& m = self.cast<const Mesh&>();
+    return "<quadmesh." + py::type::of(self).attr("__name__").cast<std::string>() + ": " +
+           std::to_string(m.mesh.num_faces()) + " faces, " + std::to_string(m.mesh.num_vertices()) + " points>";
 }
 
 void translate_errors()

@@ -77,8 +77,10 @@ std::map<std::string, Json> read_summary(const fs::path& path)
     std::string text;
     while (std::getline(in, text)) {
         Json line = Json::parse(text, nullptr, false);
-        if (line.is_object() && line.contains("file") && line["file"].is_string())
-            lines[fs::path(line["file"].get<std::string>()).filename().string()] = std::move(line);
+        if (!line.is_object() || !line.contains("file") || !line["file"].is_string())
+            continue;
+        const std::string name = fs::path(line["file"].get<std::string>()).filename().string();
+        lines[name] = std::move(line);
     }
     return lines;
 }
