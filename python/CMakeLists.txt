@@ -8,13 +8,17 @@ target_link_libraries(quadmesh_python PRIVATE remesh)
 target_compile_definitions(quadmesh_python PRIVATE REMESH_VERSION="${PROJECT_VERSION}")
 target_compile_options(quadmesh_python PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
 
-# The prefix's site-packages of this Python (lib/python3.X/site-packages, as a venv or `pip --prefix` has it).
-execute_process(
-  COMMAND ${Python_EXECUTABLE} -c
-    "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '.', 'base': '.'})[2:])"
-  OUTPUT_VARIABLE site_packages OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(REMESH_PYTHON_INSTALL_DIR ${site_packages} CACHE STRING "Where `cmake --install` puts the Python module, relative to the prefix")
-install(TARGETS quadmesh_python LIBRARY DESTINATION ${REMESH_PYTHON_INSTALL_DIR})
+# Installed into the prefix's site-packages of this Python (lib/python3.X/site-packages, as a venv or
+# `pip install --prefix` has it), or REMESH_PYTHON_INSTALL_DIR (relative to the prefix) when set.
+set(REMESH_PYTHON_INSTALL_DIR "" CACHE STRING "Where `cmake --install` puts the Python module, relative to the prefix (empty: site-packages)")
+set(python_destination ${REMESH_PYTHON_INSTALL_DIR})
+if(NOT python_destination)
+  execute_process(
+    COMMAND ${Python_EXECUTABLE} -c
+      "import os, sysconfig; print(os.path.relpath(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/p', 'base': '/p'}), '/p'))"
+    OUTPUT_VARIABLE python_destination OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+install(TARGETS quadmesh_python LIBRARY DESTINATION ${python_destination})
 
 # The pytest suite (python/tests, Debian's python3-pytest) against the module as built, and the module as installed.
 if(REMESH_BUILD_TESTS)
@@ -30,6 +34,6 @@ if(REMESH_BUILD_TESTS)
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;REMESH_DATA_DIR=${REMESH_DATA_DIR};REMESH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   add_test(NAME Python.InstalledModuleImports
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
-      -DPYTHON=${Python_EXECUTABLE} -DSITE=${REMESH_PYTHON_INSTALL_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/test-install.cmake)
+      -DPYTHON=${Python_EXECUTABLE} -DSITE=${python_destination} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/test-install.cmake)
   set_tests_properties(Python.InstalledModuleImports PROPERTIES TIMEOUT 300)
 endif()

@@ -49,17 +49,8 @@ add_test(NAME Data.ManifestSizesAndChecksumsMatchTheFiles
 # VTK reads `quadmesh report --cells X.vtk`, and its VERDICT arrays equal vtkMeshQuality's on every quad
 # (tools/vtk_cells.py, with Debian's python3-vtk9). The Python is the first of these that imports VTK.
 if(TARGET quadmesh)
-  if(NOT REMESH_VTK_PYTHON)
-    foreach(candidate /usr/bin/python3 ${REMESH_PYTHON3})
-      if(NOT REMESH_VTK_PYTHON AND EXISTS ${candidate})
-        execute_process(COMMAND ${candidate} -c "import vtkmodules.vtkIOLegacy, vtkmodules.vtkFiltersVerdict"
-          RESULT_VARIABLE vtk_import OUTPUT_QUIET ERROR_QUIET)
-        if(vtk_import EQUAL 0)
-          set(REMESH_VTK_PYTHON ${candidate} CACHE FILEPATH "A Python 3 that imports VTK (python3-vtk9)")
-        endif()
-      endif()
-    endforeach()
-  endif()
+  remesh_python_importing(REMESH_VTK_PYTHON "vtkmodules.vtkIOLegacy, vtkmodules.vtkFiltersVerdict"
+    "A Python 3 that imports VTK (python3-vtk9)")
   set(vtk_python ${REMESH_VTK_PYTHON})
   if(NOT vtk_python)
     message(WARNING "No Python imports VTK: the test VtkCells will fail (scripts/install-deps installs python3-vtk9)")
