@@ -219,6 +219,7 @@ public:
                 queue.push_back(i);
         }
         fs::create_directories(work_);
+        draw_progress();
         ChildPool pool(args_.jobs, args_.timeout);
         std::size_t next = 0;
         while (next < queue.size() || !pool.empty()) {
@@ -233,7 +234,8 @@ public:
         std::error_code ignored;
         fs::remove_all(work_, ignored);
         write_summary(summary_, items_);
-        return counts_["failed"] + counts_["crashed"] + counts_["timeout"] == 0;
+        bar_.finish();
+        return count("failed") + count("crashed") + count("timeout") == 0;
     }
 
     std::string totals() const
@@ -247,6 +249,17 @@ public:
     }
 
 private:
+    std::size_t count(const std::string& status) const
+    {
+        const auto it = counts_.find(status);
+        return it == counts_.end() ? 0 : it->second;
+    }
+    void draw_progress()
+    {
+        if (const remesh::ProgressCallback progress = bar_.callback())
+            progress("batch " + std::to_string(finished_) + "/" + std::to_string(items_.size()),
+                     items_.empty() ? 1.0 : static_cast<double>(finished_) / static_cast<double>(items_.size()));
+    }
     fs::path stats_path(std::size_t i) const { return work_ / (std::to_string(i) + ".json"); }
     fs::path log_path(std::size_t i) const { return work_ / (std::to_string(i) + ".log"); }
 
@@ -270,9 +283,7 @@ private:
                 std::cout << ": " << item.line["message"].get<std::string>();
             std::cout << std::endl;
         }
-        if (const remesh::ProgressCallback progress = bar_.callback())
-            progress("batch " + std::to_string(finished_) + "/" + std::to_string(items_.size()),
-                     static_cast<double>(finished_) / static_cast<double>(items_.size()));
+        draw_progress();
     }
 
     const BatchArgs& args_;
