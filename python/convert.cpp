@@ -147,21 +147,30 @@ void apply(const OptionTable<Options>& table, const py::kwargs& kwargs, Options&
     }
 }
 
+/// The fields RemeshOptions and ReportOptions share: the seed, the threads and E(f)'s weights.
+template <typename O>
+OptionTable<O> with_shared_fields(OptionTable<O> table)
+{
+    table.insert(table.end(), {
+        {"seed", field<O>([](O& o) -> auto& { return o.seed; })},
+        {"threads", field<O>([](O& o) -> auto& { return o.threads; })},
+        {"w_tri", field<O>([](O& o) -> auto& { return o.energy.w_tri; })},
+        {"w_pent", field<O>([](O& o) -> auto& { return o.energy.w_pent; })},
+        {"w_t", field<O>([](O& o) -> auto& { return o.energy.w_t; })},
+        {"odd_face_offset", field<O>([](O& o) -> auto& { return o.energy.odd_face_offset; })},
+    });
+    return table;
+}
+
 using RO = remesh::RemeshOptions;
 const OptionTable<RO>& remesh_table()
 {
-    static const OptionTable<RO> table = {
+    static const OptionTable<RO> table = with_shared_fields<RO>({
         {"regions", field<RO>([](RO& o) -> auto& { return o.regions; })},
         {"delta", field<RO>([](RO& o) -> auto& { return o.delta; })},
         {"target_faces", field<RO>([](RO& o) -> auto& { return o.target_faces; })},
         {"faces", field<RO>([](RO& o) -> auto& { return o.target_faces; })},
-        {"w_tri", field<RO>([](RO& o) -> auto& { return o.energy.w_tri; })},
-        {"w_pent", field<RO>([](RO& o) -> auto& { return o.energy.w_pent; })},
-        {"w_t", field<RO>([](RO& o) -> auto& { return o.energy.w_t; })},
-        {"odd_face_offset", field<RO>([](RO& o) -> auto& { return o.energy.odd_face_offset; })},
         {"psi_deg", field<RO>([](RO& o) -> auto& { return o.psi_deg; })},
-        {"seed", field<RO>([](RO& o) -> auto& { return o.seed; })},
-        {"threads", field<RO>([](RO& o) -> auto& { return o.threads; })},
         {"selection_time_budget_s", field<RO>([](RO& o) -> auto& { return o.selection_time_budget_s; })},
         {"anneal_rounds", field<RO>([](RO& o) -> auto& { return o.anneal_rounds; })},
         {"feature_angle_deg", field<RO>([](RO& o) -> auto& { return o.feature_angle_deg; })},
@@ -183,24 +192,18 @@ const OptionTable<RO>& remesh_table()
         {"fill_holes", field<RO>([](RO& o) -> auto& { return o.repair.fill_holes; })},
         {"min_component_area", field<RO>([](RO& o) -> auto& { return o.repair.min_component_area; })},
         {"stitch_borders", field<RO>([](RO& o) -> auto& { return o.repair.stitch_borders; })},
-    };
+    });
     return table;
 }
 
 using EO = remesh::eval::ReportOptions;
 const OptionTable<EO>& report_table()
 {
-    static const OptionTable<EO> table = {
+    static const OptionTable<EO> table = with_shared_fields<EO>({
         {"samples", field<EO>([](EO& o) -> auto& { return o.samples; })},
-        {"seed", field<EO>([](EO& o) -> auto& { return o.seed; })},
-        {"threads", field<EO>([](EO& o) -> auto& { return o.threads; })},
         {"feature_angle_deg", field<EO>([](EO& o) -> auto& { return o.feature_angle_deg; })},
         {"feature_tolerance", field<EO>([](EO& o) -> auto& { return o.feature_tolerance; })},
-        {"w_tri", field<EO>([](EO& o) -> auto& { return o.energy.w_tri; })},
-        {"w_pent", field<EO>([](EO& o) -> auto& { return o.energy.w_pent; })},
-        {"w_t", field<EO>([](EO& o) -> auto& { return o.energy.w_t; })},
-        {"odd_face_offset", field<EO>([](EO& o) -> auto& { return o.energy.odd_face_offset; })},
-    };
+    });
     return table;
 }
 

@@ -197,3 +197,17 @@ def test_the_readme_example_runs_as_shown(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     exec(compile(code, "README.md", "exec"), {})
     assert os.path.getsize(tmp_path / "fandisk-quads.obj") > 0
+
+
+def test_options_reach_the_library():
+    points, quads = cube(6)
+    one = quadmesh.remesh(points, quads, delta=0.2, threads=1, w_tri=40.0, seed=1)
+    two = quadmesh.remesh(points, quads, delta=0.2, threads=2, w_tri=40.0, seed=1)
+    assert np.array_equal(one.points, two.points)  # the result does not depend on the thread count
+    sized = quadmesh.remesh(points, quads, faces=150)  # RemeshOptions::target_faces chooses delta
+    assert sized.delta == sized.stats["delta"] and sized.delta != pytest.approx(0.05)
+    assert 75 <= len(sized.faces) <= 300
+    assert quadmesh.remesh(points, quads, regions=6, delta=0.2).stats["regions"] == 6
+    report = quadmesh.report(one, quadmesh.Mesh(points, quads), samples=500, seed=2, feature_angle_deg=30.0)
+    assert report["distance"]["result_to_reference"]["samples"] == 500
+    assert report["features"]["angle_deg"] == 30.0
