@@ -211,3 +211,17 @@ def test_options_reach_the_library():
     report = quadmesh.report(one, quadmesh.Mesh(points, quads), samples=500, seed=2, feature_angle_deg=30.0)
     assert report["distance"]["result_to_reference"]["samples"] == 500
     assert report["features"]["angle_deg"] == 30.0
+
+
+def test_a_mesh_keeps_its_feature_edges_and_regions_through_a_file(tmp_path):
+    points, quads = cube(2)
+    regions = [i // 4 for i in range(len(quads))]  # cube() makes the sides one after the other
+    mesh = quadmesh.Mesh(points, quads, feature_edges=[[0, 1], [1, 2]], face_region=regions)
+    mesh.write(tmp_path / "cube.obj")
+    back = quadmesh.read(tmp_path / "cube.obj")
+    assert back.feature_edges.tolist() == [[0, 1], [1, 2]]
+    assert back.face_region.tolist() == regions
+    with pytest.raises(ValueError, match="out of range"):
+        quadmesh.Mesh(points, quads, feature_edges=[[0, len(points)]])
+    with pytest.raises(ValueError, match="one label per face"):
+        quadmesh.Mesh(points, quads, face_region=[1, 2])
