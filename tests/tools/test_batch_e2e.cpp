@@ -136,7 +136,7 @@ TEST(Batch, ACrashAndAHangFailAlone)
     for (const char* name : {"a_cube", "crash", "hang"})
         io::write_mesh(test::make_cube(3), (in / (std::string(name) + ".obj")).string());
     // Stands in for quadmesh: dies of a segmentation fault on crash.obj, hangs on hang.obj, remeshes the rest.
-    std::ofstream(exe) << "#!/bin/sh\ncase \"$2\" in\n  *crash.obj) kill -SEGV $$ ;;\n  *hang.obj) sleep 60 ;;\nesac\nexec "
+    std::ofstream(exe) << "#!/bin/sh\ncase \"$2\" in\n  *crash.obj) kill -SEGV $$ ;;\n  *hang.obj) exec sleep 60 ;;\nesac\nexec "
                        << REMESH_QUADMESH_EXE << " \"$@\"\n";
     fs::permissions(exe, fs::perms::owner_all);
     ASSERT_EQ(quadmesh("batch " + quoted(in) + " -o " + quoted(out) + " --jobs 3 --timeout 3 --format ply --exe " +
