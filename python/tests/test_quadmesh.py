@@ -225,3 +225,13 @@ def test_a_mesh_keeps_its_feature_edges_and_regions_through_a_file(tmp_path):
         quadmesh.Mesh(points, quads, feature_edges=[[0, len(points)]])
     with pytest.raises(ValueError, match="one label per face"):
         quadmesh.Mesh(points, quads, face_region=[1, 2])
+
+
+def test_threads_of_python_remesh_at_once():
+    from concurrent.futures import ThreadPoolExecutor
+
+    meshes = [cube(n) for n in (4, 5, 6)]
+    alone = [quadmesh.remesh(p, q, delta=0.2, threads=1).points for p, q in meshes]
+    with ThreadPoolExecutor(3) as pool:
+        together = list(pool.map(lambda m: quadmesh.remesh(m[0], m[1], delta=0.2, threads=1).points, meshes))
+    assert all(np.array_equal(a, b) for a, b in zip(alone, together))

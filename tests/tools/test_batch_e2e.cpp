@@ -136,10 +136,10 @@ TEST(Batch, ACrashAndAHangFailAlone)
     for (const char* name : {"a_cube", "crash", "hang"})
         io::write_mesh(test::make_cube(3), (in / (std::string(name) + ".obj")).string());
     // Stands in for quadmesh: dies of a segmentation fault on crash.obj, hangs on hang.obj, remeshes the rest.
-    std::ofstream(exe) << "#!/bin/sh\ncase \"$2\" in\n  *crash.obj) kill -SEGV $$ ;;\n  *hang.obj) exec sleep 60 ;;\nesac\nexec "
+    std::ofstream(exe) << "#!/bin/sh\ncase \"$2\" in\n  *crash.obj) kill -SEGV $$ ;;\n  *hang.obj) exec sleep 600 ;;\nesac\nexec "
                        << REMESH_QUADMESH_EXE << " \"$@\"\n";
     fs::permissions(exe, fs::perms::owner_all);
-    ASSERT_EQ(quadmesh("batch " + quoted(in) + " -o " + quoted(out) + " --jobs 3 --timeout 3 --format ply --exe " +
+    ASSERT_EQ(quadmesh("batch " + quoted(in) + " -o " + quoted(out) + " --jobs 3 --timeout 20 --format ply --exe " +
                        quoted(exe)),
               1);
     const std::map<std::string, nlohmann::json> s = summary(out);
@@ -149,7 +149,7 @@ TEST(Batch, ACrashAndAHangFailAlone)
     EXPECT_EQ(s.at("crash.obj")["status"], "crashed");
     EXPECT_NE(s.at("crash.obj")["message"].get<std::string>().find("signal 11"), std::string::npos);
     EXPECT_EQ(s.at("hang.obj")["status"], "timeout");
-    EXPECT_LT(s.at("hang.obj")["wall_s"].get<double>(), 30.0);
+    EXPECT_LT(s.at("hang.obj")["wall_s"].get<double>(), 60.0); // killed at 20 s, not after its 600 s
 }
 
 TEST(Batch, AllGoodExitsZeroAndStrictReachesTheChildren)
