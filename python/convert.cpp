@@ -207,16 +207,39 @@ const OptionTable<EO>& report_table()
     return table;
 }
 
+/// The fields of CreaseOptions (`sharp` of SubdivOptions and FitOptions).
+template <typename O>
+OptionTable<O> with_crease_fields(OptionTable<O> table)
+{
+    table.insert(table.end(), {
+        {"creases", field<O>([](O& o) -> auto& { return o.sharp.creases; })},
+        {"corners_at_crease_ends", field<O>([](O& o) -> auto& { return o.sharp.corners_at_crease_ends; })},
+        {"boundary_corners", field<O>([](O& o) -> auto& { return o.sharp.boundary_corners; })},
+    });
+    return table;
+}
+
 using SO = remesh::SubdivOptions;
 const OptionTable<SO>& subdiv_table()
 {
-    static const OptionTable<SO> table = {
+    static const OptionTable<SO> table = with_crease_fields<SO>({
         {"levels", field<SO>([](SO& o) -> auto& { return o.levels; })},
         {"limit", field<SO>([](SO& o) -> auto& { return o.limit; })},
-        {"creases", field<SO>([](SO& o) -> auto& { return o.sharp.creases; })},
-        {"corners_at_crease_ends", field<SO>([](SO& o) -> auto& { return o.sharp.corners_at_crease_ends; })},
-        {"boundary_corners", field<SO>([](SO& o) -> auto& { return o.sharp.boundary_corners; })},
-    };
+    });
+    return table;
+}
+
+using FO = remesh::FitOptions;
+const OptionTable<FO>& fit_table()
+{
+    static const OptionTable<FO> table = with_crease_fields<FO>({
+        {"sample_levels", field<FO>([](FO& o) -> auto& { return o.sample_levels; })},
+        {"iterations", field<FO>([](FO& o) -> auto& { return o.iterations; })},
+        {"lambda_", field<FO>([](FO& o) -> auto& { return o.lambda; })},
+        {"tolerance", field<FO>([](FO& o) -> auto& { return o.tolerance; })},
+        {"input_weight", field<FO>([](FO& o) -> auto& { return o.input_weight; })},
+        {"max_weighting", field<FO>([](FO& o) -> auto& { return o.max_weighting; })},
+    });
     return table;
 }
 
@@ -371,6 +394,13 @@ remesh::SubdivOptions subdiv_options(const py::kwargs& kwargs)
 {
     remesh::SubdivOptions options;
     apply(subdiv_table(), kwargs, options, "subdivide", {});
+    return options;
+}
+
+remesh::FitOptions fit_options(const py::kwargs& kwargs)
+{
+    remesh::FitOptions options;
+    apply(fit_table(), kwargs, options, "fit", {});
     return options;
 }
 

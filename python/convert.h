@@ -4,6 +4,7 @@
 #include "remesh/compose/pipeline.h"
 #include "remesh/core/mesh.h"
 #include "remesh/evaluation/report.h"
+#include "remesh/subdiv/fit.h"
 #include "remesh/subdiv/subdiv.h"
 
 #include <pybind11/numpy.h>
@@ -60,5 +61,8 @@ remesh::eval::ReportOptions report_options(const py::kwargs& kwargs, bool& per_e
 
 /// subdivide() keyword arguments: the fields of SubdivOptions and CreaseOptions.
 remesh::SubdivOptions subdiv_options(const py::kwargs& kwargs);
+
+/// fit() keyword arguments: the fields of FitOptions and CreaseOptions.
+remesh::FitOptions fit_options(const py::kwargs& kwargs);
 
 } // namespace quadmesh_py

@@ -2,6 +2,7 @@
 #include "convert.h"
 
 #include "remesh/core/errors.h"
+#include "remesh/evaluation/projector.h"
 #include "remesh/evaluation/topology.h"
 #include "remesh/io/io.h"
 
@@ -121,6 +122,18 @@ Mesh subdivide(const Mesh& cage, const py::kwargs& kwargs)
     return Mesh{remesh::subdivide(cage.mesh, options).mesh};
 }
 
+/// The cage with its control points moved so that its limit surface approximates `input` (both directions of the
+/// distance: limit samples projected onto the input, the input's points pulling their nearest limit sample).
+Mesh fit(const Mesh& cage, const Mesh& input, const py::kwargs& kwargs)
+{
+    const remesh::FitOptions options = fit_options(kwargs);
+    py::gil_scoped_release release;
+    const remesh::eval::SurfaceProjector projector(input.mesh);
+    const std::vector<remesh::Vec3> samples = remesh::surface_points(input.mesh);
+    const auto closest = [&projector](const remesh::Vec3& p) { return projector.closest_point(p); };
+    return Mesh{remesh::fit_cage(cage.mesh, closest, samples, options).cage};
+}
+
 std::string describe(const py::object& self)
 {
     const Mesh& m = self.cast<const Mesh&>();
@@ -206,4 +219,8 @@ PYBIND11_MODULE(quadmesh, m)
     m.def("subdivide", &subdivide, "cage"_a,
           "subdivide(cage, levels=2, limit=False, creases=True, corners_at_crease_ends=True, boundary_corners=True) -> "
           "Mesh: Catmull-Clark refinement with OpenSubdiv; the cage's feature edges become creases");
+    m.def("fit", &fit, "cage"_a, "input"_a,
+          "fit(cage, input, sample_levels=3, iterations=10, lambda_=0.05, input_weight=1.0, max_weighting=1.0, "
+          "creases=True, ...) -> Mesh: the cage with its control points moved so that its Catmull-Clark limit "
+          "surface approximates input (the fields of FitOptions; as `quadmesh subdiv --fit`)");
 }

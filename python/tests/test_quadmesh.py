@@ -235,3 +235,25 @@ def test_threads_of_python_remesh_at_once():
     with ThreadPoolExecutor(3) as pool:
         together = list(pool.map(lambda m: quadmesh.remesh(m[0], m[1], delta=0.2, threads=1).points, meshes))
     assert all(np.array_equal(a, b) for a, b in zip(alone, together))
+
+
+def test_fit_brings_the_limit_surface_closer_to_the_input():
+    # A coarse quad cage of a sphere: its limit surface shrinks inside; fitted, it lies closer to the sphere.
+    points, quads = cube(2)
+    sphere = points - 0.5
+    sphere /= np.linalg.norm(sphere, axis=1)[:, None]
+    fine_points, fine_quads = cube(12)
+    fine = fine_points - 0.5
+    fine /= np.linalg.norm(fine, axis=1)[:, None]
+    target = quadmesh.Mesh(fine, fine_quads)
+    cage = quadmesh.Mesh(sphere, quads)
+    fitted = quadmesh.fit(cage, target, iterations=5)
+    assert len(fitted.faces) == len(cage.faces) and fitted.points.shape == cage.points.shape
+
+    def radius_error(mesh):
+        limit = quadmesh.subdivide(mesh, levels=3, limit=True, creases=False)
+        return np.abs(np.linalg.norm(limit.points, axis=1) - 1.0).max()
+
+    assert radius_error(fitted) < 0.5 * radius_error(cage)
+    with pytest.raises(TypeError, match="iterations"):
+        quadmesh.fit(cage, target, iteration=5)
