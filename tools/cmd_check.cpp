@@ -133,7 +133,7 @@ Command register_check(CLI::App& parent)
 {
     auto args = std::make_shared<CheckArgs>();
     Command cmd;
-    cmd.app = parent.add_subcommand("check", "Diagnose a mesh (.obj .off .ply .stl) and say what repair would do: exit 0 if it "
+    cmd.app = parent.add_subcommand("check", "Diagnose a mesh (.obj .off .ply .stl .msh .vtk .inp) and say what repair would do: exit 0 if it "
                                              "is a clean manifold, 1 if it has problems, 2 if it cannot be read");
     cmd.app->add_option("mesh", args->input, "the mesh file")->required();
     cmd.app->add_flag("--json", args->json, "print the diagnosis as JSON");

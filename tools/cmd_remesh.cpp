@@ -43,6 +43,7 @@ struct RemeshArgs {
     bool no_creases = false, fit = false;
     RepairArgs repair;           ///< --strict, --fill-holes
     bool help_all = false;       ///< never set: main turns --help-all into --help with the experiment switches listed
+    bool fem_elements = false;   ///< --fem-elements: .msh and .vtk get finite elements (triangles and quads)
 };
 
 /// Writes the result, or with --subdiv K its level-K limit surface (creases from the feature edges and the
@@ -50,7 +51,9 @@ struct RemeshArgs {
 void write_result(const remesh::PolygonMesh& mesh, const LoadedInput& in, const RemeshArgs& args, ProgressBar& bar)
 {
     if (args.subdiv <= 0) {
-        remesh::io::write_mesh(mesh, args.output);
+        remesh::io::WriteOptions options;
+        options.fem_elements = args.fem_elements;
+        remesh::io::write_mesh(mesh, args.output, options);
         return;
     }
     CageSteps steps;
@@ -206,8 +209,14 @@ Command register_remesh(CLI::App& parent)
     Command cmd;
     CLI::App* app = parent.add_subcommand("remesh", "Remesh a triangle mesh into a quad-dominant mesh");
     app->option_defaults()->always_capture_default(); // --help shows every default
-    app->add_option("input", args->input, "input mesh (.obj .off .ply .stl)")->required();
-    app->add_option("-o,--output", args->output, "output mesh (.obj .off .ply .glb .gltf .msh .vtk)")->required();
+    app->add_option("input", args->input, "input mesh (.obj .off .ply .stl .msh .vtk .inp)")->required();
+    app->add_option("-o,--output", args->output,
+                    "output mesh (.obj .off .ply .glb .gltf .msh .vtk, or .inp: Abaqus/CalculiX S4 and S3 shell elements "
+                    "in ELSET=EALL, an ELSET per region, to *INCLUDE in a deck)")
+        ->required();
+    app->add_flag("--fem-elements", args->fem_elements,
+                  ".msh and .vtk: write finite elements, triangles and quads only, each pentagon or larger face split "
+                  "at its T-joint so that no element is a sliver (.inp always does)");
     app->add_option("--regions", args->regions, "S: number of regions (0 = chosen from the surface)");
     app->add_option("--delta", args->delta, "delta: boundary sample spacing, fraction (0.05) or percent (5%) of the bbox diagonal");
     app->add_option("--faces", args->faces, "ask for about this many output faces (chooses delta)");

@@ -49,7 +49,7 @@ Command register_repair(CLI::App& parent)
     cmd.app = parent.add_subcommand("repair", "Repair a mesh into an oriented manifold triangle mesh and list what was done "
                                               "(what `remesh` does before remeshing)");
     cmd.app->option_defaults()->always_capture_default();
-    cmd.app->add_option("input", args->input, "input mesh (.obj .off .ply .stl)")->required();
+    cmd.app->add_option("input", args->input, "input mesh (.obj .off .ply .stl .msh .vtk .inp)")->required();
     cmd.app->add_option("-o,--output", args->output, "repaired mesh (.obj .off .ply .glb .gltf .msh .vtk)")->required();
     args->repair.add_to(cmd.app);
     cmd.app->add_option("--json", args->json_file, "write the counts of every repair as JSON");

@@ -218,7 +218,7 @@ Command register_report(CLI::App& parent)
     Command cmd;
     CLI::App* app = parent.add_subcommand(
         "report", "measure a result: Table 1 columns and element quality; with INPUT also distances and features");
-    app->add_option("meshes", args->meshes, "RESULT, or INPUT RESULT (.obj .off .ply .stl)")->required()->expected(1, 2);
+    app->add_option("meshes", args->meshes, "RESULT, or INPUT RESULT (.obj .off .ply .stl .msh .vtk .inp)")->required()->expected(1, 2);
     app->add_option("--json", args->json_file, "write every number as JSON to this file ('-' for stdout, no table)");
     app->add_flag("--per-element", args->per_element, "include the per-face and per-vertex arrays in the JSON");
     app->add_option("--cells", args->cells_file, "write RESULT with the per-face metrics as cell data (.vtk .msh)");

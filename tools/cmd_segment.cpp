@@ -71,7 +71,7 @@ Command register_segment(CLI::App& parent)
     auto args = std::make_shared<SegmentArgs>();
     Command cmd;
     cmd.app = parent.add_subcommand("segment", "VSA segmentation (L2,1, tentative teleports); writes per-face region colors");
-    cmd.app->add_option("input", args->input, "input triangle mesh (.obj .off .ply .stl)")->required();
+    cmd.app->add_option("input", args->input, "input triangle mesh (.obj .off .ply .stl .msh .vtk .inp)")->required();
     cmd.app->add_option("-o,--output", args->output, "output mesh with region colors (.ply .glb .gltf .obj .off ...)")->required();
     cmd.app->add_option("-r,--regions", args->regions, "S: number of regions (0: choose from --tolerance)");
     cmd.app->add_option("--tolerance", args->tolerance, "with --regions 0: stop when L2,1 energy / area is below this");

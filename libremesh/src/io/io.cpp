@@ -38,29 +38,34 @@ Vec3 hsv_to_rgb(double h, double s, double v)
     return table[sector] + Vec3::Constant(v - c);
 }
 
+using Reader = PolygonMesh (*)(std::string_view, const std::string&);
+
+/// The reader of a lower-case extension; throws IoError naming the readable ones if there is none.
+Reader reader_of(const std::string& e, const std::string& name)
+{
+    static const std::pair<const char*, Reader> kReaders[] = {
+        {"obj", detail::read_obj}, {"off", detail::read_off}, {"ply", detail::read_ply}, {"stl", detail::read_stl},
+        {"msh", detail::read_msh}, {"vtk", detail::read_vtk}, {"inp", detail::read_inp},
+    };
+    for (const auto& [extension, reader] : kReaders)
+        if (e == extension)
+            return reader;
+    throw IoError(name + ": unknown mesh format '" + e + "' (readable: .obj .off .ply .stl .msh .vtk .inp)");
+}
+
 } // namespace
 
 PolygonMesh read_mesh_from_bytes(std::string_view bytes, std::string_view extension, const std::string& name)
 {
     if (bytes.empty())
         throw IoError(name + ": empty file");
-    const std::string e = lower_extension(extension);
-    if (e == "obj")
-        return detail::read_obj(bytes, name);
-    if (e == "off")
-        return detail::read_off(bytes, name);
-    if (e == "ply")
-        return detail::read_ply(bytes, name);
-    if (e == "stl")
-        return detail::read_stl(bytes, name);
-    throw IoError(name + ": unknown mesh format '" + e + "' (readable: .obj .off .ply .stl)");
+    return reader_of(lower_extension(extension), name)(bytes, name);
 }
 
 PolygonMesh read_mesh(const std::string& path)
 {
     const std::string e = extension_of(path);
-    if (e != "obj" && e != "off" && e != "ply" && e != "stl")
-        throw IoError(path + ": unknown mesh format '" + e + "' (readable: .obj .off .ply .stl)");
+    reader_of(e, path);
     const std::string bytes = detail::read_file_bytes(path);
     return read_mesh_from_bytes(bytes, e, path);
 }
@@ -82,8 +87,10 @@ void write_mesh(const PolygonMesh& mesh, const std::string& path, const WriteOpt
         bytes = detail::format_msh(mesh, options);
     else if (e == "vtk")
         bytes = detail::format_vtk(mesh, options);
+    else if (e == "inp")
+        bytes = detail::format_inp(mesh, options);
     else
-        throw IoError(path + ": unknown output format '" + e + "' (writable: .obj .off .ply .glb .gltf .msh .vtk)");
+        throw IoError(path + ": unknown output format '" + e + "' (writable: .obj .off .ply .glb .gltf .msh .vtk .inp)");
     detail::write_file_atomically(path, bytes);
 }
 

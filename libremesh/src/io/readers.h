@@ -12,5 +12,8 @@ PolygonMesh read_obj(std::string_view bytes, const std::string& path);
 PolygonMesh read_off(std::string_view bytes, const std::string& path);
 PolygonMesh read_ply(std::string_view bytes, const std::string& path);
 PolygonMesh read_stl(std::string_view bytes, const std::string& path);
+PolygonMesh read_msh(std::string_view bytes, const std::string& path);
+PolygonMesh read_vtk(std::string_view bytes, const std::string& path);
+PolygonMesh read_inp(std::string_view bytes, const std::string& path);
 
 } // namespace remesh::io::detail

@@ -1,4 +1,5 @@
-// Gmsh MSH 4.1 ascii writer (triangles, quads, fan-triangulated polygons, $ElementData) and legacy VTK POLYDATA writer (binary or ascii, cell data as one FIELD).
+// Gmsh MSH 4.1 ascii writer (triangles, quads, polygons fan-triangulated or split into FEM elements, $ElementData) and legacy VTK POLYDATA writer (binary or ascii, cell data as one FIELD).
+#include "io/fem_elements.h"
 #include "io/text_writer.h"
 #include "io/writers.h"
 #include "remesh/core/errors.h"
@@ -30,40 +31,14 @@ std::string clean_name(const std::string& name)
     return s;
 }
 
-/// The Gmsh elements of a mesh: each face is one triangle (type 2) or quad (type 3); a larger polygon is a
-/// fan of triangles from its first vertex. face[k] says which face element k came from.
-struct MshElements {
-    std::vector<std::vector<int>> triangles, quads;
-    std::vector<int> triangle_face, quad_face;
-    int fanned_polygons = 0;
-};
-
-MshElements msh_elements(const PolygonMesh& mesh)
-{
-    MshElements e;
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-        const auto& face = mesh.faces[f];
-        if (face.size() == 4) {
-            e.quads.push_back(face);
-            e.quad_face.push_back(static_cast<int>(f));
-            continue;
-        }
-        e.fanned_polygons += face.size() > 4;
-        for (std::size_t k = 1; k + 1 < face.size(); ++k) {
-            e.triangles.push_back({face[0], face[k], face[k + 1]});
-            e.triangle_face.push_back(static_cast<int>(f));
-        }
-    }
-    return e;
-}
-
-void append_msh_header(std::string& out, const PolygonMesh& mesh, const MshElements& e)
+void append_msh_header(std::string& out, const PolygonMesh& mesh, const Elements& e, bool fem)
 {
     out += "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
-    if (e.fanned_polygons > 0)
-        out += "$Comments\n" + std::to_string(e.fanned_polygons) +
-               " polygons with more than four vertices were fan-triangulated from their first vertex; their cell "
-               "data is repeated on each triangle\n$EndComments\n";
+    if (e.split_polygons > 0)
+        out += "$Comments\n" + std::to_string(e.split_polygons) + " polygons with more than four vertices were " +
+               (fem ? "split into triangles and quads; their cell data is repeated on each element"
+                    : "fan-triangulated from their first vertex; their cell data is repeated on each triangle") +
+               "\n$EndComments\n";
     Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
     if (!mesh.points.empty()) {
         lo = hi = mesh.points.front();
@@ -109,7 +84,7 @@ void append_msh_block(std::string& out, int type, const std::vector<std::vector<
     }
 }
 
-void append_msh_elements(std::string& out, const MshElements& e)
+void append_msh_elements(std::string& out, const Elements& e)
 {
     const std::size_t total = e.triangles.size() + e.quads.size();
     const int blocks = !e.triangles.empty() + !e.quads.empty();
@@ -123,7 +98,7 @@ void append_msh_elements(std::string& out, const MshElements& e)
     out += "$EndElements\n";
 }
 
-void append_msh_field(std::string& out, const CellField& field, const MshElements& e)
+void append_msh_field(std::string& out, const CellField& field, const Elements& e)
 {
     const std::size_t total = e.triangles.size() + e.quads.size();
     out += "$ElementData\n1\n\"" + clean_name(field.name) + "\"\n1\n0\n3\n0\n1\n" + std::to_string(total) + "\n";
@@ -136,6 +111,29 @@ void append_msh_field(std::string& out, const CellField& field, const MshElement
             out += '\n';
         }
     out += "$EndElementData\n";
+}
+
+/// The cells of a VTK file: the faces, or with fem the elements of split_faces; face[k] is cell k's face.
+struct VtkCells {
+    std::vector<std::vector<int>> cells;
+    std::vector<int> face;
+};
+
+VtkCells vtk_cells(const PolygonMesh& mesh, bool fem)
+{
+    VtkCells c;
+    if (!fem) {
+        c.cells = mesh.faces;
+        for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+            c.face.push_back(static_cast<int>(f));
+        return c;
+    }
+    Elements e = split_faces(mesh, true);
+    c.cells = std::move(e.triangles);
+    c.cells.insert(c.cells.end(), e.quads.begin(), e.quads.end());
+    c.face = std::move(e.triangle_face);
+    c.face.insert(c.face.end(), e.quad_face.begin(), e.quad_face.end());
+    return c;
 }
 
 /// Appends the values of a legacy VTK file: ascii text (one item per line), or the big-endian binary that the
@@ -190,9 +188,9 @@ struct VtkSink {
 
 std::string format_msh(const PolygonMesh& mesh, const WriteOptions& options)
 {
-    const MshElements elements = msh_elements(mesh);
+    const Elements elements = split_faces(mesh, options.fem_elements);
     std::string out;
-    append_msh_header(out, mesh, elements);
+    append_msh_header(out, mesh, elements, options.fem_elements);
     append_msh_nodes(out, mesh);
     append_msh_elements(out, elements);
     for (const CellField& field : fields_to_write(mesh, options))
@@ -210,6 +208,7 @@ std::string format_vtk(const PolygonMesh& mesh, const WriteOptions& options)
                     throw InvalidInput("cannot write ascii VTK: cell field '" + field.name + "' is " +
                                        (std::isnan(field.values[f]) ? "NaN" : "infinite") + " at face " +
                                        std::to_string(f) + " (VTK's ascii reader stops there; write binary VTK)");
+    const VtkCells cells = vtk_cells(mesh, options.fem_elements);
     VtkSink sink(options.binary);
     std::string& out = sink.out;
     out = "# vtk DataFile Version 3.0\nquadmesh polygon mesh\n";
@@ -219,10 +218,10 @@ std::string format_vtk(const PolygonMesh& mesh, const WriteOptions& options)
         sink.put_line({p.x(), p.y(), p.z()});
     sink.end_block();
     std::size_t size = 0;
-    for (const auto& face : mesh.faces)
+    for (const auto& face : cells.cells)
         size += face.size() + 1;
-    out += "POLYGONS " + std::to_string(mesh.faces.size()) + " " + std::to_string(size) + "\n";
-    for (const auto& face : mesh.faces) {
+    out += "POLYGONS " + std::to_string(cells.cells.size()) + " " + std::to_string(size) + "\n";
+    for (const auto& face : cells.cells) {
         sink.put(static_cast<std::int32_t>(face.size()));
         for (int v : face)
             sink.put(static_cast<std::int32_t>(v));
@@ -232,12 +231,12 @@ std::string format_vtk(const PolygonMesh& mesh, const WriteOptions& options)
     // One FIELD with every array: VTK's legacy reader loads each array of a field, while of several SCALARS it
     // keeps only the first unless told to read all.
     if (!fields.empty())
-        out += "CELL_DATA " + std::to_string(mesh.faces.size()) + "\nFIELD FieldData " + std::to_string(fields.size()) +
+        out += "CELL_DATA " + std::to_string(cells.cells.size()) + "\nFIELD FieldData " + std::to_string(fields.size()) +
                "\n";
     for (const CellField& field : fields) {
-        out += clean_name(field.name) + " 1 " + std::to_string(field.values.size()) + " double\n";
-        for (double v : field.values) {
-            sink.put(v);
+        out += clean_name(field.name) + " 1 " + std::to_string(cells.cells.size()) + " double\n";
+        for (int f : cells.face) {
+            sink.put(field.values[f]);
             sink.end_line();
         }
         sink.end_block();

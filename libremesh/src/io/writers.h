@@ -13,6 +13,7 @@ std::string format_ply(const PolygonMesh& mesh, const WriteOptions& options);
 std::string format_gltf(const PolygonMesh& mesh, const WriteOptions& options, bool binary);
 std::string format_msh(const PolygonMesh& mesh, const WriteOptions& options);
 std::string format_vtk(const PolygonMesh& mesh, const WriteOptions& options);
+std::string format_inp(const PolygonMesh& mesh, const WriteOptions& options);
 
 /// Throws InvalidInput if a face or feature edge refers to a vertex that does not exist, or a per-element
 /// array has the wrong length, so no writer emits a file that its reader would refuse.

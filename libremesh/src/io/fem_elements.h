@@ -1,0 +1,29 @@
+// Finite elements of a polygon mesh: triangles and quads kept, larger polygons split for the best smallest element quality.
+#pragma once
+
+#include "remesh/core/mesh.h"
+
+#include <vector>
+
+namespace remesh::io::detail {
+
+/// The triangles and quads that stand for a mesh's faces, each in its face's orientation;
+/// triangle_face[k] / quad_face[k] is the face that element k came from.
+struct Elements {
+    std::vector<std::vector<int>> triangles, quads;
+    std::vector<int> triangle_face, quad_face;
+    int split_polygons = 0; ///< faces of more than four vertices that became several elements
+};
+
+/// Triangles and quads of the mesh: a polygon of five or more vertices becomes a fan of triangles from its first
+/// vertex (fem = false, what a viewer needs), or (fem = true) the split into triangles and quads by diagonals that
+/// maximizes the smallest element_quality, so a T-joint (a corner of about 180 degrees) is split and never
+/// becomes the corner of a sliver.
+Elements split_faces(const PolygonMesh& mesh, bool fem);
+
+/// The shape quality of a triangle or quad of the polygon's points, seen along normal: 1 for an equilateral
+/// triangle or a rectangle, falling linearly to 0 as a triangle's smallest angle goes to 0 or a quad's corner
+/// angle goes to 0 or 180 degrees; -1 if a corner turns against normal (inverted or reflex).
+double element_quality(const std::vector<Vec3>& points, const std::vector<int>& element, const Vec3& normal);
+
+} // namespace remesh::io::detail
