@@ -1,6 +1,22 @@
 # Test suite: one GoogleTest executable per folder (tests/<stage>/*.cpp -> test_<stage>), linking only that stage's library.
 find_package(GTest REQUIRED CONFIG)
 include(GoogleTest)
+
+# tests/fem runs CalculiX (ccx) and Gmsh, which scripts/install-deps installs; where one is missing at configure
+# time its tests skip (GTEST_SKIP) and CMake says so.
+function(remesh_fem_programs target)
+  foreach(program ccx gmsh)
+    string(TOUPPER ${program} name)
+    find_program(REMESH_${name}_PROGRAM ${program})
+    if(REMESH_${name}_PROGRAM)
+      target_compile_definitions(${target} PRIVATE REMESH_${name}_EXE="${REMESH_${name}_PROGRAM}")
+    else()
+      message(WARNING "${program} not found: the tests of tests/fem that need it skip (scripts/install-deps installs it)")
+      target_compile_definitions(${target} PRIVATE REMESH_${name}_EXE="")
+    endif()
+  endforeach()
+endfunction()
+
 file(GLOB STAGE_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${STAGE_DIRS})
   if(IS_DIRECTORY ${dir} AND NOT dir MATCHES "/support$")
@@ -25,6 +41,9 @@ foreach(dir ${STAGE_DIRS})
         REMESH_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples"
         REMESH_QUADMESH_EXE="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/quadmesh"
         REMESH_VERSION="${PROJECT_VERSION}")
+      if(stage STREQUAL "fem")
+        remesh_fem_programs(test_${stage})
+      endif()
       if(NOT REMESH_TEST_PCH_OWNER)
         set(REMESH_TEST_PCH_OWNER test_${stage})
         remesh_use_pch(test_${stage} <gtest/gtest.h>)

@@ -1,6 +1,7 @@
 // Tests of the OBJ, OFF, PLY and STL readers on small hand-written files, and of their errors on malformed input.
 #include "remesh/core/errors.h"
 #include "remesh/io/io.h"
+#include "reader_bytes.h"
 
 #include <gtest/gtest.h>
 
@@ -15,27 +16,8 @@ namespace {
 
 PolygonMesh parse(std::string_view text, std::string_view ext) { return io::read_mesh_from_bytes(text, ext, "test"); }
 
-/// The message of the IoError that parsing throws ("" if none is thrown).
-std::string io_error(std::string_view text, std::string_view ext)
-{
-    try {
-        parse(text, ext);
-    } catch (const IoError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-/// Appends the bytes of a value in the given byte order.
-template <class T>
-void put(std::string& out, T value, bool big_endian = false)
-{
-    char raw[sizeof(T)];
-    std::memcpy(raw, &value, sizeof(T));
-    if (big_endian != (std::endian::native == std::endian::big))
-        std::reverse(raw, raw + sizeof(T));
-    out.append(raw, sizeof(T));
-}
+using test::io_error;
+using test::put;
 
 const std::vector<Vec3> kSquare = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
 

@@ -10,15 +10,17 @@ namespace remesh::io::detail {
 namespace {
 
 /// The best split of the sub-chain i..j of a polygon (closed by the diagonal j-i): its smallest element
-/// quality and, on a tie, its fewest elements; `split` says where the element on the diagonal has its corners.
+/// quality and, on a tie, its fewest elements; k and l say where the element on the diagonal has its corners.
 struct Chain {
     double quality = kInf;
     int elements = 0;
     int k = -1, l = -1; ///< the element on j-i is (i, k, j) if l < 0, else the quad (i, k, l, j)
 
+    /// Better quality, or as good (to rounding) with fewer elements: a quad rather than two triangles.
     bool better_than(const Chain& o) const
     {
-        return quality > o.quality || (quality == o.quality && elements < o.elements);
+        constexpr double kTie = 1e-9;
+        return quality > o.quality + kTie || (quality >= o.quality - kTie && elements < o.elements);
     }
 };
 
@@ -131,10 +133,10 @@ double element_quality(const std::vector<Vec3>& points, const std::vector<int>& 
         const Vec3 cross = b.cross(a); // along the normal at a convex corner of a counter-clockwise element
         if (!(cross.dot(normal) > 0))
             return -1;
-        const double angle = std::atan2(cross.norm(), a.dot(b));
-        quality = std::min(quality, n == 3 ? angle / (kPi / 3) : 1 - std::abs(angle - kPi / 2) / (kPi / 2));
+        const double ideal = n == 3 ? kPi / 3 : kPi / 2;
+        quality = std::min(quality, 1 - std::abs(std::atan2(cross.norm(), a.dot(b)) - ideal) / ideal);
     }
-    return std::min(quality, 1.0);
+    return std::max(quality, 0.0);
 }
 
 Elements split_faces(const PolygonMesh& mesh, bool fem)

@@ -21,9 +21,11 @@ struct Elements {
 /// becomes the corner of a sliver.
 Elements split_faces(const PolygonMesh& mesh, bool fem);
 
-/// The shape quality of a triangle or quad of the polygon's points, seen along normal: 1 for an equilateral
-/// triangle or a rectangle, falling linearly to 0 as a triangle's smallest angle goes to 0 or a quad's corner
-/// angle goes to 0 or 180 degrees; -1 if a corner turns against normal (inverted or reflex).
+/// The shape quality of a triangle or quad of the polygon's points, seen along normal: 1 - the largest deviation
+/// of a corner angle from the ideal (60 or 90 degrees) relative to that ideal, at least 0. So 1 for an equilateral
+/// triangle or a rectangle; 0 for a triangle with a corner of 0 or 120 degrees and more, or a quad with a corner of
+/// 0 or 180; a right isosceles triangle and a quad with a 45 degree corner both score 0.5. -1 if a corner turns
+/// against normal (inverted or reflex).
 double element_quality(const std::vector<Vec3>& points, const std::vector<int>& element, const Vec3& normal);
 
 } // namespace remesh::io::detail

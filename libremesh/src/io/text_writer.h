@@ -16,6 +16,17 @@ inline void append_number(std::string& out, double value)
     out.append(buffer, ec == std::errc() ? ptr : buffer);
 }
 
+/// Appends value in at most `width` characters (a reader with fixed field widths, such as CalculiX's 20): the
+/// shortest exact text when it fits, else the most significant digits that fit.
+inline void append_number_within(std::string& out, double value, int width)
+{
+    char buffer[32];
+    std::to_chars_result r = std::to_chars(buffer, buffer + sizeof buffer, value);
+    for (int digits = 17; r.ec == std::errc() && r.ptr - buffer > width && digits > 1; --digits)
+        r = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, digits);
+    out.append(buffer, r.ec == std::errc() ? r.ptr : buffer);
+}
+
 inline void append_number(std::string& out, long long value)
 {
     char buffer[24];

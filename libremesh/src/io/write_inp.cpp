@@ -9,8 +9,9 @@
 namespace remesh::io::detail {
 namespace {
 
-/// Abaqus reads at most 16 entries on a data line.
+/// Abaqus reads at most 16 entries on a data line, CalculiX at most 20 characters in a field.
 constexpr int kPerLine = 16;
+constexpr int kFieldWidth = 20;
 
 void append_id_list(std::string& out, const std::vector<int>& ids)
 {
@@ -27,7 +28,7 @@ void append_nodes(std::string& out, const PolygonMesh& mesh)
         append_number(out, v + 1);
         for (int k = 0; k < 3; ++k) {
             out += ", ";
-            append_number(out, mesh.points[v][k]);
+            append_number_within(out, mesh.points[v][k], kFieldWidth);
         }
         out += '\n';
     }
