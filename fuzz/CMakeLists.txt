@@ -3,7 +3,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "REMESH_BUILD_FUZZ needs clang with libFuzzer (configure with CC=clang CXX=clang++)")
 endif()
 
-set(REMESH_FUZZ_TARGETS obj off ply_ascii ply_binary stl_ascii stl_binary check)
+set(REMESH_FUZZ_TARGETS obj off ply_ascii ply_binary stl_ascii stl_binary msh vtk inp check)
 foreach(name ${REMESH_FUZZ_TARGETS})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   # The writers' private header is needed for the round-trip oracle.

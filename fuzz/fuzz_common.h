@@ -1,4 +1,4 @@
-// Shared oracles of the libFuzzer targets: only IoError may leave a reader, a mesh that was read is consistent and survives a write/read round trip.
+// Shared oracles of the libFuzzer targets: only IoError may leave a reader, a mesh that was read is consistent and survives a write/read round trip (OBJ or PLY; VTK too for the FEM formats).
 #pragma once
 
 #include "io/writers.h"
@@ -95,6 +95,19 @@ inline void check_round_trip(const PolygonMesh& m, int which)
     }
 }
 
+/// Writes m as binary legacy VTK (polygons as they are, coordinates as doubles) and reads it back: nothing changes.
+inline void check_vtk_round_trip(const PolygonMesh& m)
+{
+    io::WriteOptions opt;
+    opt.binary = true;
+    const std::string bytes = io::detail::format_vtk(m, opt);
+    try {
+        check_same(m, io::read_mesh_from_bytes(bytes, "vtk", "roundtrip.vtk"), "binary VTK", false);
+    } catch (const IoError& e) {
+        fail(std::string("the VTK writer's output is refused by the reader: ") + e.what());
+    }
+}
+
 /// The mesh of fuzzer bytes in the format of the extension, or nothing when the reader refuses them (IoError).
 inline std::optional<PolygonMesh> read_fuzzed(std::string_view bytes, std::string_view extension)
 {
@@ -111,7 +124,8 @@ inline std::string_view as_bytes(const std::uint8_t* data, std::size_t size)
 }
 
 /// Parses the bytes in the format of the extension; a success must give a consistent, round-trippable mesh.
-inline void check_reader(std::string_view bytes, std::string_view extension)
+/// With vtk_too (the readers of FEM formats), also through the VTK writer.
+inline void check_reader(std::string_view bytes, std::string_view extension, bool vtk_too = false)
 {
     const std::optional<PolygonMesh> read = read_fuzzed(bytes, extension);
     if (!read)
@@ -119,6 +133,8 @@ inline void check_reader(std::string_view bytes, std::string_view extension)
     const PolygonMesh& m = *read;
     check_consistent(m);
     check_round_trip(m, static_cast<int>(bytes.size() % 3)); // one format per input keeps the target fast
+    if (vtk_too)
+        check_vtk_round_trip(m);
 }
 
 } // namespace remesh::fuzz

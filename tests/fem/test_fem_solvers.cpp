@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -189,7 +190,10 @@ TEST_F(CalculixShell, PressurizedSphereMatchesMembraneTheory)
         compressed += element_sum <= 0;
     }
     const double expected = 1.0 * 1.0 / kThickness; // p R / t
-    EXPECT_NEAR(sum / static_cast<double>(points), expected, 0.03 * expected);
+    const double mean = sum / static_cast<double>(points);
+    std::printf("mean stress trace %.4g over %zu integration points of %d elements; p R / t = %.4g\n", mean, points,
+                inp.elements, expected);
+    EXPECT_NEAR(mean, expected, 0.03 * expected);
     EXPECT_EQ(compressed, 0) << "elements whose mean stress trace has the wrong sign";
 }
 

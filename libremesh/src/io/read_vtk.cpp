@@ -26,6 +26,9 @@ int vtk_type_size(std::string_view type)
 bool vtk_type_is_real(std::string_view type) { return type == "float" || type == "double"; }
 bool vtk_type_is_signed(std::string_view type) { return type.substr(0, 8) != "unsigned" && type != "vtktypeuint64"; }
 
+/// A polygon cell: every point is a corner.
+constexpr int kAllPoints = 0x7fffffff;
+
 /// A cell's kind by its VTK cell type: the corners it has as a face (0: skipped, -1: volume, -2: unknown),
 /// with 8 (pixel) and 6 (triangle strip) converted by the caller.
 int vtk_face_corners(std::int64_t type)
@@ -34,7 +37,7 @@ int vtk_face_corners(std::int64_t type)
     case 1: case 2: case 3: case 4: case 21: case 35: return 0; // vertices and lines
     case 5: case 22: case 34: return 3;                          // triangles, first order and quadratic
     case 9: case 23: case 28: return 4;                          // quads
-    case 7: return 1000;                                         // a polygon: all its points
+    case 7: return kAllPoints;                                   // a polygon
     case 10: case 11: case 12: case 13: case 14: case 15: case 16: case 24: case 25: case 26: case 27: case 29:
     case 42: return -1;
     default: return -2;
@@ -273,7 +276,7 @@ private:
             in_.fail("unknown or malformed cell of VTK type " + std::to_string(type));
         if (corners == 0)
             return;
-        if (cell.size() < static_cast<std::size_t>(corners == 1000 ? 3 : corners))
+        if (cell.size() < static_cast<std::size_t>(corners == kAllPoints ? 3 : corners))
             in_.fail("a cell of type " + std::to_string(type) + " with " + std::to_string(cell.size()) + " points");
         if (static_cast<int>(cell.size()) > corners)
             cell.resize(static_cast<std::size_t>(corners)); // the corners of a higher-order cell come first

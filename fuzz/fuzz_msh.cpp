@@ -1,0 +1,8 @@
+// libFuzzer target: the Gmsh MSH reader (2.2 and 4.1, ascii and binary) on arbitrary bytes (only IoError may escape; results checked by fuzz_common.h, round trips through OBJ or PLY and VTK).
+#include "fuzz_common.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    remesh::fuzz::check_reader(remesh::fuzz::as_bytes(data, size), "msh", true);
+    return 0;
+}
