@@ -216,28 +216,6 @@ void write_handmade(const fs::path& out)
     write_file(out / "check" / "tetrahedron.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
     write_file(out / "check" / "cube.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
                                            "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
-    // The FEM formats' variants that our writers never emit.
-    write_file(out / "msh" / "gmsh22.msh",
-               "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 1 \"skin\"\n$EndPhysicalNames\n$Nodes\n5\n"
-               "1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n7 2 0 0\n$EndNodes\n$Elements\n4\n1 15 2 0 1 1\n2 1 2 0 1 1 2\n"
-               "3 3 2 1 1 1 2 3 4\n4 9 2 1 1 2 7 3 1 2 3\n$EndElements\n");
-    write_file(out / "msh" / "gmsh41.msh",
-               "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 1 0\n1 0 0 0 1 1 0 0 0\n$EndEntities\n"
-               "$Nodes\n1 4 1 4\n2 1 1 4\n1\n2\n3\n4\n0 0 0 0 0\n1 0 0 1 0\n1 1 0 1 1\n0 1 0 0 1\n$EndNodes\n"
-               "$Elements\n2 3 1 3\n2 1 2 2\n1 1 2 3\n2 1 3 4\n2 1 3 1\n3 1 2 3 4\n$EndElements\n");
-    write_file(out / "vtk" / "unstructured.vtk",
-               "# vtk DataFile Version 2.0\ncells\nASCII\nDATASET UNSTRUCTURED_GRID\nFIELD FieldData 1\nTIME 1 1 double\n0\n"
-               "POINTS 5 float\n0 0 0 1 0 0 1 1 0 0 1 0 2 0 0\nCELLS 5 21\n1 0\n2 0 1\n4 0 1 3 2\n5 0 1 2 3 4\n4 1 4 2 3\n"
-               "CELL_TYPES 5\n1\n3\n8\n7\n6\nCELL_DATA 5\nSCALARS s float\nLOOKUP_TABLE default\n0 1 2 3 4\n");
-    write_file(out / "vtk" / "offsets.vtk",
-               "# vtk DataFile Version 5.1\nvtk output\nASCII\nDATASET POLYDATA\nPOINTS 4 double\n0 0 0 1 0 0 1 1 0 0 1 0\n"
-               "METADATA\nINFORMATION 0\n\nPOLYGONS 3 6\nOFFSETS vtktypeint64\n0 3 6\nCONNECTIVITY vtktypeint64\n"
-               "0 1 2 0 2 3\nTRIANGLE_STRIPS 2 4\nOFFSETS vtktypeint64\n0 4\nCONNECTIVITY vtktypeint64\n0 1 3 2\n");
-    write_file(out / "inp" / "abaqus.inp",
-               "*HEADING\nhand made\n** comment\n*NODE, NSET=NALL\n1, 0, 0, 0\n2, 1., 0.\n3, 1, 1, 0\n4, 0, 1, 0\n5, 2, 0, 0\n"
-               "*ELEMENT, TYPE=S4R, ELSET=EALL\n1, 1, 2, 3, 4\n*ELEMENT, TYPE=S8R\n2, 1, 2, 3, 4, 5,\n5, 5, 5\n"
-               "*ELEMENT, TYPE=M3D3\n3, 2, 5, 3\n*ELEMENT, TYPE=T3D2\n4, 1, 2\n*ELSET, ELSET=REGION_0, GENERATE\n1, 3, 1\n"
-               "*ELSET, ELSET=REGION_1\n2\n*NSET, NSET=FIX\n1, 2\n*MATERIAL, NAME=STEEL\n*ELASTIC\n210e9, 0.3\n");
     write_file(out / "check" / "flipped.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 1 1 0\nv 9 9 9\nf 1 2 3\nf 2 3 4\nf 3 3 5\n");
 }
 

@@ -36,16 +36,37 @@ void expect_cube(const PolygonMesh& m)
     EXPECT_EQ(m.faces, kFaces);
 }
 
+/// The (integer) coordinates of a corner as text, separated by separator.
+std::string coordinates(const Vec3& p, const char* separator = " ")
+{
+    return std::to_string(int(p.x())) + separator + std::to_string(int(p.y())) + separator + std::to_string(int(p.z()));
+}
+
 /// The cube's node lines "tag x y z" with tags first + step * index.
 std::string node_lines(int first, int step, const char* separator = " ")
 {
     std::string s;
-    for (std::size_t v = 0; v < kCorners.size(); ++v) {
-        s += std::to_string(first + step * static_cast<int>(v));
-        for (int k = 0; k < 3; ++k)
-            s += separator + std::to_string(static_cast<int>(kCorners[v][k]));
-        s += "\n";
-    }
+    for (std::size_t v = 0; v < kCorners.size(); ++v)
+        s += std::to_string(first + step * static_cast<int>(v)) + separator + coordinates(kCorners[v], separator) + "\n";
+    return s;
+}
+
+/// The cube's corners as ascii VTK points, one per line.
+std::string vtk_points()
+{
+    std::string s;
+    for (const Vec3& p : kCorners)
+        s += coordinates(p) + "\n";
+    return s;
+}
+
+/// The cube's faces as ascii VTK cells "4 a b c d" of the layout before 5.0.
+std::string vtk_quads()
+{
+    std::string s;
+    for (const auto& f : kFaces)
+        s += "4 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + " " +
+             std::to_string(f[3]) + "\n";
     return s;
 }
 
@@ -82,12 +103,10 @@ TEST(MshReader, Ascii41WithEntitiesAndBlocks)
     std::string s = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 1 0\n1 0 0 0 1 1 1 0 0\n$EndEntities\n"
                     "$Nodes\n2 8 10 24\n2 1 0 5\n10\n12\n14\n16\n18\n";
     for (int v = 0; v < 5; ++v)
-        s += std::to_string(int(kCorners[v].x())) + " " + std::to_string(int(kCorners[v].y())) + " " +
-             std::to_string(int(kCorners[v].z())) + "\n";
+        s += coordinates(kCorners[v]) + "\n";
     s += "2 1 1 3\n20\n22\n24\n";
     for (int v = 5; v < 8; ++v) // parametric: u v after x y z
-        s += std::to_string(int(kCorners[v].x())) + " " + std::to_string(int(kCorners[v].y())) + " " +
-             std::to_string(int(kCorners[v].z())) + " 0.5 0.25\n";
+        s += coordinates(kCorners[v]) + " 0.5 0.25\n";
     s += "$EndNodes\n$Elements\n2 7 1 7\n1 3 1 1\n1 10 12\n2 1 3 6\n";
     int id = 2;
     for (const auto& f : kFaces) {
@@ -157,26 +176,16 @@ TEST(MshReader, Binary41)
 
 TEST(VtkReader, AsciiPolydataSkipsLinesAndAttributes)
 {
-    std::string s = "# vtk DataFile Version 3.0\na cube\nASCII\nDATASET POLYDATA\nPOINTS 8 float\n";
-    for (const Vec3& p : kCorners)
-        s += std::to_string(int(p.x())) + " " + std::to_string(int(p.y())) + " " + std::to_string(int(p.z())) + " ";
-    s += "\nLINES 1 3\n2 0 1\nPOLYGONS 6 30\n";
-    for (const auto& f : kFaces)
-        s += "4 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + " " +
-             std::to_string(f[3]) + "\n";
+    std::string s = "# vtk DataFile Version 3.0\na cube\nASCII\nDATASET POLYDATA\nPOINTS 8 float\n" + vtk_points();
+    s += "LINES 1 3\n2 0 1\nPOLYGONS 6 30\n" + vtk_quads();
     s += "CELL_DATA 7\nSCALARS region int 1\nLOOKUP_TABLE default\n0 1 2 3 4 5 6\n";
     expect_cube(read(s, "vtk"));
 }
 
 TEST(VtkReader, AsciiUnstructuredGridWithCellTypes)
 {
-    std::string s = "# vtk DataFile Version 2.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n"; 
-    for (const Vec3& p : kCorners)
-        s += std::to_string(int(p.x())) + " " + std::to_string(int(p.y())) + " " + std::to_string(int(p.z())) + "\n";
-    s += "CELLS 8 35\n1 0\n2 0 1\n";
-    for (const auto& f : kFaces)
-        s += "4 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + " " +
-             std::to_string(f[3]) + "\n";
+    std::string s = "# vtk DataFile Version 2.0\ncube\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n" +
+                    vtk_points() + "CELLS 8 35\n1 0\n2 0 1\n" + vtk_quads();
     s += "CELL_TYPES 8\n1\n3\n9\n9\n9\n9\n9\n9\n";
     expect_cube(read(s, "vtk"));
 }

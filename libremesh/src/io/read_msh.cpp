@@ -149,13 +149,20 @@ private:
         expect("$EndNodes");
     }
 
-    void read_nodes_v4()
+    /// The header of a 4.1 $Nodes or $Elements section: the block count (the total and the tag range skipped).
+    std::int64_t section_header_v4()
     {
         if (binary_)
             in_.skip_line_end();
         const std::int64_t blocks = size("entity block count");
         for (int k = 0; k < 3; ++k)
-            size("node count or tag");
+            size("count or tag range");
+        return blocks;
+    }
+
+    void read_nodes_v4()
+    {
+        const std::int64_t blocks = section_header_v4();
         for (std::int64_t b = 0; b < blocks; ++b) {
             const std::int64_t dim = integer("entity dimension");
             integer("entity tag");
@@ -236,11 +243,7 @@ private:
 
     void read_elements_v4()
     {
-        if (binary_)
-            in_.skip_line_end();
-        const std::int64_t blocks = size("entity block count");
-        for (int k = 0; k < 3; ++k)
-            size("element count or tag");
+        const std::int64_t blocks = section_header_v4();
         std::vector<std::int64_t> nodes;
         for (std::int64_t b = 0; b < blocks; ++b) {
             integer("entity dimension");

@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <string>
+#include <vector>
 
 namespace remesh::io::detail {
 
@@ -36,6 +37,18 @@ inline void append_number(std::string& out, long long value)
 
 inline void append_number(std::string& out, int value) { append_number(out, static_cast<long long>(value)); }
 inline void append_number(std::string& out, std::size_t value) { append_number(out, static_cast<long long>(value)); }
+
+/// Appends an element line of the FEM formats: its id, then its vertices numbered from 1, each after separator.
+inline void append_element_line(std::string& out, std::size_t id, const std::vector<int>& vertices,
+                                const char* separator)
+{
+    append_number(out, static_cast<long long>(id));
+    for (int v : vertices) {
+        out += separator;
+        append_number(out, v + 1);
+    }
+    out += '\n';
+}
 
 /// Appends the three coordinates of p separated by spaces.
 inline void append_point(std::string& out, const Vec3& p)

@@ -40,14 +40,8 @@ void append_elements(std::string& out, const char* type, const std::vector<std::
     if (elements.empty())
         return;
     out += std::string("*ELEMENT, TYPE=") + type + ", ELSET=EALL\n";
-    for (const auto& element : elements) {
-        append_number(out, ++id);
-        for (int v : element) {
-            out += ", ";
-            append_number(out, v + 1);
-        }
-        out += '\n';
-    }
+    for (const auto& element : elements)
+        append_element_line(out, static_cast<std::size_t>(++id), element, ", ");
 }
 
 /// *ELSET REGION_k of the elements of each face of region k >= 0 (quads first, as numbered).

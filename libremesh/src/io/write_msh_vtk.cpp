@@ -74,14 +74,8 @@ void append_msh_nodes(std::string& out, const PolygonMesh& mesh)
 void append_msh_block(std::string& out, int type, const std::vector<std::vector<int>>& cells, std::size_t& tag)
 {
     out += "2 1 " + std::to_string(type) + " " + std::to_string(cells.size()) + "\n";
-    for (const auto& cell : cells) {
-        append_number(out, ++tag);
-        for (int v : cell) {
-            out += ' ';
-            append_number(out, v + 1);
-        }
-        out += '\n';
-    }
+    for (const auto& cell : cells)
+        append_element_line(out, ++tag, cell, " ");
 }
 
 void append_msh_elements(std::string& out, const Elements& e)
