@@ -51,6 +51,29 @@ std::string node_lines(int first, int step, const char* separator = " ")
     return s;
 }
 
+/// The cube's faces as MSH element lines: ids from first_id, then `fields`, then node tags node_first + node_step * v.
+std::string element_lines(int first_id, const std::string& fields, int node_first, int node_step)
+{
+    std::string s;
+    int id = first_id;
+    for (const auto& f : kFaces) {
+        s += std::to_string(id++) + fields;
+        for (int v : f)
+            s += " " + std::to_string(node_first + node_step * v);
+        s += "\n";
+    }
+    return s;
+}
+
+/// Appends the cube's corners as binary values of type T.
+template <class T>
+void put_corners(std::string& s, bool big_endian)
+{
+    for (const Vec3& p : kCorners)
+        for (int k = 0; k < 3; ++k)
+            put<T>(s, static_cast<T>(p[k]), big_endian);
+}
+
 /// The cube's corners as ascii VTK points, one per line.
 std::string vtk_points()
 {
@@ -87,14 +110,7 @@ TEST(MshReader, Ascii22WithPointsLinesAndSparseTags)
 {
     std::string s = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 1 \"the box\"\n$EndPhysicalNames\n"
                     "$Nodes\n8\n" + node_lines(5, 3) + "$EndNodes\n$Elements\n8\n1 15 2 0 1 5\n2 1 2 0 1 5 8\n";
-    int id = 3;
-    for (const auto& f : kFaces) {
-        s += std::to_string(id++) + " 3 2 1 7";
-        for (int v : f)
-            s += " " + std::to_string(5 + 3 * v);
-        s += "\n";
-    }
-    s += "$EndElements\n";
+    s += element_lines(3, " 3 2 1 7", 5, 3) + "$EndElements\n";
     expect_cube(read(s, "msh"));
 }
 
@@ -108,14 +124,7 @@ TEST(MshReader, Ascii41WithEntitiesAndBlocks)
     for (int v = 5; v < 8; ++v) // parametric: u v after x y z
         s += coordinates(kCorners[v]) + " 0.5 0.25\n";
     s += "$EndNodes\n$Elements\n2 7 1 7\n1 3 1 1\n1 10 12\n2 1 3 6\n";
-    int id = 2;
-    for (const auto& f : kFaces) {
-        s += std::to_string(id++);
-        for (int v : f)
-            s += " " + std::to_string(10 + 2 * v);
-        s += "\n";
-    }
-    s += "$EndElements\n";
+    s += element_lines(2, "", 10, 2) + "$EndElements\n";
     expect_cube(read(s, "msh"));
 }
 
@@ -156,9 +165,7 @@ TEST(MshReader, Binary41)
     put<std::uint64_t>(s, 8);
     for (std::uint64_t t = 1; t <= 8; ++t)
         put<std::uint64_t>(s, t);
-    for (const Vec3& p : kCorners)
-        for (int k = 0; k < 3; ++k)
-            put<double>(s, p[k]);
+    put_corners<double>(s, false);
     s += "\n$EndNodes\n$Elements\n";
     for (std::uint64_t v : {1, 6, 1, 6})
         put<std::uint64_t>(s, v);
@@ -193,9 +200,7 @@ TEST(VtkReader, AsciiUnstructuredGridWithCellTypes)
 TEST(VtkReader, BinaryBigEndianPolydata)
 {
     std::string s = "# vtk DataFile Version 3.0\ncube\nBINARY\nDATASET POLYDATA\nPOINTS 8 float\n";
-    for (const Vec3& p : kCorners)
-        for (int k = 0; k < 3; ++k)
-            put<float>(s, static_cast<float>(p[k]), true);
+    put_corners<float>(s, true);
     s += "\nPOLYGONS 6 30\n";
     for (const auto& f : kFaces) {
         put<std::int32_t>(s, 4, true);
@@ -209,9 +214,7 @@ TEST(VtkReader, BinaryBigEndianPolydata)
 TEST(VtkReader, BinaryUnstructuredGridVersion51Offsets)
 {
     std::string s = "# vtk DataFile Version 5.1\ncube\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 8 double\n";
-    for (const Vec3& p : kCorners)
-        for (int k = 0; k < 3; ++k)
-            put<double>(s, p[k], true);
+    put_corners<double>(s, true);
     s += "\nMETADATA\nINFORMATION 0\n\nCELLS 7 24\nOFFSETS vtktypeint64\n";
     for (std::int64_t o = 0; o <= 24; o += 4)
         put<std::int64_t>(s, o, true);

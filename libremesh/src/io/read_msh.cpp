@@ -199,6 +199,15 @@ private:
         mesh_.faces.push_back(std::move(face));
     }
 
+    /// The node tags of one element (ints in 2.2, size_t in 4.1), added as a face if it is one.
+    void read_element(std::int64_t type, const GmshType& t, bool sizes)
+    {
+        nodes_.clear();
+        for (int k = 0; k < t.nodes; ++k)
+            nodes_.push_back(sizes ? size("node tag") : integer("node tag"));
+        add_element(type, nodes_);
+    }
+
     GmshType known_type(std::int64_t type)
     {
         const GmshType t = gmsh_type(type);
@@ -210,7 +219,6 @@ private:
     void read_elements_v2()
     {
         const std::int64_t n = count("element count");
-        std::vector<std::int64_t> nodes;
         for (std::int64_t done = 0; done < n;) {
             // Binary: a header (type, how many follow, tag count) then the elements; ascii: one per line.
             std::int64_t type = 0, follow = 1, tags = 0;
@@ -232,10 +240,7 @@ private:
                     in_.fail("negative tag count");
                 for (std::int64_t k = 0; k < tags; ++k)
                     integer("element tag");
-                nodes.clear();
-                for (int k = 0; k < t.nodes; ++k)
-                    nodes.push_back(integer("node tag"));
-                add_element(type, nodes);
+                read_element(type, t, false);
             }
         }
         expect("$EndElements");
@@ -244,7 +249,6 @@ private:
     void read_elements_v4()
     {
         const std::int64_t blocks = section_header_v4();
-        std::vector<std::int64_t> nodes;
         for (std::int64_t b = 0; b < blocks; ++b) {
             integer("entity dimension");
             integer("entity tag");
@@ -253,10 +257,7 @@ private:
             const std::int64_t n = size("element count of a block");
             for (std::int64_t e = 0; e < n; ++e) {
                 size("element tag");
-                nodes.clear();
-                for (int k = 0; k < t.nodes; ++k)
-                    nodes.push_back(size("node tag"));
-                add_element(type, nodes);
+                read_element(type, t, true);
             }
         }
         expect("$EndElements");
@@ -265,6 +266,7 @@ private:
     DataCursor in_;
     PolygonMesh mesh_;
     std::unordered_map<std::int64_t, int> node_index_;
+    std::vector<std::int64_t> nodes_; ///< the node tags of the element being read
     int version_ = 0;
     std::int64_t size_bytes_ = 8;
     bool binary_ = false, big_endian_ = false;
