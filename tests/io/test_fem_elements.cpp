@@ -157,3 +157,16 @@ TEST(FemElements, TrianglesAndQuadsStayAsTheyAre)
         EXPECT_EQ(e.split_polygons, 0);
     }
 }
+
+// A polygon too large for the exhaustive split (a circle of 300 vertices) is fanned, each element still a
+// triangle turning with it.
+TEST(FemElements, LargePolygonsAreFanned)
+{
+    std::vector<Vec3> p;
+    for (int k = 0; k < 300; ++k)
+        p.emplace_back(std::cos(2 * kPi * k / 300), std::sin(2 * kPi * k / 300), 0);
+    const PolygonMesh m = one_face(p);
+    const Elements e = split_faces(m, true);
+    EXPECT_EQ(e.triangles.size(), 298u);
+    EXPECT_GT(worst(m, all_elements(e)), -1) << "no element is inverted";
+}

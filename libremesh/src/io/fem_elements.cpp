@@ -9,6 +9,9 @@
 namespace remesh::io::detail {
 namespace {
 
+/// The split's table has n^2 entries and costs n^4: larger polygons (never made by the remesher) are fanned.
+constexpr std::size_t kMaxSplitVertices = 64;
+
 /// The best split of the sub-chain i..j of a polygon (closed by the diagonal j-i): its smallest element
 /// quality and, on a tie, its fewest elements; k and l say where the element on the diagonal has its corners.
 struct Chain {
@@ -151,7 +154,7 @@ Elements split_faces(const PolygonMesh& mesh, bool fem)
             continue;
         }
         out.split_polygons += face.size() > 4;
-        if (fem && face.size() > 4)
+        if (fem && face.size() > 4 && face.size() <= kMaxSplitVertices)
             PolygonSplitter(mesh.points, face).emit(out, index);
         else
             fan(out, face, index);

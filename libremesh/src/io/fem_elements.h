@@ -18,7 +18,7 @@ struct Elements {
 /// Triangles and quads of the mesh: a polygon of five or more vertices becomes a fan of triangles from its first
 /// vertex (fem = false, what a viewer needs), or (fem = true) the split into triangles and quads by diagonals that
 /// maximizes the smallest element_quality, so a T-joint (a corner of about 180 degrees) is split and never
-/// becomes the corner of a sliver.
+/// becomes the corner of a sliver (polygons of more than 64 vertices are fanned: the search costs n^4).
 Elements split_faces(const PolygonMesh& mesh, bool fem);
 
 /// The shape quality of a triangle or quad of the polygon's points, seen along normal: 1 - the largest deviation
