@@ -57,9 +57,10 @@ std::string element_lines(int first_id, const std::string& fields, int node_firs
     std::string s;
     int id = first_id;
     for (const auto& f : kFaces) {
-        s += std::to_string(id++) + fields;
+        s += std::to_string(id++);
+        s += fields;
         for (int v : f)
-            s += " " + std::to_string(node_first + node_step * v);
+            s += ' ' + std::to_string(node_first + node_step * v);
         s += "\n";
     }
     return s;
