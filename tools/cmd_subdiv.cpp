@@ -45,7 +45,7 @@ Command register_subdiv(CLI::App& parent)
     Command cmd;
     CLI::App* app = parent.add_subcommand("subdiv", "Catmull-Clark refinement of a quad-dominant control cage");
     app->add_option("control", args->control,
-                    "control cage (.obj .off .ply .stl; OBJ 'l' lines and PLY edge elements are its feature edges)")
+                    "control cage (.obj .off .ply .stl .msh .vtk .inp; OBJ 'l' lines and PLY edge elements are its feature edges)")
         ->required();
     app->add_option("-o,--output", args->output, "refined mesh (.obj .off .ply .glb .gltf .msh .vtk)")->required();
     app->add_option("--levels", s.levels, "K: uniform refinement levels (0 to 10)");

@@ -12,10 +12,11 @@
 
 namespace remesh {
 
-/// Reads a mesh (.obj .off .ply .stl) as it is in the file; remesh() repairs and triangulates it. Throws IoError.
+/// Reads a mesh (.obj .off .ply .stl .msh .vtk .inp) as it is in the file; remesh() repairs and triangulates it.
+/// Throws IoError.
 inline PolygonMesh read_mesh(const std::string& path) { return io::read_mesh(path); }
 
-/// Writes a mesh (.obj .off .ply .glb .gltf .msh .vtk) through a temporary file, never leaving a partial one.
+/// Writes a mesh (.obj .off .ply .glb .gltf .msh .vtk .inp) through a temporary file, never leaving a partial one.
 inline void write_mesh(const PolygonMesh& mesh, const std::string& path, const io::WriteOptions& options = {})
 {
     io::write_mesh(mesh, path, options);

@@ -99,7 +99,10 @@ private:
     }
 
     /// An int of the body: a token, or 4 bytes in binary.
-    std::int64_t integer(const char* what) { return binary_ ? in_.binary<std::int32_t>(big_endian_, what) : in_.integer(what); }
+    std::int64_t integer(const char* what)
+    {
+        return binary_ ? in_.binary<std::int32_t>(big_endian_, what) : in_.integer(what);
+    }
     /// A size_t of the 4.1 body: a token, or data-size bytes in binary.
     std::int64_t size(const char* what)
     {
