@@ -305,6 +305,7 @@ TEST(FemReaders, MalformedFilesNameTheLine)
         {"*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n*ELEMENT, TYPE=S3\n1, 1, 2, 7\n", "inp",
          "test.inp:6: the element refers to node 7, which is not defined"},
         {"*NODE\n1, 0, zero, 0\n", "inp", "test.inp:2: malformed coordinate 'zero'"},
+        {"** deck\n*INCLUDE, INPUT=mesh.inp\n", "inp", "test.inp:2: *INCLUDE reads another file, which is not followed"},
     };
     for (const Case& c : cases) {
         const std::string message = error_of(c.bytes, c.extension);

@@ -117,9 +117,9 @@ private:
         const std::vector<std::string_view> f = fields(line.substr(1));
         const std::string keyword = upper(f[0]);
         mode_ = Mode::Skip;
-        if (keyword == "INCLUDE")
-            scan_.fail("*INCLUDE is not followed: read the included file itself");
-        if (keyword == "NODE" && parameter(f, "INPUT").empty())
+        if (keyword == "INCLUDE" || ((keyword == "NODE" || keyword == "ELEMENT") && !parameter(f, "INPUT").empty()))
+            scan_.fail("*" + keyword + " reads another file, which is not followed: read that file itself");
+        if (keyword == "NODE")
             mode_ = Mode::Node;
         if (keyword == "ELEMENT")
             start_elements(parameter(f, "TYPE"));
