@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -83,11 +84,14 @@ TEST(FemElements, QualityOfKnownShapes)
     const Vec3 up(0, 0, 1);
     EXPECT_DOUBLE_EQ(element_quality(square.points, {0, 1, 2, 3}, up), 1.0);
     EXPECT_EQ(element_quality(square.points, {0, 3, 2, 1}, up), -1) << "clockwise: inverted";
-    EXPECT_NEAR(element_quality(square.points, {0, 1, 2}, up), 0.5, 1e-12) << "right isosceles: 30 degrees off 60";
+    EXPECT_NEAR(element_quality(square.points, {0, 1, 2}, up), 0.5, 1e-12) << "right isosceles: 45 degrees";
     const PolygonMesh trapezoid = one_face({{0, 0, 0}, {2, 0, 0}, {1, 1, 0}, {0, 1, 0}});
-    EXPECT_NEAR(element_quality(trapezoid.points, {0, 1, 2, 3}, up), 0.5, 1e-12) << "45 degrees off 90";
+    EXPECT_NEAR(element_quality(trapezoid.points, {0, 1, 2, 3}, up), 0.5, 1e-12) << "45 degrees from 0 and 180";
+    const PolygonMesh obtuse = one_face({{0, 0, 0}, {2, 0, 0}, {1, 0.2, 0}});
+    EXPECT_NEAR(element_quality(obtuse.points, {0, 1, 2}, up), std::atan(0.2) / (kPi / 2), 1e-12)
+        << "an obtuse triangle: its smallest angle, the largest is further from 180";
     const PolygonMesh equilateral = one_face({{0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(0.75), 0}});
-    EXPECT_NEAR(element_quality(equilateral.points, {0, 1, 2}, up), 1.0, 1e-12);
+    EXPECT_NEAR(element_quality(equilateral.points, {0, 1, 2}, up), 2.0 / 3.0, 1e-12);
 }
 
 // A pentagon that is a 2 x 1 rectangle with a T-joint at (1, 1): the split cuts at the T vertex and never keeps
@@ -169,4 +173,22 @@ TEST(FemElements, LargePolygonsAreFanned)
     const Elements e = split_faces(m, true);
     EXPECT_EQ(e.triangles.size(), 298u);
     EXPECT_GT(worst(m, all_elements(e)), -1) << "no element is inverted";
+}
+
+// A quad with a straight corner is a triangle with a T-joint on a side, no valid element: with fem it is cut at
+// that corner into two triangles (also when the corner is 179.9 degrees); without, it stays.
+TEST(FemElements, QuadWithAStraightCornerIsSplitAtIt)
+{
+    const PolygonMesh m = one_face({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 1, 0}});
+    const Elements e = split_faces(m, true);
+    EXPECT_TRUE(e.quads.empty());
+    ASSERT_EQ(e.triangles.size(), 2u);
+    for (const auto& t : e.triangles)
+        EXPECT_NE(std::find(t.begin(), t.end(), 1), t.end()) << "both triangles have the straight corner";
+    EXPECT_NEAR(worst(m, e.triangles), 0.5, 1e-12) << "two right isosceles triangles";
+    EXPECT_EQ(split_faces(m, false).quads.size(), 1u);
+    const PolygonMesh nearly = one_face({{0, 0, 0}, {1, -1e-3, 0}, {2, 0, 0}, {1, 1, 0}});
+    EXPECT_EQ(split_faces(nearly, true).triangles.size(), 2u);
+    const PolygonMesh kite = one_face({{0, 0, 0}, {1, -0.2, 0}, {2, 0, 0}, {1, 1, 0}}); // 157 degrees: kept
+    EXPECT_EQ(split_faces(kite, true).quads.size(), 1u);
 }

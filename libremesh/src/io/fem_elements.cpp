@@ -115,6 +115,14 @@ private:
     std::vector<Chain> table_;
 };
 
+/// A quad kept as it is with fem: every corner between 5 and 175 degrees, so not a triangle with a (nearly)
+/// straight corner, where a solver finds no normal, nor a bow tie.
+bool valid_quad(const std::vector<Vec3>& points, const std::vector<int>& quad)
+{
+    constexpr double kMinQuality = 5.0 / 90.0; // element_quality of a corner 5 degrees from degenerate
+    return element_quality(points, quad, doubled_vector_area(points, quad)) >= kMinQuality;
+}
+
 void fan(Elements& out, const std::vector<int>& face, int f)
 {
     for (std::size_t k = 1; k + 1 < face.size(); ++k) {
@@ -136,10 +144,10 @@ double element_quality(const std::vector<Vec3>& points, const std::vector<int>& 
         const Vec3 cross = b.cross(a); // along the normal at a convex corner of a counter-clockwise element
         if (!(cross.dot(normal) > 0))
             return -1;
-        const double ideal = n == 3 ? kPi / 3 : kPi / 2;
-        quality = std::min(quality, 1 - std::abs(std::atan2(cross.norm(), a.dot(b)) - ideal) / ideal);
+        const double angle = std::atan2(cross.norm(), a.dot(b));
+        quality = std::min({quality, angle / (kPi / 2), (kPi - angle) / (kPi / 2)});
     }
-    return std::max(quality, 0.0);
+    return quality;
 }
 
 Elements split_faces(const PolygonMesh& mesh, bool fem)
@@ -148,13 +156,13 @@ Elements split_faces(const PolygonMesh& mesh, bool fem)
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
         const auto& face = mesh.faces[f];
         const int index = static_cast<int>(f);
-        if (face.size() == 4) {
+        if (face.size() == 4 && (!fem || valid_quad(mesh.points, face))) {
             out.quads.push_back(face);
             out.quad_face.push_back(index);
             continue;
         }
         out.split_polygons += face.size() > 4;
-        if (fem && face.size() > 4 && face.size() <= kMaxSplitVertices)
+        if (fem && face.size() >= 4 && face.size() <= kMaxSplitVertices)
             PolygonSplitter(mesh.points, face).emit(out, index);
         else
             fan(out, face, index);

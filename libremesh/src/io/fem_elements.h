@@ -18,14 +18,16 @@ struct Elements {
 /// Triangles and quads of the mesh: a polygon of five or more vertices becomes a fan of triangles from its first
 /// vertex (fem = false, what a viewer needs), or (fem = true) the split into triangles and quads by diagonals that
 /// maximizes the smallest element_quality, so a T-joint (a corner of about 180 degrees) is split and never
-/// becomes the corner of a sliver (polygons of more than 64 vertices are fanned: the search costs n^4).
+/// becomes the corner of a sliver (polygons of more than 64 vertices are fanned: the search costs n^4). With fem,
+/// a quad that is no valid element (a corner within 5 degrees of 180 or beyond: a triangle with a T-joint on a
+/// side, which leaves a solver no normal at that corner) is split the same way, and stays if no split is better.
 Elements split_faces(const PolygonMesh& mesh, bool fem);
 
-/// The shape quality of a triangle or quad of the polygon's points, seen along normal: 1 - the largest deviation
-/// of a corner angle from the ideal (60 or 90 degrees) relative to that ideal, at least 0. So 1 for an equilateral
-/// triangle or a rectangle; 0 for a triangle with a corner of 0 or 120 degrees and more, or a quad with a corner of
-/// 0 or 180; a right isosceles triangle and a quad with a 45 degree corner both score 0.5. -1 if a corner turns
-/// against normal (inverted or reflex).
+/// The shape quality of a triangle or quad of the polygon's points, seen along normal: how far its worst corner
+/// is from degenerate, min over corners of min(angle, 180 degrees - angle) / 90 degrees. So 1 for a rectangle,
+/// 2/3 for an equilateral triangle, 1/2 for a right isosceles triangle and for a quad with a 45 degree corner,
+/// 0 for a corner of 0 or 180 degrees (a sliver, a T-joint kept as a corner); -1 if a corner turns against
+/// normal (inverted or reflex). On a tie the split of fewer elements wins, so quads are kept where they are as good.
 double element_quality(const std::vector<Vec3>& points, const std::vector<int>& element, const Vec3& normal);
 
 } // namespace remesh::io::detail
