@@ -170,6 +170,11 @@ void write_all(const fs::path& out, const std::string& name, const PolygonMesh& 
     write_file(out / "ply_binary" / (name + ".ply"), remesh::io::detail::format_ply(m, opt));
     write_file(out / "stl_ascii" / (name + ".stl"), stl_ascii(m));
     write_file(out / "stl_binary" / (name + ".stl"), stl_binary(m));
+    write_file(out / "msh" / (name + ".msh"), remesh::io::detail::format_msh(m, opt));
+    write_file(out / "vtk" / (name + ".vtk"), remesh::io::detail::format_vtk(m, opt));
+    write_file(out / "inp" / (name + ".inp"), remesh::io::detail::format_inp(m, opt));
+    opt.binary = false;
+    write_file(out / "vtk" / (name + "_ascii.vtk"), remesh::io::detail::format_vtk(m, opt));
     if (for_check)
         write_file(out / "check" / (name + ".obj"), remesh::io::detail::format_obj(m, remesh::io::WriteOptions{}));
 }
@@ -223,7 +228,7 @@ int main(int argc, char** argv)
         return 2;
     }
     const fs::path data = argv[1], out = argv[2];
-    for (const char* sub : {"obj", "off", "ply_ascii", "ply_binary", "stl_ascii", "stl_binary", "check"})
+    for (const char* sub : {"obj", "off", "ply_ascii", "ply_binary", "stl_ascii", "stl_binary", "msh", "vtk", "inp", "check"})
         fs::create_directories(out / sub);
     std::vector<fs::path> inputs;
     for (const auto& entry : fs::directory_iterator(data))

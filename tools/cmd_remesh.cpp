@@ -32,6 +32,7 @@ struct RemeshArgs {
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
     std::string cage_file;       ///< --cage FILE: with --subdiv, the control cage
     bool no_creases = false, fit = false;
+    bool fem_elements = false;   ///< --fem-elements: .msh and .vtk get finite elements (triangles and quads)
 };
 
 /// Writes the result, or with --subdiv K its level-K limit surface (creases from the feature edges and the
@@ -39,7 +40,9 @@ struct RemeshArgs {
 void write_result(const remesh::PolygonMesh& mesh, const LoadedInput& in, const RemeshArgs& args, ProgressBar& bar)
 {
     if (args.subdiv <= 0) {
-        remesh::io::write_mesh(mesh, args.output);
+        remesh::io::WriteOptions options;
+        options.fem_elements = args.fem_elements;
+        remesh::io::write_mesh(mesh, args.output, options);
         return;
     }
     CageSteps steps;
@@ -179,8 +182,14 @@ Command register_remesh(CLI::App& parent)
     Command cmd;
     CLI::App* app = parent.add_subcommand("remesh", "Remesh a triangle mesh into a quad-dominant mesh");
     app->option_defaults()->always_capture_default(); // --help shows every default
-    app->add_option("input", args->input, "input mesh (.obj .off .ply .stl)")->required();
-    app->add_option("-o,--output", args->output, "output mesh (.obj .off .ply .glb .gltf .msh .vtk)")->required();
+    app->add_option("input", args->input, "input mesh (.obj .off .ply .stl .msh .vtk .inp)")->required();
+    app->add_option("-o,--output", args->output,
+                    "output mesh (.obj .off .ply .glb .gltf .msh .vtk, or .inp: Abaqus/CalculiX S4 and S3 shell elements "
+                    "in ELSET=EALL, an ELSET per region, to *INCLUDE in a deck)")
+        ->required();
+    app->add_flag("--fem-elements", args->fem_elements,
+                  ".msh and .vtk: write finite elements, triangles and quads only, each pentagon or larger face split "
+                  "at its T-joint so that no element is a sliver (.inp always does)");
     args->method.add_to(app);
     app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
     app->add_option("--stats", args->stats_file, "write the Table 1 row and stage times as JSON");
