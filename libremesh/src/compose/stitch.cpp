@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -26,6 +27,22 @@ std::vector<int> without_repeats(const std::vector<int>& face)
     while (out.size() > 1 && out.front() == out.back())
         out.pop_back();
     return out;
+}
+
+/// Removes the faces marked in `dropped` (with their region labels).
+void drop_faces(PolygonMesh& m, const std::vector<bool>& dropped)
+{
+    std::vector<std::vector<int>> faces;
+    std::vector<int> regions;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (dropped[f])
+            continue;
+        faces.push_back(std::move(m.faces[f]));
+        if (!m.face_region.empty())
+            regions.push_back(m.face_region[f]);
+    }
+    m.faces = std::move(faces);
+    m.face_region = std::move(regions);
 }
 
 /// Removes every pair of faces that have the same vertices in opposite cyclic order. Two adjacent regions
@@ -65,20 +82,11 @@ void cancel_pillows(PolygonMesh& m)
     }
     if (std::find(removed.begin(), removed.end(), true) == removed.end())
         return;
+    drop_faces(m, removed);
     std::vector<bool> used(m.points.size(), false);
-    std::vector<std::vector<int>> faces;
-    std::vector<int> regions;
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-        if (removed[f])
-            continue;
-        for (int v : m.faces[f])
+    for (const auto& face : m.faces)
+        for (int v : face)
             used[v] = true;
-        faces.push_back(std::move(m.faces[f]));
-        if (!m.face_region.empty())
-            regions.push_back(m.face_region[f]);
-    }
-    m.faces = std::move(faces);
-    m.face_region = std::move(regions);
     // Rejoin feature chains a - v - b through an unused v as a - b.
     std::unordered_map<int, std::vector<int>> around_unused;
     std::vector<std::array<int, 2>> features;
@@ -105,6 +113,86 @@ bool simple_cycle(const std::vector<int>& f)
     return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
 }
 
+/// The edges shorter than `length`, shortest first (each once, its lower vertex first).
+std::vector<std::array<int, 2>> short_edges(const PolygonMesh& m, double length)
+{
+    std::vector<std::array<int, 2>> edges;
+    for (const auto& f : m.faces)
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const int a = f[i], b = f[(i + 1) % f.size()];
+            if (a < b && (m.points[a] - m.points[b]).norm() < length)
+                edges.push_back({a, b});
+        }
+    std::sort(edges.begin(), edges.end(), [&](const auto& x, const auto& y) {
+        return (m.points[x[0]] - m.points[x[1]]).squaredNorm() < (m.points[y[0]] - m.points[y[1]]).squaredNorm();
+    });
+    return edges;
+}
+
+/// A collapse of vertex `gone` into `keep` as proposed: the live faces around either, each as it would become,
+/// and whether it vanishes (a triangle on the edge).
+struct Collapse {
+    std::vector<int> around;
+    std::vector<std::vector<int>> updated;
+    std::vector<bool> vanishes;
+};
+
+/// The collapse of `gone` into `keep`, or nothing when a face around would stop being a simple polygon.
+std::optional<Collapse> propose_collapse(const PolygonMesh& m, int keep, int gone, const std::vector<std::vector<int>>& vertex_faces,
+                                         const std::vector<bool>& dead)
+{
+    Collapse c;
+    c.around = vertex_faces[keep];
+    c.around.insert(c.around.end(), vertex_faces[gone].begin(), vertex_faces[gone].end());
+    std::sort(c.around.begin(), c.around.end());
+    c.around.erase(std::unique(c.around.begin(), c.around.end()), c.around.end());
+    c.around.erase(std::remove_if(c.around.begin(), c.around.end(), [&](int f) { return dead[f]; }), c.around.end());
+    bool ok = true;
+    for (int f : c.around) {
+        std::vector<int> face = m.faces[f];
+        for (int& v : face)
+            if (v == gone)
+                v = keep;
+        face = without_repeats(face);
+        const bool on_edge = face.size() + 1 == m.faces[f].size();
+        c.vanishes.push_back(face.size() < 3 && on_edge);
+        if (!c.vanishes.back() && !simple_cycle(face))
+            ok = false;
+        c.updated.push_back(std::move(face));
+    }
+    if (!ok)
+        return std::nullopt;
+    return c;
+}
+
+/// Whether the faces of a collapse stay an oriented manifold among themselves and with their neighbours.
+bool keeps_manifold(const PolygonMesh& m, const Collapse& c, const std::vector<std::vector<int>>& vertex_faces,
+                    const std::vector<bool>& dead)
+{
+    std::unordered_map<std::uint64_t, int> directed, undirected;
+    std::vector<int> neighbourhood;
+    for (int f : c.around)
+        for (int v : m.faces[f])
+            for (int g : vertex_faces[v])
+                if (!dead[g])
+                    neighbourhood.push_back(g);
+    std::sort(neighbourhood.begin(), neighbourhood.end());
+    neighbourhood.erase(std::unique(neighbourhood.begin(), neighbourhood.end()), neighbourhood.end());
+    bool ok = true;
+    for (int g : neighbourhood) {
+        const auto it = std::lower_bound(c.around.begin(), c.around.end(), g);
+        const bool changed = it != c.around.end() && *it == g;
+        const std::vector<int>& face = changed ? c.updated[it - c.around.begin()] : m.faces[g];
+        if (changed && c.vanishes[it - c.around.begin()])
+            continue;
+        for (std::size_t i = 0; i < face.size(); ++i) {
+            const int a = face[i], b = face[(i + 1) % face.size()];
+            ok = ok && ++directed[directed_edge_key(a, b)] == 1 && ++undirected[undirected_edge_key(a, b)] <= 2;
+        }
+    }
+    return ok;
+}
+
 /// Collapses edges shorter than `length`, shortest first. Vertex `keep_below` and above are free vertices
 /// (crossings); below it are constraint samples, whose position wins over a free vertex's. A collapse is
 /// undone unless every face around it stays a simple polygon (or vanishes as a triangle on the edge) and
@@ -113,18 +201,9 @@ void collapse_short_edges(PolygonMesh& m, double length, int keep_below)
 {
     if (!(length > 0.0))
         return;
-    std::vector<std::array<int, 2>> edges;
-    for (const auto& f : m.faces)
-        for (std::size_t i = 0; i < f.size(); ++i) {
-            const int a = f[i], b = f[(i + 1) % f.size()];
-            if (a < b && (m.points[a] - m.points[b]).norm() < length)
-                edges.push_back({a, b});
-        }
+    const std::vector<std::array<int, 2>> edges = short_edges(m, length);
     if (edges.empty())
         return;
-    std::sort(edges.begin(), edges.end(), [&](const auto& x, const auto& y) {
-        return (m.points[x[0]] - m.points[x[1]]).squaredNorm() < (m.points[y[0]] - m.points[y[1]]).squaredNorm();
-    });
     std::vector<std::vector<int>> vertex_faces(m.points.size());
     for (std::size_t f = 0; f < m.faces.size(); ++f)
         for (int v : m.faces[f])
@@ -140,77 +219,26 @@ void collapse_short_edges(PolygonMesh& m, double length, int keep_below)
             std::swap(keep, gone);
         if ((m.points[keep] - m.points[gone]).norm() >= length)
             continue;
-        std::vector<int> around = vertex_faces[keep];
-        around.insert(around.end(), vertex_faces[gone].begin(), vertex_faces[gone].end());
-        std::sort(around.begin(), around.end());
-        around.erase(std::unique(around.begin(), around.end()), around.end());
-        around.erase(std::remove_if(around.begin(), around.end(), [&](int f) { return dead[f]; }), around.end());
-        std::vector<std::vector<int>> updated;
-        std::vector<bool> vanishes;
-        bool ok = true;
-        for (int f : around) {
-            std::vector<int> c = m.faces[f];
-            for (int& v : c)
-                if (v == gone)
-                    v = keep;
-            c = without_repeats(c);
-            const bool on_edge = c.size() + 1 == m.faces[f].size();
-            vanishes.push_back(c.size() < 3 && on_edge);
-            if (!vanishes.back() && !simple_cycle(c))
-                ok = false;
-            updated.push_back(std::move(c));
-        }
-        if (ok) { // the faces around must still be an oriented manifold among themselves and with their neighbours
-            std::unordered_map<std::uint64_t, int> directed, undirected;
-            std::vector<int> neighbourhood;
-            for (int f : around)
-                for (int v : m.faces[f])
-                    for (int g : vertex_faces[v])
-                        if (!dead[g])
-                            neighbourhood.push_back(g);
-            std::sort(neighbourhood.begin(), neighbourhood.end());
-            neighbourhood.erase(std::unique(neighbourhood.begin(), neighbourhood.end()), neighbourhood.end());
-            for (int g : neighbourhood) {
-                const auto it = std::lower_bound(around.begin(), around.end(), g);
-                const bool changed = it != around.end() && *it == g;
-                const std::vector<int>& c = changed ? updated[it - around.begin()] : m.faces[g];
-                if (changed && vanishes[it - around.begin()])
-                    continue;
-                for (std::size_t i = 0; i < c.size(); ++i) {
-                    const int a = c[i], b = c[(i + 1) % c.size()];
-                    ok = ok && ++directed[directed_edge_key(a, b)] == 1 && ++undirected[undirected_edge_key(a, b)] <= 2;
-                }
-            }
-        }
-        if (!ok)
+        std::optional<Collapse> c = propose_collapse(m, keep, gone, vertex_faces, dead);
+        if (!c || !keeps_manifold(m, *c, vertex_faces, dead))
             continue;
         if (a0 >= keep_below ? b0 >= keep_below : b0 < keep_below)
             m.points[keep] = 0.5 * (m.points[keep] + m.points[gone]);
         merged_into[gone] = keep;
-        for (std::size_t k = 0; k < around.size(); ++k) {
-            const int f = around[k];
-            if (vanishes[k]) {
+        for (std::size_t k = 0; k < c->around.size(); ++k) {
+            const int f = c->around[k];
+            if (c->vanishes[k]) {
                 dead[f] = true;
                 continue;
             }
-            m.faces[f] = std::move(updated[k]);
+            m.faces[f] = std::move(c->updated[k]);
             for (int v : m.faces[f])
                 if (v == keep && std::find(vertex_faces[keep].begin(), vertex_faces[keep].end(), f) == vertex_faces[keep].end())
                     vertex_faces[keep].push_back(f);
         }
         vertex_faces[gone].clear();
     }
-    std::vector<std::vector<int>> faces;
-    std::vector<int> regions;
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-        if (dead[f])
-            continue;
-        faces.push_back(std::move(m.faces[f]));
-        if (!m.face_region.empty())
-            regions.push_back(m.face_region[f]);
-    }
-    m.faces = std::move(faces);
-    m.face_region = std::move(regions);
+    drop_faces(m, dead);
     std::vector<std::array<int, 2>> features;
     for (auto e : m.feature_edges) {
         for (int& v : e)
