@@ -1,7 +1,9 @@
 // The visual HTML report: the report's numbers, SVG histograms, software-rendered pictures (segmentation, result, face types, worst elements) and an optional three.js view.
 #include "remesh/evaluation/html_report.h"
 
+#include "html_assets.h"
 #include "html_charts.h"
+#include "html_views.h"
 #include "remesh/core/errors.h"
 #include "remesh/evaluation/projector.h"
 #include "remesh/evaluation/raster.h"
@@ -11,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <numeric>
 #include <tuple>
 
@@ -19,8 +22,16 @@ namespace remesh::eval {
 namespace {
 
 using detail::css_color;
+using detail::kErrorHook;
+using detail::kStyle;
+using detail::kViewerScript;
 using detail::format_number;
 using detail::html_escape;
+using detail::visible_area;
+using detail::eye_directions;
+using detail::label_boundaries;
+using detail::corner_angles;
+using detail::referenced_points;
 
 
 /// A well separated hue per label (golden-angle steps), for pages without a caller palette.
@@ -54,120 +65,6 @@ Vec3 face_type_color(std::size_t size)
     case 5: return kPentagonColor;
     default: return kOtherColor;
     }
-}
-
-/// The surface area of the mesh seen from a view direction: a small face-index picture, each visible pixel
-/// counting for the area it covers on its face (1 / (scale^2 |cos|), grazing faces capped).
-double visible_area(const PolygonMesh& mesh, const std::vector<Vec3>& points, const Vec3& direction)
-{
-    const View view = fit_view(points, direction, Vec3::UnitY(), 96, 72);
-    Rasterizer raster(view.width, view.height, Vec3::Constant(-1.0));
-    std::vector<double> weight(mesh.faces.size(), 0.0);
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-        const std::vector<int>& face = mesh.faces[f];
-        Vec3 normal = Vec3::Zero();
-        for (std::size_t k = 0; k < face.size(); ++k)
-            normal += mesh.points[face[k]].cross(mesh.points[face[(k + 1) % face.size()]]);
-        const double cos = normal.norm() > 0.0 ? std::abs(normal.normalized().dot(view.forward)) : 0.0;
-        weight[f] = 1.0 / (view.scale * view.scale * std::max(cos, 0.2));
-        const Vec3 id(static_cast<double>(f), 0.0, 0.0); // the face index as the "color"
-        for (std::size_t k = 1; k + 1 < face.size(); ++k)
-            raster.fill_triangle(view.project(mesh.points[face[0]]), view.project(mesh.points[face[k]]),
-                                 view.project(mesh.points[face[k + 1]]), id);
-    }
-    double area = 0.0;
-    for (int y = 0; y < view.height; ++y)
-        for (int x = 0; x < view.width; ++x)
-            if (const double id = raster.color(x, y).x(); id >= 0.0)
-                area += weight[static_cast<std::size_t>(id)];
-    return area;
-}
-
-/// The eye directions of the three pictures (y up): among 26 directions around the mesh (axes, edge and corner
-/// diagonals of a cube, slightly turned so no face is seen edge-on), the one that shows the most surface, then
-/// the ones that show the most while at least 70 degrees from those already taken.
-std::vector<Vec3> eye_directions(const PolygonMesh& mesh, const std::vector<Vec3>& points)
-{
-    std::vector<std::pair<double, Vec3>> candidates;
-    const Eigen::Matrix3d turn = (Eigen::AngleAxisd(0.21, Vec3::UnitY()) * Eigen::AngleAxisd(0.13, Vec3::UnitX()))
-                                     .toRotationMatrix();
-    for (int a = -1; a <= 1; ++a)
-        for (int b = -1; b <= 1; ++b)
-            for (int c = -1; c <= 1; ++c) {
-                const Vec3 eye = turn * Vec3(a, b, c);
-                if ((a || c) && eye.norm() > 0.0) // not straight down or up: y is the picture's up
-                    candidates.emplace_back(visible_area(mesh, points, -eye), eye.normalized());
-            }
-    std::stable_sort(candidates.begin(), candidates.end(),
-                     [](const auto& x, const auto& y) { return x.first > y.first; });
-    std::vector<Vec3> eyes;
-    for (const auto& [area, eye] : candidates) {
-        bool apart = true;
-        for (const Vec3& e : eyes)
-            apart = apart && e.dot(eye) < std::cos(70.0 * kPi / 180.0);
-        if (apart)
-            eyes.push_back(eye);
-        if (eyes.size() == 3)
-            break;
-    }
-    return eyes;
-}
-
-/// Edges where the label changes, plus boundary edges (vertex pairs, each once).
-std::vector<std::array<int, 2>> label_boundaries(const PolygonMesh& mesh, const std::vector<int>& labels)
-{
-    std::vector<std::tuple<int, int, int>> half; // (min, max, label)
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-        const std::vector<int>& face = mesh.faces[f];
-        for (std::size_t k = 0; k < face.size(); ++k) {
-            const int a = face[k], b = face[(k + 1) % face.size()];
-            half.emplace_back(std::min(a, b), std::max(a, b), labels.empty() ? 0 : labels[f]);
-        }
-    }
-    std::sort(half.begin(), half.end());
-    std::vector<std::array<int, 2>> out;
-    for (std::size_t i = 0; i < half.size();) {
-        std::size_t j = i;
-        bool differ = false;
-        while (j < half.size() && std::get<0>(half[j]) == std::get<0>(half[i]) &&
-               std::get<1>(half[j]) == std::get<1>(half[i])) {
-            differ = differ || std::get<2>(half[j]) != std::get<2>(half[i]);
-            ++j;
-        }
-        if (differ || j - i == 1)
-            out.push_back({std::get<0>(half[i]), std::get<1>(half[i])});
-        i = j;
-    }
-    return out;
-}
-
-/// Corner angles (degrees) of every face, grouped by face size: triangles, quads, pentagons, others.
-std::array<std::vector<double>, 4> corner_angles(const PolygonMesh& mesh)
-{
-    std::array<std::vector<double>, 4> out;
-    for (const std::vector<int>& face : mesh.faces) {
-        const std::size_t n = face.size();
-        const std::size_t group = n == 3 ? 0 : n == 4 ? 1 : n == 5 ? 2 : 3;
-        for (std::size_t k = 0; k < n; ++k) {
-            const Vec3& p = mesh.points[face[k]];
-            const Vec3 u = mesh.points[face[(k + n - 1) % n]] - p, w = mesh.points[face[(k + 1) % n]] - p;
-            out[group].push_back(std::atan2(u.cross(w).norm(), u.dot(w)) * 180.0 / kPi);
-        }
-    }
-    return out;
-}
-
-std::vector<Vec3> referenced_points(const PolygonMesh& mesh)
-{
-    std::vector<char> used(mesh.points.size(), 0);
-    for (const std::vector<int>& face : mesh.faces)
-        for (int v : face)
-            used[v] = 1;
-    std::vector<Vec3> out;
-    for (std::size_t i = 0; i < mesh.points.size(); ++i)
-        if (used[i])
-            out.push_back(mesh.points[i]);
-    return out;
 }
 
 struct PictureRow {
@@ -281,83 +178,6 @@ std::string script_safe(const std::string& js)
     return out;
 }
 
-constexpr const char* kStyle = R"(<style>
-body{font-family:system-ui,sans-serif;margin:20px;color:#222;max-width:1180px}
-h1{font-size:1.4em}h2{font-size:1.15em;margin-top:1.6em;border-bottom:1px solid #ddd}
-table{border-collapse:collapse;font-size:.92em}th,td{padding:2px 8px;text-align:left;border-bottom:1px solid #eee}
-table.worst td{text-align:right}.row{display:flex;gap:6px;flex-wrap:wrap}
-img.render{border:1px solid #ddd;image-rendering:auto}.swatch{display:inline-block;width:.9em;height:.9em;
-vertical-align:middle;margin:0 4px 0 10px;border:1px solid #999}.note{color:#666;font-size:.9em}
-svg.chart{border:1px solid #eee;margin:4px}.chart-title{font-size:13px;font-weight:600}
-.tick{font-size:10px;fill:#444}.note-text{font-size:9px;fill:#a33}.axis{stroke:#555;fill:none}
-.marker{stroke:#c33;stroke-dasharray:3 3;fill:none}#viewer{width:100%;height:480px;border:1px solid #ddd}
-#page-errors{color:#b00}pre{font-size:.85em;background:#f7f7f7;padding:8px;overflow:auto}
-</style>
-)";
-
-/// Records script errors in the page itself, so a reader (and a headless check) sees them.
-constexpr const char* kErrorHook = R"(<script>
-(function(){var box=null,list=[];function add(t){list.push(t);if(!box)box=document.getElementById('page-errors');
-if(box){box.textContent=list.join('\n');}}window.addEventListener('error',function(e){add('error: '+e.message);});
-var ce=console.error;console.error=function(){add('console.error: '+Array.prototype.join.call(arguments,' '));
-return ce.apply(console,arguments);};window.reportErrors=list;})();
-</script>
-)";
-
-constexpr const char* kViewerScript = R"JS(
-(function () {
-  var box = document.getElementById('viewer');
-  function say(t) { box.textContent = t; box.className = 'note'; box.dataset.state = 'off'; }
-  if (typeof THREE === 'undefined' || !THREE.GLTFLoader || !THREE.OrbitControls) { say('The viewer scripts did not load.'); return; }
-  var probe = document.createElement('canvas');
-  if (!(probe.getContext('webgl2') || probe.getContext('webgl'))) {
-    say('This browser offers no WebGL, so the interactive view is off; the pictures above show the same mesh.');
-    return;
-  }
-  function decode(b64) { var s = atob(b64), a = new Uint8Array(s.length); for (var i = 0; i < s.length; ++i) a[i] = s.charCodeAt(i); return a; }
-  var w = box.clientWidth || 900, h = box.clientHeight || 480;
-  var renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(window.devicePixelRatio || 1);
-  renderer.setSize(w, h);
-  renderer.setClearColor(0xffffff, 1);
-  box.appendChild(renderer.domElement);
-  var scene = new THREE.Scene();
-  var camera = new THREE.PerspectiveCamera(35, w / h, 0.01, 100);
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x777777, 0.75));
-  var key = new THREE.DirectionalLight(0xffffff, 0.6);
-  key.position.set(0.4, 0.6, 1);
-  camera.add(key);
-  scene.add(camera);
-  var controls = new THREE.OrbitControls(camera, renderer.domElement);
-  function draw() { renderer.render(scene, camera); }
-  controls.addEventListener('change', draw);
-  new THREE.GLTFLoader().parse(decode(QUADMESH_GLB).buffer, '', function (gltf) {
-    gltf.scene.traverse(function (o) {
-      if (o.isMesh) { // matte, flat, both sides, behind its edges
-        o.material = new THREE.MeshLambertMaterial({ vertexColors: !!o.geometry.attributes.color, side: THREE.DoubleSide,
-          polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
-        if (!o.geometry.attributes.normal) o.geometry.computeVertexNormals();
-      }
-    });
-    scene.add(gltf.scene);
-    var g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(decode(QUADMESH_EDGES).buffer), 3));
-    var edges = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: 0x1e1e1e }));
-    scene.add(edges);
-    document.getElementById('viewer-edges').addEventListener('change', function (e) { edges.visible = e.target.checked; draw(); });
-    var sphere = new THREE.Box3().setFromObject(gltf.scene).getBoundingSphere(new THREE.Sphere());
-    var r = sphere.radius > 0 ? sphere.radius : 1;
-    camera.near = r / 100; camera.far = r * 100;
-    camera.position.copy(sphere.center).add(new THREE.Vector3(QUADMESH_EYE[0], QUADMESH_EYE[1], QUADMESH_EYE[2]).normalize().multiplyScalar(2.8 * r));
-    camera.updateProjectionMatrix();
-    controls.target.copy(sphere.center);
-    controls.update();
-    draw();
-    box.dataset.state = 'ready';
-  }, function (err) { say('The embedded .glb could not be read: ' + err); });
-})();
-)JS";
-
 } // namespace
 
 std::vector<int> input_segmentation(const PolygonMesh& input, const PolygonMesh& result, SegmentationSource* source)
@@ -403,8 +223,10 @@ std::vector<int> worst_faces(const Report& report, std::size_t count)
     return order;
 }
 
-std::string html_report(const Report& report, const PolygonMesh& result, const PolygonMesh* input,
-                        const HtmlReportOptions& options)
+namespace {
+
+/// Throws InvalidInput when the report's per-face arrays do not match the result, or a mesh has a bad index.
+void check_report_inputs(const Report& report, const PolygonMesh& result, const PolygonMesh* input)
 {
     check_polygon_mesh(result, "result");
     const std::size_t nf = result.faces.size();
@@ -414,103 +236,132 @@ std::string html_report(const Report& report, const PolygonMesh& result, const P
         throw InvalidInput("html_report: the report's per-face arrays do not match the result");
     if (input)
         check_polygon_mesh(*input, "input");
-    const auto color_of = [&options](int region) {
+}
+
+/// What every picture row shares: the views (fitted to both meshes, so the pictures line up), the base style and
+/// the region palette.
+struct PictureSetup {
+    std::vector<Vec3> eyes;
+    std::vector<View> views;
+    MeshStyle base;
+    std::function<Vec3(int)> color_of;
+};
+
+PictureSetup picture_setup(const PolygonMesh& result, const PolygonMesh* input, const HtmlReportOptions& options)
+{
+    PictureSetup setup;
+    setup.color_of = [&options](int region) {
         return options.region_color ? options.region_color(region) : default_region_color(region);
     };
-
-    // One set of views for every row, fitted to both meshes, so the pictures line up.
     std::vector<Vec3> points = referenced_points(result);
     if (input) {
         const std::vector<Vec3> more = referenced_points(*input);
         points.insert(points.end(), more.begin(), more.end());
     }
-    std::vector<View> views;
-    const std::vector<Vec3> eyes = eye_directions(result, points);
-    for (const Vec3& eye : eyes)
-        views.push_back(fit_view(points, -eye, Vec3::UnitY(), options.image_width, options.image_height));
-    MeshStyle base;
-    base.supersample = options.supersample;
+    setup.eyes = eye_directions(result, points);
+    for (const Vec3& eye : setup.eyes)
+        setup.views.push_back(fit_view(points, -eye, Vec3::UnitY(), options.image_width, options.image_height));
+    setup.base.supersample = options.supersample;
+    return setup;
+}
 
-    std::vector<PictureRow> rows;
-    const int steps = input ? 4 : 3;
-    int step = 0;
-    auto progress = [&] { report_progress(options.progress, "html pictures", static_cast<double>(++step) / steps); };
-    report_progress(options.progress, "html pictures", 0.0);
+/// The input colored by its segmentation (its own labels, or those of the closest result face).
+PictureRow segmentation_row(const PolygonMesh& result, const PolygonMesh& input, const PictureSetup& setup)
+{
+    const MeshStyle& base = setup.base;
+    const auto& color_of = setup.color_of;
+    const auto& views = setup.views;
+    SegmentationSource source = SegmentationSource::none;
+    const std::vector<int> labels = input_segmentation(input, result, &source);
+    MeshStyle style = base;
+    if (!labels.empty())
+        for (int l : labels)
+            style.face_colors.push_back(color_of(l));
+    style.lines = label_boundaries(input, labels);
+    PictureRow row = render_row(input, style, views);
+    row.id = "segmentation";
+    row.title = "Input and its segmentation";
+    row.caption = source == SegmentationSource::input_labels
+                      ? "Input faces colored by their own region labels; dark lines are region boundaries."
+                  : source == SegmentationSource::transferred_from_result
+                      ? "Input faces colored by the region of the closest result face (the result carries the "
+                        "segmentation's labels); dark lines are region boundaries."
+                      : "Neither mesh carries region labels: the input is shaded.";
+    return row;
+}
+
+/// The result colored by region, with its edges.
+PictureRow result_row(const PolygonMesh& result, const PictureSetup& setup)
+{
+    const MeshStyle& base = setup.base;
+    const auto& color_of = setup.color_of;
+    const auto& views = setup.views;
+    const std::size_t nf = result.faces.size();
     const bool result_regions = result.face_region.size() == nf;
-    if (input) {
-        SegmentationSource source = SegmentationSource::none;
-        const std::vector<int> labels = input_segmentation(*input, result, &source);
-        MeshStyle style = base;
-        if (!labels.empty())
-            for (int l : labels)
-                style.face_colors.push_back(color_of(l));
-        style.lines = label_boundaries(*input, labels);
-        PictureRow row = render_row(*input, style, views);
-        row.id = "segmentation";
-        row.title = "Input and its segmentation";
-        row.caption = source == SegmentationSource::input_labels
-                          ? "Input faces colored by their own region labels; dark lines are region boundaries."
-                      : source == SegmentationSource::transferred_from_result
-                          ? "Input faces colored by the region of the closest result face (the result carries the "
-                            "segmentation's labels); dark lines are region boundaries."
-                          : "Neither mesh carries region labels: the input is shaded.";
-        rows.push_back(std::move(row));
-        progress();
-    }
-    {
-        MeshStyle style = base;
-        style.polygon_edges = true;
-        for (std::size_t f = 0; f < nf; ++f)
-            style.face_colors.push_back(result_regions ? (0.75 * color_of(result.face_region[f]) +
-                                                          0.25 * Vec3::Ones()).eval()
-                                                       : kQuadColor);
-        PictureRow row = render_row(result, style, views);
-        row.id = "result";
-        row.title = "Result";
-        row.caption = result_regions ? "Result faces colored by region, with their edges."
-                                     : "Result faces with their edges (the result carries no region labels).";
-        rows.push_back(std::move(row));
-        progress();
-    }
-    {
-        MeshStyle style = base;
-        style.polygon_edges = true;
-        for (const std::vector<int>& face : result.faces)
-            style.face_colors.push_back(face_type_color(face.size()));
-        PictureRow row = render_row(result, style, views);
-        row.id = "face-types";
-        row.title = "Face types";
-        row.caption = "Quads are gray; the others are the irregular faces that regularity F% counts.";
-        row.legend = legend_item(kQuadColor, "quad") + legend_item(kTriangleColor, "triangle") +
-                     legend_item(kPentagonColor, "pentagon") + legend_item(kOtherColor, "6 or more vertices");
-        rows.push_back(std::move(row));
-        progress();
-    }
-    const std::size_t worst_count = options.worst_faces ? options.worst_faces : std::max<std::size_t>(10, nf / 100);
-    const std::vector<int> worst = worst_faces(report, worst_count);
-    {
-        MeshStyle style = base;
-        style.polygon_edges = true;
-        style.face_colors.assign(nf, kQuadColor);
-        std::size_t inverted = 0;
-        for (std::size_t f = 0; f < nf; ++f)
-            if (fm.valence[f] == 4 && !(fm.scaled_jacobian[f] > 0.0)) {
-                style.face_colors[f] = kInvertedColor;
-                ++inverted;
-            }
-        for (int f : worst)
-            style.face_colors[f] = kWorstColor;
-        PictureRow row = render_row(result, style, views);
-        row.id = "worst";
-        row.title = "Worst elements";
-        row.caption = "The " + std::to_string(worst.size()) + " faces of largest E(f) (Section 6 rating) in red; " +
-                      std::to_string(inverted) + " quads with scaled Jacobian <= 0 (inverted or non-convex) in magenta.";
-        row.legend = legend_item(kWorstColor, "largest E(f)") + legend_item(kInvertedColor, "scaled Jacobian <= 0");
-        rows.push_back(std::move(row));
-        progress();
-    }
+    MeshStyle style = base;
+    style.polygon_edges = true;
+    for (std::size_t f = 0; f < nf; ++f)
+        style.face_colors.push_back(result_regions ? (0.75 * color_of(result.face_region[f]) +
+                                                      0.25 * Vec3::Ones()).eval()
+                                                   : kQuadColor);
+    PictureRow row = render_row(result, style, views);
+    row.id = "result";
+    row.title = "Result";
+    row.caption = result_regions ? "Result faces colored by region, with their edges."
+                                 : "Result faces with their edges (the result carries no region labels).";
+    return row;
+}
 
-    // Histograms.
+/// The result colored by face size.
+PictureRow face_types_row(const PolygonMesh& result, const PictureSetup& setup)
+{
+    const MeshStyle& base = setup.base;
+    const auto& views = setup.views;
+    MeshStyle style = base;
+    style.polygon_edges = true;
+    for (const std::vector<int>& face : result.faces)
+        style.face_colors.push_back(face_type_color(face.size()));
+    PictureRow row = render_row(result, style, views);
+    row.id = "face-types";
+    row.title = "Face types";
+    row.caption = "Quads are gray; the others are the irregular faces that regularity F% counts.";
+    row.legend = legend_item(kQuadColor, "quad") + legend_item(kTriangleColor, "triangle") +
+                 legend_item(kPentagonColor, "pentagon") + legend_item(kOtherColor, "6 or more vertices");
+    return row;
+}
+
+/// The faces of largest E(f) and the quads with scaled Jacobian <= 0.
+PictureRow worst_row(const Report& report, const PolygonMesh& result, const std::vector<int>& worst, const PictureSetup& setup)
+{
+    const MeshStyle& base = setup.base;
+    const auto& views = setup.views;
+    const std::size_t nf = result.faces.size();
+    const FaceMetrics& fm = report.faces;
+    MeshStyle style = base;
+    style.polygon_edges = true;
+    style.face_colors.assign(nf, kQuadColor);
+    std::size_t inverted = 0;
+    for (std::size_t f = 0; f < nf; ++f)
+        if (fm.valence[f] == 4 && !(fm.scaled_jacobian[f] > 0.0)) {
+            style.face_colors[f] = kInvertedColor;
+            ++inverted;
+        }
+    for (int f : worst)
+        style.face_colors[f] = kWorstColor;
+    PictureRow row = render_row(result, style, views);
+    row.id = "worst";
+    row.title = "Worst elements";
+    row.caption = "The " + std::to_string(worst.size()) + " faces of largest E(f) (Section 6 rating) in red; " +
+                  std::to_string(inverted) + " quads with scaled Jacobian <= 0 (inverted or non-convex) in magenta.";
+    row.legend = legend_item(kWorstColor, "largest E(f)") + legend_item(kInvertedColor, "scaled Jacobian <= 0");
+    return row;
+}
+
+/// The SVG histograms: E_q and scaled Jacobian of the quads, corner angles, vertex valences and face sizes.
+std::string histograms(const Report& report, const PolygonMesh& result, const HtmlReportOptions& options)
+{
+    const std::size_t nf = result.faces.size();
+    const FaceMetrics& fm = report.faces;
     std::vector<double> eq, sj;
     for (std::size_t f = 0; f < nf; ++f)
         if (fm.valence[f] == 4) {
@@ -549,6 +400,72 @@ std::string html_report(const Report& report, const PolygonMesh& result, const P
                                                  {"others", css_color(kOtherColor), angles[3]}});
     charts += detail::svg_bars("Vertex valences", "incident edges (4 is regular)", report.topology.vertex_valences, 4);
     charts += detail::svg_bars("Face sizes", "vertices per face (4 is a quad)", report.topology.face_sizes, 4);
+    return charts;
+}
+
+/// The picture rows of the page.
+std::string pictures_html(const std::vector<PictureRow>& rows, const HtmlReportOptions& options)
+{
+    std::string html;
+    for (const PictureRow& row : rows) {
+        html += "<h3>" + html_escape(row.title) + "</h3>\n<div class=\"row\" id=\"pictures-" + row.id + "\">";
+        for (std::size_t k = 0; k < row.png.size(); ++k)
+            html += "<img class=\"render\" width=\"" + std::to_string(options.image_width) + "\" height=\"" +
+                    std::to_string(options.image_height) + "\" alt=\"" + html_escape(row.title) + ", view " +
+                    std::to_string(k + 1) + "\" src=\"data:image/png;base64," + row.png[k] + "\">";
+        html += "</div>\n<p class=\"note\">" + html_escape(row.caption) + (row.legend.empty() ? "" : "<br>") +
+                row.legend + "</p>\n";
+    }
+    return html;
+}
+
+/// The interactive three.js view of the result's .glb, or a note where the page has none.
+std::string viewer_html(const PolygonMesh& result, const Vec3& eye, const HtmlReportOptions& options)
+{
+    std::string html;
+    const bool viewer = !options.result_glb.empty() && !options.viewer_scripts.empty();
+    if (viewer) {
+        html += "<p class=\"note\">The result's .glb (three.js; drag to rotate, scroll to zoom, right-drag to pan). "
+                "<label><input type=\"checkbox\" id=\"viewer-edges\" checked> edges</label></p>\n"
+                "<div id=\"viewer\" data-state=\"loading\"></div>\n";
+        for (const std::string& js : options.viewer_scripts)
+            html += "<script>\n" + script_safe(js) + "\n</script>\n";
+        html += "<script>\nvar QUADMESH_GLB = \"" + base64(options.result_glb) + "\";\nvar QUADMESH_EDGES = \"" +
+                base64(edge_positions(result)) + "\";\nvar QUADMESH_EYE = [" + format_number(eye.x(), 6) + ", " +
+                format_number(eye.y(), 6) + ", " + format_number(eye.z(), 6) + "];\n" + kViewerScript + "</script>\n";
+    } else {
+        html += "<p class=\"note\" id=\"viewer\" data-state=\"absent\">" +
+                html_escape(options.viewer_note.empty() ? "Not included." : options.viewer_note) + "</p>\n";
+    }
+    return html;
+}
+
+} // namespace
+
+std::string html_report(const Report& report, const PolygonMesh& result, const PolygonMesh* input,
+                        const HtmlReportOptions& options)
+{
+    check_report_inputs(report, result, input);
+    const PictureSetup setup = picture_setup(result, input, options);
+    std::vector<PictureRow> rows;
+    const int steps = input ? 4 : 3;
+    int step = 0;
+    auto progress = [&] { report_progress(options.progress, "html pictures", static_cast<double>(++step) / steps); };
+    report_progress(options.progress, "html pictures", 0.0);
+    if (input) {
+        rows.push_back(segmentation_row(result, *input, setup));
+        progress();
+    }
+    rows.push_back(result_row(result, setup));
+    progress();
+    rows.push_back(face_types_row(result, setup));
+    progress();
+    const std::size_t nf = result.faces.size();
+    const std::size_t worst_count = options.worst_faces ? options.worst_faces : std::max<std::size_t>(10, nf / 100);
+    const std::vector<int> worst = worst_faces(report, worst_count);
+    rows.push_back(worst_row(report, result, worst, setup));
+    progress();
+    const std::string charts = histograms(report, result, options);
 
     // The page.
     std::string html = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" +
@@ -565,33 +482,12 @@ std::string html_report(const Report& report, const PolygonMesh& result, const P
     html += "<h2>Numbers</h2>\n" + summary_table(report);
     html += "<h2>Pictures</h2>\n<p class=\"note\">Software-rendered orthographic views (y up), chosen to show the "
             "most surface; every row uses the same three views.</p>\n";
-    for (const PictureRow& row : rows) {
-        html += "<h3>" + html_escape(row.title) + "</h3>\n<div class=\"row\" id=\"pictures-" + row.id + "\">";
-        for (std::size_t k = 0; k < row.png.size(); ++k)
-            html += "<img class=\"render\" width=\"" + std::to_string(options.image_width) + "\" height=\"" +
-                    std::to_string(options.image_height) + "\" alt=\"" + html_escape(row.title) + ", view " +
-                    std::to_string(k + 1) + "\" src=\"data:image/png;base64," + row.png[k] + "\">";
-        html += "</div>\n<p class=\"note\">" + html_escape(row.caption) + (row.legend.empty() ? "" : "<br>") +
-                row.legend + "</p>\n";
-    }
+    html += pictures_html(rows, options);
     html += "<h2>Histograms</h2>\n<div class=\"row\">" + charts + "</div>\n";
     html += "<h2>Worst elements</h2>\n" + worst_table(report, worst);
 
     html += "<h2>Interactive view</h2>\n";
-    const bool viewer = !options.result_glb.empty() && !options.viewer_scripts.empty();
-    if (viewer) {
-        html += "<p class=\"note\">The result's .glb (three.js; drag to rotate, scroll to zoom, right-drag to pan). "
-                "<label><input type=\"checkbox\" id=\"viewer-edges\" checked> edges</label></p>\n"
-                "<div id=\"viewer\" data-state=\"loading\"></div>\n";
-        for (const std::string& js : options.viewer_scripts)
-            html += "<script>\n" + script_safe(js) + "\n</script>\n";
-        html += "<script>\nvar QUADMESH_GLB = \"" + base64(options.result_glb) + "\";\nvar QUADMESH_EDGES = \"" +
-                base64(edge_positions(result)) + "\";\nvar QUADMESH_EYE = [" + format_number(eyes[0].x(), 6) + ", " +
-                format_number(eyes[0].y(), 6) + ", " + format_number(eyes[0].z(), 6) + "];\n" + kViewerScript + "</script>\n";
-    } else {
-        html += "<p class=\"note\" id=\"viewer\" data-state=\"absent\">" +
-                html_escape(options.viewer_note.empty() ? "Not included." : options.viewer_note) + "</p>\n";
-    }
+    html += viewer_html(result, setup.eyes[0], options);
     html += "<h2>Full report</h2>\n<pre>" + html_escape(format_table(report)) + "</pre>\n";
     html += "<details><summary>JSON</summary><pre>" + html_escape(to_json(report)) + "</pre></details>\n";
     html += "</body></html>\n";
