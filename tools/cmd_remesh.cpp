@@ -97,6 +97,54 @@ nlohmann::json legacy_table1_row(const remesh::eval::TopologyStats& t, int regio
             {"max_vertex_valence", t.max_vertex_valence}};
 }
 
+/// The --stats file's parts beside the Table 1 row: the row as `report --json` counts it, stage times, memory,
+/// repairs and what each step beyond the paper did.
+void add_stats(nlohmann::json& row, const remesh::eval::TopologyStats& topology, const LoadedInput& in,
+               const remesh::RemeshResult& res, const std::string& input, double total)
+{
+    const auto& t = res.times;
+    // The row as `quadmesh report INPUT OUTPUT --json` prints it, counted by the evaluation module.
+    remesh::eval::Table1Row table1 = remesh::eval::table1_row(topology);
+    table1.input_faces = in.read_faces;
+    table1.input_vertices = in.read_vertices;
+    row["table1"] = nlohmann::json::parse(remesh::eval::to_json(table1));
+    row["stages"] = {{"segmentation_s", t.segmentation_s}, {"constraints_s", t.constraints_s},
+                     {"parametrization_s", t.parametrization_s}, {"candidates_s", t.candidates_s},
+                     {"selection_s", t.selection_s}, {"compose_s", t.compose_s}};
+    row["total_s"] = total;
+    row["peak_memory_mb"] = peak_memory_mb();
+    row["input"] = input;
+    row["repairs"] = in.repairs;
+    row["repair"] = repair_json(in.repair);
+    row["components_remeshed_apart"] = res.components_remeshed_apart; // components too small for delta: own spacing
+    row["components_kept_as_triangles"] = res.components_kept_as_triangles; // components no spacing could remesh
+    row["folded_quads_split"] = res.folded_quads_split; // quads the lifting folded, split into two triangles
+    row["faces_paired"] = res.faces_paired; // pairs of triangles / pentagons replaced by quads
+    row["faces_split"] = res.faces_split;   // faces of 6 or 8 vertices split into quads
+    row["faces_paired_across"] = res.faces_paired_across; // pairs of odd faces of two regions replaced by quads
+    row["defect_merges"] = res.defect_merges;             // edges removed to lower the count of irregular elements
+    row["defect_splits"] = res.defect_splits;             // diagonals added to lower it
+    row["defect_rotations"] = res.defect_rotations;       // edges turned to another diagonal of their faces
+    row["defect_shifts"] = res.defect_shifts;             // T-joints moved on and dissolved
+    row["defect_dissolved"] = res.defect_dissolved;       // vertices of two edges dissolved
+    row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
+    row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
+    // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).
+    double energy = 0.0, energy_phase3 = 0.0;
+    int improved = 0;
+    long long evaluated = 0;
+    int refuted = 0;
+    for (const auto& sel : res.selections) {
+        energy += sel.energy;
+        energy_phase3 += sel.stats.energy_phase3;
+        improved += sel.stats.anneal_improvements;
+        evaluated += sel.stats.moves_evaluated;
+        refuted += sel.stats.moves_refuted;
+    }
+    row["selection"] = {{"energy", energy}, {"energy_phase3", energy_phase3}, {"anneal_improvements", improved},
+                        {"moves_evaluated", evaluated}, {"moves_refuted", refuted}};
+}
+
 int run_remesh(const RemeshArgs& args)
 {
     if (args.subdiv <= 0 && (!args.cage_file.empty() || args.fit || args.no_creases))
@@ -130,45 +178,7 @@ int run_remesh(const RemeshArgs& args)
                   << std::round(row["regular_vertices_pct"].get<double>()) << "%, max valence F/V "
                   << row["max_face_valence"] << " / " << row["max_vertex_valence"] << ", " << total << " s\n";
     if (!args.stats_file.empty()) {
-        const auto& t = res.times;
-        // The row as `quadmesh report INPUT OUTPUT --json` prints it, counted by the evaluation module.
-        remesh::eval::Table1Row table1 = remesh::eval::table1_row(topology);
-        table1.input_faces = in.read_faces;
-        table1.input_vertices = in.read_vertices;
-        row["table1"] = nlohmann::json::parse(remesh::eval::to_json(table1));
-        row["stages"] = {{"segmentation_s", t.segmentation_s}, {"constraints_s", t.constraints_s},
-                         {"parametrization_s", t.parametrization_s}, {"candidates_s", t.candidates_s},
-                         {"selection_s", t.selection_s}, {"compose_s", t.compose_s}};
-        row["total_s"] = total;
-        row["peak_memory_mb"] = peak_memory_mb();
-        row["input"] = args.input;
-        row["repairs"] = in.repairs;
-        row["repair"] = repair_json(in.repair);
-        row["components_remeshed_apart"] = res.components_remeshed_apart; // components too small for delta: own spacing
-        row["components_kept_as_triangles"] = res.components_kept_as_triangles; // components no spacing could remesh
-        row["folded_quads_split"] = res.folded_quads_split; // quads the lifting folded, split into two triangles
-        row["faces_paired"] = res.faces_paired; // pairs of triangles / pentagons replaced by quads
-        row["faces_split"] = res.faces_split;   // faces of 6 or 8 vertices split into quads
-        row["faces_paired_across"] = res.faces_paired_across; // pairs of odd faces of two regions replaced by quads
-        row["defect_merges"] = res.defect_merges;             // edges removed to lower the count of irregular elements
-        row["defect_splits"] = res.defect_splits;             // diagonals added to lower it
-        row["defect_rotations"] = res.defect_rotations;       // edges turned to another diagonal of their faces
-        row["defect_shifts"] = res.defect_shifts;             // T-joints moved on and dissolved
-        row["defect_dissolved"] = res.defect_dissolved;       // vertices of two edges dissolved
-        row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
-        row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
-        // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).
-        double energy = 0.0, energy_phase3 = 0.0;
-        int improved = 0;
-        long long evaluated = 0;
-        for (const auto& sel : res.selections) {
-            energy += sel.energy;
-            energy_phase3 += sel.stats.energy_phase3;
-            improved += sel.stats.anneal_improvements;
-            evaluated += sel.stats.moves_evaluated;
-        }
-        row["selection"] = {{"energy", energy}, {"energy_phase3", energy_phase3}, {"anneal_improvements", improved},
-                            {"moves_evaluated", evaluated}};
+        add_stats(row, topology, in, res, args.input, total);
         std::ofstream(args.stats_file) << row.dump(2) << "\n";
     }
     return 0;
