@@ -1,5 +1,7 @@
 // Splitting of region faces that visit a vertex twice (an annulus left unconnected by the curve selection: a bridge, or a hole touching the outer boundary) into simple polygons, before lifting (paper Section 7).
-#include "remesh/meshing/meshing.h"
+#include "remesh/meshing/bridges.h"
+
+#include "remesh/core/math.h"
 
 #include <optional>
 #include <unordered_map>

@@ -6,7 +6,7 @@
 // and log what a trial changed so that it can be taken back. defects.cpp has reduce_defects() around them.
 #pragma once
 
-#include "remesh/meshing/meshing.h"
+#include "remesh/meshing/defects.h"
 #include "remesh/meshing/near_surface.h"
 
 #include "remesh/core/math.h"

@@ -1,6 +1,6 @@
 // Lifting of parameter positions to 3D through a region's parameter triangles, with a uniform grid for point location (paper Section 7).
 #include "remesh/core/errors.h"
-#include "remesh/meshing/meshing.h"
+#include "remesh/meshing/lifter.h"
 #include "remesh/core/math.h"
 
 #include <algorithm>

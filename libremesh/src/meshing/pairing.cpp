@@ -2,7 +2,7 @@
 #include "remesh/core/element_energy.h"
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
-#include "remesh/meshing/meshing.h"
+#include "remesh/meshing/pairing.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Laplacian relaxation of a region's planar mesh in its parameter domain, never flipping a face (paper Section 7).
 #include "remesh/core/errors.h"
-#include "remesh/meshing/meshing.h"
+#include "remesh/meshing/relax.h"
 #include "remesh/core/math.h"
 
 #include <algorithm>
