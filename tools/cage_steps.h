@@ -3,6 +3,7 @@
 
 #include "progress_bar.h"
 
+#include "remesh/core/math.h"
 #include "remesh/core/mesh.h"
 #include "remesh/subdiv/fit.h"
 #include "remesh/subdiv/subdiv.h"
@@ -15,7 +16,7 @@ struct CageSteps {
     int levels = 2;                ///< K: refinement levels
     bool limit = false;            ///< refined vertices on the limit surface, with limit normals
     bool creases = false;          ///< feature edges become creases (plus, when the input is known, cage edges along its sharp lines)
-    double feature_angle = 40.0;   ///< dihedral angle of the input above which a line is sharp (degrees)
+    double feature_angle = remesh::kFeatureAngleDeg;   ///< dihedral angle of the input above which a line is sharp (degrees)
     bool fit = false;              ///< fit the cage to the input first
     int fit_levels = remesh::FitOptions{}.sample_levels; ///< fitting samples: limit points of this level
     int fit_iterations = remesh::FitOptions{}.iterations; ///< fitting: at most this many project / solve rounds

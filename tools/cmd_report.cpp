@@ -27,7 +27,7 @@ struct ReportArgs {
     std::string html_file, title, viewer_dir; ///< --html page, its heading, the three.js package folder
     bool no_viewer = false;
     std::size_t samples = 100000;
-    double feature_angle = 40.0;
+    double feature_angle = remesh::kFeatureAngleDeg;
     double feature_tolerance = 0.5; ///< percent of the input's diagonal
     double w_tri = remesh::ElementEnergyOptions{}.w_tri;
     double w_pent = remesh::ElementEnergyOptions{}.w_pent;

@@ -21,18 +21,8 @@ namespace {
 /// At most this many points are tested along one edge (endpoints included).
 constexpr int kMaxEdgeSamples = 200;
 
-/// Newell normal of a polygon (unit, or zero for a degenerate polygon).
-Vec3 face_normal(const PolygonMesh& mesh, const std::vector<int>& f)
-{
-    Vec3 n = Vec3::Zero();
-    for (std::size_t i = 0; i < f.size(); ++i) {
-        const Vec3& p = mesh.points[f[i]];
-        const Vec3& q = mesh.points[f[(i + 1) % f.size()]];
-        n += p.cross(q);
-    }
-    const double l = n.norm();
-    return l > 0.0 ? Vec3(n / l) : Vec3::Zero();
-}
+/// Unit Newell normal of a polygon, zero when degenerate.
+Vec3 face_normal(const PolygonMesh& mesh, const std::vector<int>& f) { return unit_newell_normal(mesh.points, f); }
 
 /// The unique edges of a mesh as segments.
 std::vector<std::array<Vec3, 2>> edge_segments(const PolygonMesh& mesh)

@@ -10,8 +10,7 @@ using namespace remesh;
 using namespace remesh::eval;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = 180.0 / kPi;
+constexpr double kDeg = 180.0 / remesh::kPi;
 } // namespace
 
 TEST(QuadQuality, UnitSquareIsIdeal)

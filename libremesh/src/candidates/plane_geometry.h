@@ -36,20 +36,6 @@ inline bool overlap_beyond_shared_end(const Vec2& p, const Vec2& b, const Vec2& 
     return orient(p, b, d) == 0 && (b - p).dot(d - p) > 0;
 }
 
-/// Even-odd point in polygon (the polygon given by its vertices, closed implicitly).
-inline bool inside_polygon(const std::vector<Vec2>& poly, const Vec2& q)
-{
-    bool inside = false;
-    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-        const Vec2& a = poly[i];
-        const Vec2& b = poly[j];
-        if ((a.y() > q.y()) != (b.y() > q.y())) {
-            const double x = a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
-            if (q.x() < x)
-                inside = !inside;
-        }
-    }
-    return inside;
-}
+using remesh::inside_polygon; // core/math.h
 
 } // namespace remesh::candidates_detail

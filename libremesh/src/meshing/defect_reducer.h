@@ -168,10 +168,10 @@ private:
 
     std::uint64_t face_epoch(int f) const { return f < static_cast<int>(face_epoch_.size()) ? face_epoch_[f] : 0; }
 
-    template <class It> static std::uint64_t hash_ints(It begin, It end, std::uint64_t h = 1469598103934665603ull)
+    template <class It> static std::uint64_t hash_ints(It begin, It end, std::uint64_t h = kFnv1aBasis)
     {
         for (; begin != end; ++begin)
-            h = (h ^ static_cast<std::uint32_t>(*begin)) * 1099511628211ull;
+            h = fnv1a_mix(h, static_cast<std::uint32_t>(*begin));
         return h;
     }
     /// A move by its faces and vertices and the faces it makes.

@@ -22,15 +22,6 @@ constexpr double kDegenerateSide = 1e-9; // a face side shorter than this times 
 
 bool contains(std::span<const int> list, int value) { return std::find(list.begin(), list.end(), value) != list.end(); }
 
-bool point_in_polygon(const Vec2& p, const std::vector<Vec2>& poly)
-{
-    bool inside = false;
-    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-        if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
-            p.x() < poly[j].x() + (p.y() - poly[j].y()) / (poly[i].y() - poly[j].y()) * (poly[i].x() - poly[j].x()))
-            inside = !inside;
-    return inside;
-}
 } // namespace
 
 Configuration::Configuration(CurveGeometry& geometry, const SelectionOptions& options)
@@ -333,7 +324,7 @@ std::vector<std::vector<int>> Configuration::face_cycles() const
         for (int i = 0; i < static_cast<int>(cycles.size()); ++i) {
             const std::vector<Vec2> poly = positions(cycles[i]);
             const double area = signed_area(poly);
-            if (area > 0.0 && area < best_area && point_in_polygon(p, poly)) {
+            if (area > 0.0 && area < best_area && inside_polygon(poly, p)) {
                 best = i;
                 best_area = area;
             }

@@ -28,8 +28,8 @@ struct Move {
 
 std::uint64_t move_key(const Move& m)
 {
-    std::uint64_t h = 1469598103934665603ULL;
-    auto eat = [&](std::uint64_t v) { h = (h ^ v) * 1099511628211ULL; };
+    std::uint64_t h = kFnv1aBasis;
+    auto eat = [&](std::uint64_t v) { h = fnv1a_mix(h, v); };
     for (int r : m.removed)
         eat(static_cast<std::uint64_t>(r) + 1);
     eat(0);

@@ -56,14 +56,7 @@ void check_indices(const PolygonMesh& m, const char* name)
 }
 
 /// Unit Newell normal of a polygon, zero when degenerate.
-Vec3 face_normal(const PolygonMesh& m, const std::vector<int>& f)
-{
-    Vec3 n = Vec3::Zero();
-    for (std::size_t i = 0; i < f.size(); ++i)
-        n += m.points[f[i]].cross(m.points[f[(i + 1) % f.size()]]);
-    const double l = n.norm();
-    return l > 0.0 ? Vec3(n / l) : Vec3::Zero();
-}
+Vec3 face_normal(const PolygonMesh& mesh, const std::vector<int>& f) { return unit_newell_normal(mesh.points, f); }
 
 /// The cosine of the angle between the normals of the two faces of every edge with exactly two faces.
 std::unordered_map<std::uint64_t, double> edge_normal_cosines(const PolygonMesh& m)

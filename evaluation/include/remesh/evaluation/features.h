@@ -1,6 +1,7 @@
 // Feature preservation: the share of the reference's sharp edges that the result's edges follow.
 #pragma once
 
+#include "remesh/core/math.h"
 #include "remesh/core/mesh.h"
 
 #include <array>
@@ -10,7 +11,7 @@
 namespace remesh::eval {
 
 struct FeatureOptions {
-    double angle_deg = 40.0;  ///< an edge with exactly two faces is sharp when their normals differ by more than this
+    double angle_deg = kFeatureAngleDeg;  ///< an edge with exactly two faces is sharp when their normals differ by more than this
     double tolerance = 0.005; ///< fraction of the reference's bounding-box diagonal within which an edge counts as followed
 };
 

@@ -1,6 +1,7 @@
 // The evaluation report of a remeshing result: Table 1 columns, element quality (Section 6 energies and VERDICT), distances and features.
 #pragma once
 
+#include "remesh/core/math.h"
 #include "remesh/core/element_energy.h"
 #include "remesh/core/mesh.h"
 #include "remesh/core/progress.h"
@@ -23,7 +24,7 @@ struct ReportOptions {
     std::size_t samples = 100000;  ///< area-uniform samples per side for the distances
     std::uint64_t seed = 1;        ///< seed of the sampling
     int threads = 0;               ///< worker threads for the distance queries; 0 = all cores
-    double feature_angle_deg = 40.0; ///< dihedral angle above which a reference edge is sharp
+    double feature_angle_deg = kFeatureAngleDeg; ///< dihedral angle above which a reference edge is sharp
     double feature_tolerance = 0.005; ///< fraction of the reference's diagonal within which a sharp edge counts as kept
     ProgressCallback progress;     ///< called between the parts of the report
 };

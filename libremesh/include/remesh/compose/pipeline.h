@@ -1,6 +1,7 @@
 // The whole method, end to end: segmentation, constraints, parametrization, candidates, selection, relaxation, lifting, stitching (paper Sections 3-7).
 #pragma once
 
+#include "remesh/core/math.h"
 #include "remesh/boundary/constraints.h"
 #include "remesh/candidates/candidates.h"
 #include "remesh/core/mesh.h"
@@ -28,7 +29,7 @@ struct RemeshOptions {
     int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)
     double selection_time_budget_s = 60.0; ///< wall-time budget of the selection of one region
     int anneal_rounds = 0;            ///< rounds of the selection's annealing search after phase III (SelectionOptions; 0 = off)
-    double feature_angle_deg = 40.0;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
+    double feature_angle_deg = kFeatureAngleDeg;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
     double corner_window_fraction = 0.0; ///< arcs are split where they turn by more than 60 degrees over this times the
                                          ///< sample spacing; 0 = over three mesh edges
     double min_corner_window_fraction = 0.2; ///< with corner_window_fraction 0, the three-edge window is at least

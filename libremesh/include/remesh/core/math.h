@@ -62,6 +62,40 @@ inline Vec3 doubled_vector_area(const std::vector<Vec3>& points, const std::vect
     return dir > 0 ? sum : Vec3(-sum);
 }
 
+/// Newell's unit normal of a polygon (the sum of p_k x p_{k+1}, normalized), zero when it is degenerate.
+inline Vec3 unit_newell_normal(const std::vector<Vec3>& points, const std::vector<int>& face)
+{
+    Vec3 n = Vec3::Zero();
+    for (std::size_t i = 0; i < face.size(); ++i)
+        n += points[face[i]].cross(points[face[(i + 1) % face.size()]]);
+    const double l = n.norm();
+    return l > 0.0 ? Vec3(n / l) : Vec3::Zero();
+}
+
+/// Even-odd test of a point against a polygon given by its vertices (closed implicitly).
+inline bool inside_polygon(const std::vector<Vec2>& poly, const Vec2& q)
+{
+    bool inside = false;
+    for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const Vec2& a = poly[i];
+        const Vec2& b = poly[j];
+        if ((a.y() > q.y()) != (b.y() > q.y())) {
+            const double x = a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y());
+            if (q.x() < x)
+                inside = !inside;
+        }
+    }
+    return inside;
+}
+
+/// One step of the 64-bit FNV-1a hash: h, then value mixed in.
+inline std::uint64_t fnv1a_mix(std::uint64_t h, std::uint64_t value) { return (h ^ value) * 1099511628211ULL; }
+inline constexpr std::uint64_t kFnv1aBasis = 1469598103934665603ULL;
+
+/// The dihedral angle (degrees) above which an edge is a feature: the one default of the remesher, the pairing,
+/// the defect reduction, the creases and the evaluation.
+inline constexpr double kFeatureAngleDeg = 40.0;
+
 /// Angle between two vectors in [0, pi]; pi when either is zero.
 inline double angle_between(const Vec3& u, const Vec3& v)
 {

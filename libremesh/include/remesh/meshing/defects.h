@@ -21,7 +21,7 @@ struct DefectOptions {
     double min_angle_deg = 10.0;    ///< every corner of a face a move makes, in the face's best-fit plane, lies in
     double max_angle_deg = 170.0;   ///< [min_angle_deg, max_angle_deg] for triangles and quads (convex quads, as pairing)
     double max_t_joint_angle_deg = 190.0; ///< ... and in [min_angle_deg, this] for larger faces (a T-joint is near 180)
-    double max_dihedral_deg = 40.0; ///< a merge or rotation: the two faces' normals differ by at most this
+    double max_dihedral_deg = kFeatureAngleDeg; ///< a merge or rotation: the two faces' normals differ by at most this
     int max_face_size = 5;          ///< no move makes a face of more vertices; larger faces are split first
     int max_valence = 5;            ///< no move raises a vertex to more edges than this; vertices of more edges lose them first
     int max_rounds = 20;            ///< rounds of non-overlapping moves, best first

@@ -1,6 +1,7 @@
 // Pairing of odd faces into quads, within a region's planar mesh and across the regions of the stitched mesh (beyond the paper, Section 7).
 #pragma once
 
+#include "remesh/core/math.h"
 #include "remesh/core/element_energy.h"
 #include "remesh/core/mesh.h"
 #include "remesh/selection/selection.h"
@@ -16,7 +17,7 @@ struct PairingOptions {
     ElementEnergyOptions energy;   ///< the rating of faces (equation 2 and the triangle / pentagon measure)
     double min_angle_deg = 10.0;   ///< every interior angle of the quads lies in [min_angle_deg, max_angle_deg]
     double max_angle_deg = 170.0;
-    double max_dihedral_deg = 40.0; ///< across regions: the normals of the two faces differ by at most this
+    double max_dihedral_deg = kFeatureAngleDeg; ///< across regions: the normals of the two faces differ by at most this
 };
 
 struct PairingResult {

@@ -1,6 +1,7 @@
 // Crease detection for a control cage from the surface it approximates: cage edges that run along sharp lines of the input (fading features included).
 #pragma once
 
+#include "remesh/core/math.h"
 #include "remesh/core/mesh.h"
 
 #include <array>
@@ -9,7 +10,7 @@
 namespace remesh {
 
 struct FeatureEdgeOptions {
-    double angle_deg = 40.0;          ///< an input edge whose dihedral angle exceeds this starts a sharp line, in (0, 180)
+    double angle_deg = kFeatureAngleDeg;          ///< an input edge whose dihedral angle exceeds this starts a sharp line, in (0, 180)
     double continue_angle_deg = 30.0; ///< a sharp line continues along input edges above this angle that carry it on straight (a fading feature), in (0, angle_deg]
     double continue_turn_deg = 45.0;  ///< ... "straight": the line turns by at most this at the shared vertex, in [0, 90]
     double tolerance = 0.15;          ///< a point of a cage edge follows a sharp line within this fraction of the cage edge's length, > 0
