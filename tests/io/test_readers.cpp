@@ -16,6 +16,33 @@ namespace {
 
 PolygonMesh parse(std::string_view text, std::string_view ext) { return io::read_mesh_from_bytes(text, ext, "test"); }
 
+/// Fails unless every index of a parsed mesh is in range and every per-element array has its element count:
+/// what a reader returns, validate() and the method may index without checks.
+void expect_consistent(const PolygonMesh& m, const std::string& what)
+{
+    const auto n = static_cast<long long>(m.points.size());
+    for (const auto& face : m.faces)
+        for (int v : face)
+            ASSERT_TRUE(v >= 0 && v < n) << what << ": face index " << v << " of " << n << " points";
+    for (const auto& [a, b] : m.feature_edges)
+        ASSERT_TRUE(a >= 0 && a < n && b >= 0 && b < n) << what << ": feature edge " << a << "-" << b;
+    ASSERT_TRUE(m.normals.empty() || m.normals.size() == m.points.size()) << what << ": " << m.normals.size() << " normals";
+    ASSERT_TRUE(m.face_region.empty() || m.face_region.size() == m.faces.size()) << what << ": " << m.face_region.size()
+                                                                                  << " region labels";
+}
+
+/// Parses; a mesh that comes back must be consistent, and the only exception allowed is IoError.
+void parse_or_throw_io_error(const std::string& bytes, const char* ext, const std::string& what)
+{
+    PolygonMesh m;
+    try {
+        m = parse(bytes, ext);
+    } catch (const IoError&) {
+        return;
+    }
+    expect_consistent(m, what + " (" + ext + ")");
+}
+
 using test::io_error;
 using test::put;
 
@@ -264,20 +291,18 @@ TEST(ReadMesh, GarbageNeverCrashes)
         state = state * 6364136223846793005ULL + 1442695040888963407ULL;
         return static_cast<char>(state >> 56);
     };
-    const std::string prefixes[] = {"", "v 1 2 3\nf ", "OFF\n", "ply\nformat binary_little_endian 1.0\n", "solid "};
+    // Every successful parse has its indices in range.
+    const std::string prefixes[] = {"", "v 1 2 3\nf ", "OFF\n", "ply\nformat binary_little_endian 1.0\n", "solid ",
+                                    "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n",
+                                    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n", "*NODE\n1, 0, 0, 0\n*ELEMENT, TYPE=S3\n"};
     for (const std::string& prefix : prefixes)
         for (int trial = 0; trial < 40; ++trial) {
             std::string s = prefix;
             for (int k = 0; k < 200 + trial * 10; ++k)
                 s += byte();
-            for (const char* ext : {"obj", "off", "ply", "stl"}) {
-                try {
-                    parse(s, ext);
-                } catch (const IoError&) {
-                }
-            }
+            for (const char* ext : {"obj", "off", "ply", "stl", "msh", "vtk", "inp"})
+                parse_or_throw_io_error(s, ext, "garbage trial " + std::to_string(trial));
         }
-    SUCCEED();
 }
 
 TEST(ObjReader, NormalsAreKeptWhenEveryCornerNamesItsVertexNormal)
@@ -324,11 +349,7 @@ TEST(ReadMesh, TruncatedAndMutatedFilesThrowOnlyIoError)
             s[next() % s.size()] = k % 2 ? interesting[next() % sizeof interesting] : static_cast<char>(next());
             variants.push_back(s);
         }
-        for (const std::string& s : variants) {
-            try {
-                parse(s, ext);
-            } catch (const IoError&) {
-            }
-        }
+        for (const std::string& s : variants)
+            parse_or_throw_io_error(s, ext, "a variant");
     }
 }
