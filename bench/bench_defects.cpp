@@ -61,14 +61,14 @@ int main(int argc, char** argv)
         o.energy.w_tri = row.w_tri;
         o.energy.w_pent = row.w_pent;
         o.energy.w_t = row.w_t;
-        o.reduce_defects = false;
+        o.experimental.reduce_defects = false;
         const PolygonMesh stitched = remesh::remesh(input, o).mesh;
         std::printf("%-18s %5.0f%% %7d", row.file, 100 * row.delta, count_defects(stitched));
         for (int variant = 0; variant < 3; ++variant) { // the pipeline's options, with the lookahead off, pairs, depth 2
             DefectOptions d;
             d.max_dihedral_deg = o.feature_angle_deg;
-            d.prefer_quads = o.defect_prefer_quads;
-            d.max_surface_distance = o.defect_surface_tolerance * o.delta * bounding_box_diagonal(input);
+            d.prefer_quads = o.experimental.defect_prefer_quads;
+            d.max_surface_distance = o.experimental.defect_surface_tolerance * o.delta * bounding_box_diagonal(input);
             d.lookahead_passes = variant == 0 ? 0 : d.lookahead_passes;
             d.lookahead_depth = variant == 2 ? 2 : 1;
             double best = 1e300;

@@ -17,15 +17,15 @@ struct RemeshSettings {
     std::string delta = "5%";
     // The library's defaults, so that the help text and the library agree.
     static inline const remesh::RemeshOptions defaults{};
-    int regions = defaults.regions, faces = 0, threads = defaults.threads, anneal = defaults.anneal_rounds;
+    int regions = defaults.regions, faces = 0, threads = defaults.threads, anneal = defaults.experimental.anneal_rounds;
     double w_tri = defaults.energy.w_tri, w_pent = defaults.energy.w_pent, w_t = defaults.energy.w_t,
            psi = defaults.psi_deg, odd_offset = defaults.energy.odd_face_offset,
            budget = defaults.selection_time_budget_s;
-    double corner_window = defaults.corner_window_fraction, arc_fit = defaults.arc_fit_fraction;
-    bool paper_spacing = defaults.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
-    bool unpaired = !defaults.pair_irregular_faces, no_cross_pairing = !defaults.pair_across_regions;
-    bool keep_defects = !defaults.reduce_defects, no_prefer_quads = !defaults.defect_prefer_quads;
-    double defect_tolerance = defaults.defect_surface_tolerance;
+    double corner_window = defaults.experimental.corner_window_fraction, arc_fit = defaults.experimental.arc_fit_fraction;
+    bool paper_spacing = defaults.experimental.paper_spacing, rough_boundaries = !defaults.vsa.smooth_boundaries;
+    bool unpaired = !defaults.experimental.pair_irregular_faces, no_cross_pairing = !defaults.experimental.pair_across_regions;
+    bool keep_defects = !defaults.experimental.reduce_defects, no_prefer_quads = !defaults.experimental.defect_prefer_quads;
+    double defect_tolerance = defaults.experimental.defect_surface_tolerance;
     std::uint64_t seed = defaults.seed;
     RepairArgs repair;     ///< --strict, --fill-holes
     bool help_all = false; ///< never set: main turns --help-all into --help with the experiment switches listed

@@ -125,15 +125,15 @@ TEST(EndToEnd, RegionsTooFarFromFlatAreSplitOnce)
     // With a tiny distortion limit every curved region of the fandisk is "too far from flat": one round splits
     // exactly those regions of the unsplit run, and the result is still closed and manifold.
     RemeshOptions o = small_options();
-    o.max_angle_distortion = 1e-8; // the developable fandisk maps with distortions of 1e-17 to 3e-7
-    o.max_flatness_splits = 0;
+    o.experimental.max_angle_distortion = 1e-8; // the developable fandisk maps with distortions of 1e-17 to 3e-7
+    o.experimental.max_flatness_splits = 0;
     const RemeshResult unsplit = remesh::remesh(fandisk().mesh, o);
     EXPECT_EQ(unsplit.regions_split_for_flatness, 0);
     int bent = 0;
     for (const RegionParam& p : unsplit.param.params)
-        bent += p.angle_distortion > o.max_angle_distortion;
+        bent += p.angle_distortion > o.experimental.max_angle_distortion;
     ASSERT_GT(bent, 0);
-    o.max_flatness_splits = 1;
+    o.experimental.max_flatness_splits = 1;
     const RemeshResult split = remesh::remesh(fandisk().mesh, o);
     EXPECT_EQ(split.regions_split_for_flatness, bent);
     EXPECT_GE(split.segmentation.num_regions, unsplit.segmentation.num_regions + bent);
@@ -148,7 +148,7 @@ TEST(EndToEnd, PairingJoinsOddFacesOfTheSameSelection)
     // (triangles, pentagons) per pair it reports and one face of 6 or 8 vertices per split; the mesh stays closed
     // and manifold.
     RemeshOptions o = small_options();
-    o.pair_irregular_faces = false;
+    o.experimental.pair_irregular_faces = false;
     const RemeshResult off = remesh::remesh(fandisk().mesh, o);
     const RemeshResult on = remesh::remesh(fandisk().mesh, small_options());
     EXPECT_EQ(off.faces_paired, 0);
@@ -206,11 +206,11 @@ TEST(EndToEnd, PairingAcrossRegionsRemovesTwoOddFacesPerPairAndKeepsFeatures)
     // two odd faces fewer per reported pair and the same vertices; every feature edge is still an edge; the mesh
     // stays closed and manifold.
     RemeshOptions o = rocker_arm_options();
-    o.pair_across_regions = false;
-    o.reduce_defects = false; // it would merge and split faces after the pairing (tested below)
+    o.experimental.pair_across_regions = false;
+    o.experimental.reduce_defects = false; // it would merge and split faces after the pairing (tested below)
     const TriMesh& input = rocker_arm().mesh;
     const RemeshResult off = remesh::remesh(input, o);
-    o.pair_across_regions = true;
+    o.experimental.pair_across_regions = true;
     const RemeshResult on = remesh::remesh(input, o);
     EXPECT_EQ(off.faces_paired_across, 0);
     ASSERT_GT(on.faces_paired_across, 0);
@@ -231,18 +231,18 @@ TEST(EndToEnd, DefectReductionLowersTheIrregularCountItReportsAndKeepsTheMeshVal
     // moves (dissolved T-joints go); the largest valences do not grow beyond 5 (or what they were); feature edges
     // stay edges; the mesh stays closed and manifold; every new face lies within the tolerance of the input.
     RemeshOptions o = rocker_arm_options();
-    o.reduce_defects = false;
+    o.experimental.reduce_defects = false;
     const TriMesh& input = rocker_arm().mesh;
     const RemeshResult off = remesh::remesh(input, o);
-    o.reduce_defects = true;
+    o.experimental.reduce_defects = true;
     const RemeshResult on = remesh::remesh(input, o);
     PolygonMesh m = off.mesh;
     DefectOptions d;
     d.max_dihedral_deg = o.feature_angle_deg;
-    d.max_surface_distance = o.defect_surface_tolerance * o.delta * bounding_box_diagonal(input);
+    d.max_surface_distance = o.experimental.defect_surface_tolerance * o.delta * bounding_box_diagonal(input);
     const NearSurface near_input(input, d.max_surface_distance);
     d.surface = &near_input;
-    d.prefer_quads = o.defect_prefer_quads;
+    d.prefer_quads = o.experimental.defect_prefer_quads;
     const DefectResult r = reduce_defects(m, d);
     EXPECT_EQ(m.faces, on.mesh.faces);
     EXPECT_EQ(r.merges, on.defect_merges);
@@ -326,8 +326,8 @@ TEST(EndToEnd, BoundarySamplesAreSharedByBothRegions)
     // across regions afterwards replaces faces of two regions by quads of one (see the next test), and the defect
     // reduction merges faces of two regions, so both are off.
     RemeshOptions o = small_options();
-    o.pair_across_regions = false;
-    o.reduce_defects = false;
+    o.experimental.pair_across_regions = false;
+    o.experimental.reduce_defects = false;
     const RemeshResult res = remesh::remesh(fandisk().mesh, o);
     std::vector<std::set<int>> regions_at(res.mesh.points.size());
     for (std::size_t f = 0; f < res.mesh.faces.size(); ++f)

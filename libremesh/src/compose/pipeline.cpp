@@ -53,16 +53,16 @@ void detail::check_remesh_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("the weights energy.w_tri, energy.w_pent and energy.w_t must not be negative");
     if (!(o.energy.odd_face_offset >= 0 && o.energy.odd_face_offset <= 10))
         throw InvalidInput("energy.odd_face_offset must lie in [0, 10] radians");
-    if (!(o.corner_window_fraction >= 0.0) || !(o.arc_fit_fraction >= 0.0) || !(o.collapse_fraction >= 0.0) || !(o.collapse_fraction < 0.5))
-        throw InvalidInput("corner_window_fraction and arc_fit_fraction must not be negative and collapse_fraction must be in [0, 0.5)");
-    if (!(o.min_corner_window_fraction >= 0.0))
-        throw InvalidInput("min_corner_window_fraction must not be negative");
-    if (o.anneal_rounds < 0)
-        throw InvalidInput("anneal_rounds must not be negative");
-    if (!(o.defect_surface_tolerance > 0.0)) // infinity is allowed: no bound
-        throw InvalidInput("defect_surface_tolerance must be positive");
-    if (!(o.max_angle_distortion > 0.0) || o.max_flatness_splits < 0)
-        throw InvalidInput("max_angle_distortion must be positive and max_flatness_splits not negative");
+    if (!(o.experimental.corner_window_fraction >= 0.0) || !(o.experimental.arc_fit_fraction >= 0.0) || !(o.experimental.collapse_fraction >= 0.0) || !(o.experimental.collapse_fraction < 0.5))
+        throw InvalidInput("experimental.corner_window_fraction and arc_fit_fraction must not be negative and experimental.collapse_fraction must be in [0, 0.5)");
+    if (!(o.experimental.min_corner_window_fraction >= 0.0))
+        throw InvalidInput("experimental.min_corner_window_fraction must not be negative");
+    if (o.experimental.anneal_rounds < 0)
+        throw InvalidInput("experimental.anneal_rounds must not be negative");
+    if (!(o.experimental.defect_surface_tolerance > 0.0)) // infinity is allowed: no bound
+        throw InvalidInput("experimental.defect_surface_tolerance must be positive");
+    if (!(o.experimental.max_angle_distortion > 0.0) || o.experimental.max_flatness_splits < 0)
+        throw InvalidInput("experimental.max_angle_distortion must be positive and experimental.max_flatness_splits not negative");
     // Squared lengths and areas reach the fourth power of the size and more: outside [1e-50, 1e50] they overflow or
     // lose all precision (a coordinate of 1e308 made every face's area infinite and left faces unlabelled).
     const double diagonal = bounding_box_diagonal(input);
@@ -227,12 +227,12 @@ void segment(const TriMesh& input, const RemeshOptions& options, RemeshResult& r
 void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, double spacing, int threads, RemeshResult& res)
 {
     GraphOptions gopt;
-    gopt.corner_window = options.corner_window_fraction * spacing;
-    gopt.min_corner_window = options.min_corner_window_fraction * spacing;
-    gopt.fit_tolerance = options.arc_fit_fraction * spacing;
+    gopt.corner_window = options.experimental.corner_window_fraction * spacing;
+    gopt.min_corner_window = options.experimental.min_corner_window_fraction * spacing;
+    gopt.fit_tolerance = options.experimental.arc_fit_fraction * spacing;
     ConstraintOptions copt;
     copt.delta = options.delta;
-    copt.inner_sample_on_short_arcs = !options.paper_spacing;
+    copt.inner_sample_on_short_arcs = !options.experimental.paper_spacing;
     copt.progress = options.progress;
     ParamOptions popt;
     popt.domain.psi = options.psi_deg * std::numbers::pi / 180.0;
@@ -251,10 +251,10 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
     // A VSA region too far from flat for a conformal map (its angle distortion is above the limit, which the
     // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
     // in 3D: it is split in two and everything from the graph on is computed again.
-    for (int round = 0; !options.segmentation && round < options.max_flatness_splits; ++round) {
+    for (int round = 0; !options.segmentation && round < options.experimental.max_flatness_splits; ++round) {
         std::vector<int> bent;
         for (const RegionParam& p : res.param.params)
-            if (p.angle_distortion > options.max_angle_distortion)
+            if (p.angle_distortion > options.experimental.max_angle_distortion)
                 bent.push_back(p.region);
         if (bent.empty())
             break;
@@ -304,7 +304,7 @@ void select_region_curves(const RemeshOptions& options, RemeshResult& res)
         sopt.energy = energy;
         sopt.seed = options.seed;
         sopt.time_budget_s = options.selection_time_budget_s;
-        sopt.anneal_rounds = options.anneal_rounds;
+        sopt.anneal_rounds = options.experimental.anneal_rounds;
         for_each_region(n, [&](int r) {
             try {
                 res.selections[r] = select_curves(res.param.domains[r], res.candidates[r], sopt);
@@ -339,7 +339,7 @@ std::vector<LiftedRegion> lift_regions(const TriMesh& input, const RemeshOptions
         for_each_region(n, [&](int r) {
             RegionMesh2D& m = res.selections[r].mesh;
             bridges[r] = split_bridged_faces(m); // an annulus face no curve reached is no polygon: split it
-            if (options.pair_irregular_faces)
+            if (options.experimental.pair_irregular_faces)
                 paired[r] = pair_irregular_faces(m, pairing);
             relax(m);
             const RegionLifter lifter(input, res.param.params[r]);
@@ -378,7 +378,7 @@ void stitch_mesh(const TriMesh& input, const RemeshOptions& options, double spac
 {
     StitchOptions stitch;
     stitch.feature_arc = feature_arcs(input, res.graph, options.feature_angle_deg);
-    stitch.collapse_length = options.collapse_fraction * spacing;
+    stitch.collapse_length = options.experimental.collapse_fraction * spacing;
     res.mesh = stitch_regions(res.constraints, res.graph, lifted, stitch);
     res.bridged_faces_split += split_pinched_faces(res.mesh);
     refuse_opened_surface(input, res);
@@ -388,19 +388,19 @@ void stitch_mesh(const TriMesh& input, const RemeshOptions& options, double spac
 void reduce_irregular_elements(const TriMesh& input, const RemeshOptions& options, double spacing, RemeshResult& res)
 {
     const PairingOptions pairing = pairing_options(options);
-    if (options.pair_irregular_faces && options.pair_across_regions)
+    if (options.experimental.pair_irregular_faces && options.experimental.pair_across_regions)
         res.faces_paired_across = pair_odd_faces_across_regions(res.mesh, pairing).pairs;
     res.folded_quads_split = split_folded_quads(res.mesh);
-    if (options.reduce_defects) { // it makes no folded quad (its corners all turn the same way in 3D)
+    if (options.experimental.reduce_defects) { // it makes no folded quad (its corners all turn the same way in 3D)
         DefectOptions defects;
         defects.max_dihedral_deg = options.feature_angle_deg;
-        defects.max_surface_distance = options.defect_surface_tolerance * spacing;
+        defects.max_surface_distance = options.experimental.defect_surface_tolerance * spacing;
         std::optional<NearSurface> near_input;
         if (std::isfinite(defects.max_surface_distance)) {
             near_input.emplace(input, defects.max_surface_distance);
             defects.surface = &*near_input;
         }
-        defects.prefer_quads = options.defect_prefer_quads;
+        defects.prefer_quads = options.experimental.defect_prefer_quads;
         const DefectResult reduced = reduce_defects(res.mesh, defects);
         res.defect_merges = reduced.merges;
         res.defect_splits = reduced.splits;

@@ -17,19 +17,10 @@
 
 namespace remesh {
 
-struct RemeshOptions {
-    int regions = 0;                  ///< S: region count; 0 = chosen from the surface's structure
-    double delta = 0.05;              ///< delta: boundary sample spacing as a fraction of the bounding-box diagonal
-    int target_faces = 0;             ///< > 0: about this many output faces (within 10% where six runs reach it): delta is
-                                      ///< chosen for it (RemeshResult::delta) and the first run's regions are kept
-    ElementEnergyOptions energy;      ///< E(f) of Section 6 (w_tri, w_pent, w_t, odd_face_offset), which the selection
-                                      ///< minimizes, pairing rates faces by, and the evaluation reports
-    double psi_deg = 100.0;           ///< psi of Section 5, degrees
-    std::uint64_t seed = 1;           ///< seeds every randomized step
-    int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)
-    double selection_time_budget_s = 60.0; ///< wall-time budget of the selection of one region
+/// The switches of the steps beyond the paper and the knobs that the ablations of docs/experiments.md turn (the tool
+/// lists them under --help-all): every default is the tool's, and what each step buys is measured there.
+struct ExperimentalOptions {
     int anneal_rounds = 0;            ///< rounds of the selection's annealing search after phase III (SelectionOptions; 0 = off)
-    double feature_angle_deg = kFeatureAngleDeg;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
     double corner_window_fraction = 0.0; ///< arcs are split where they turn by more than 60 degrees over this times the
                                          ///< sample spacing; 0 = over three mesh edges
     double min_corner_window_fraction = 0.2; ///< with corner_window_fraction 0, the three-edge window is at least
@@ -52,6 +43,21 @@ struct RemeshOptions {
                                        ///< from flat: it is split in two and remapped
     int max_flatness_splits = 3;      ///< rounds of such splits (0 = never split)
     double collapse_fraction = 0.1;   ///< output edges shorter than this times the sample spacing are collapsed (anchors a mesh edge apart)
+};
+
+struct RemeshOptions {
+    int regions = 0;                  ///< S: region count; 0 = chosen from the surface's structure
+    double delta = 0.05;              ///< delta: boundary sample spacing as a fraction of the bounding-box diagonal
+    int target_faces = 0;             ///< > 0: about this many output faces (within 10% where six runs reach it): delta is
+                                      ///< chosen for it (RemeshResult::delta) and the first run's regions are kept
+    ElementEnergyOptions energy;      ///< E(f) of Section 6 (w_tri, w_pent, w_t, odd_face_offset), which the selection
+                                      ///< minimizes, pairing rates faces by, and the evaluation reports
+    double psi_deg = 100.0;           ///< psi of Section 5, degrees
+    std::uint64_t seed = 1;           ///< seeds every randomized step
+    int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)
+    double selection_time_budget_s = 60.0; ///< wall-time budget of the selection of one region
+    double feature_angle_deg = kFeatureAngleDeg;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
+    ExperimentalOptions experimental; ///< the steps beyond the paper and the knobs of the ablations (docs/experiments.md)
     std::optional<std::vector<int>> segmentation; ///< use this face labeling instead of running VSA
     VsaOptions vsa;                   ///< further segmentation options (regions and seed are taken from above)
     RepairOptions repair;             ///< how remesh(const PolygonMesh&, ...) repairs its input (strict: refuse instead)
