@@ -11,7 +11,7 @@ int main(int argc, char** argv)
         return 2;
     }
     try {
-        const remesh::PolygonMesh input = remesh::read_mesh(argv[1]); // .obj .off .ply .stl
+        const remesh::PolygonMesh input = remesh::read_mesh(argv[1]); // .obj .off .ply .stl .msh .vtk .inp
 
         remesh::RemeshOptions options;
         options.regions = 30;  // S, the number of VSA regions (0: chosen from the surface)

@@ -46,7 +46,7 @@ struct Item {
     bool done = false;
 };
 
-const std::set<std::string> kInputExtensions = {".obj", ".off", ".ply", ".stl"};
+const std::set<std::string> kInputExtensions = {".obj", ".off", ".ply", ".stl", ".msh", ".vtk", ".inp"};
 const std::set<std::string> kOutputFormats = {"obj", "off", "ply", "glb", "gltf", "msh", "vtk"};
 
 std::string lower(std::string s)
@@ -325,7 +325,7 @@ Command register_batch(CLI::App& parent)
     CLI::App* app = parent.add_subcommand(
         "batch", "Remesh every mesh of a folder, each in a process of its own, with a summary line per input");
     app->option_defaults()->always_capture_default();
-    app->add_option("folder", args->input_dir, "folder of input meshes (.obj .off .ply .stl; not recursive)")->required();
+    app->add_option("folder", args->input_dir, "folder of input meshes (.obj .off .ply .stl .msh .vtk .inp; not recursive)")->required();
     app->add_option("-o,--output", args->output_dir, "output folder: NAME.EXT per input and summary.jsonl")->required();
     app->add_option("--jobs", args->jobs, "inputs remeshed at once (the cores are shared among them)")
         ->check(CLI::Range(1, 1024));
