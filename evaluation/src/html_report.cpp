@@ -268,17 +268,14 @@ PictureSetup picture_setup(const PolygonMesh& result, const PolygonMesh* input, 
 /// The input colored by its segmentation (its own labels, or those of the closest result face).
 PictureRow segmentation_row(const PolygonMesh& result, const PolygonMesh& input, const PictureSetup& setup)
 {
-    const MeshStyle& base = setup.base;
-    const auto& color_of = setup.color_of;
-    const auto& views = setup.views;
     SegmentationSource source = SegmentationSource::none;
     const std::vector<int> labels = input_segmentation(input, result, &source);
-    MeshStyle style = base;
+    MeshStyle style = setup.base;
     if (!labels.empty())
         for (int l : labels)
-            style.face_colors.push_back(color_of(l));
+            style.face_colors.push_back(setup.color_of(l));
     style.lines = label_boundaries(input, labels);
-    PictureRow row = render_row(input, style, views);
+    PictureRow row = render_row(input, style, setup.views);
     row.id = "segmentation";
     row.title = "Input and its segmentation";
     row.caption = source == SegmentationSource::input_labels
@@ -293,18 +290,15 @@ PictureRow segmentation_row(const PolygonMesh& result, const PolygonMesh& input,
 /// The result colored by region, with its edges.
 PictureRow result_row(const PolygonMesh& result, const PictureSetup& setup)
 {
-    const MeshStyle& base = setup.base;
-    const auto& color_of = setup.color_of;
-    const auto& views = setup.views;
     const std::size_t nf = result.faces.size();
     const bool result_regions = result.face_region.size() == nf;
-    MeshStyle style = base;
+    MeshStyle style = setup.base;
     style.polygon_edges = true;
     for (std::size_t f = 0; f < nf; ++f)
-        style.face_colors.push_back(result_regions ? (0.75 * color_of(result.face_region[f]) +
+        style.face_colors.push_back(result_regions ? (0.75 * setup.color_of(result.face_region[f]) +
                                                       0.25 * Vec3::Ones()).eval()
                                                    : kQuadColor);
-    PictureRow row = render_row(result, style, views);
+    PictureRow row = render_row(result, style, setup.views);
     row.id = "result";
     row.title = "Result";
     row.caption = result_regions ? "Result faces colored by region, with their edges."
@@ -315,13 +309,11 @@ PictureRow result_row(const PolygonMesh& result, const PictureSetup& setup)
 /// The result colored by face size.
 PictureRow face_types_row(const PolygonMesh& result, const PictureSetup& setup)
 {
-    const MeshStyle& base = setup.base;
-    const auto& views = setup.views;
-    MeshStyle style = base;
+    MeshStyle style = setup.base;
     style.polygon_edges = true;
     for (const std::vector<int>& face : result.faces)
         style.face_colors.push_back(face_type_color(face.size()));
-    PictureRow row = render_row(result, style, views);
+    PictureRow row = render_row(result, style, setup.views);
     row.id = "face-types";
     row.title = "Face types";
     row.caption = "Quads are gray; the others are the irregular faces that regularity F% counts.";
@@ -333,11 +325,9 @@ PictureRow face_types_row(const PolygonMesh& result, const PictureSetup& setup)
 /// The faces of largest E(f) and the quads with scaled Jacobian <= 0.
 PictureRow worst_row(const Report& report, const PolygonMesh& result, const std::vector<int>& worst, const PictureSetup& setup)
 {
-    const MeshStyle& base = setup.base;
-    const auto& views = setup.views;
     const std::size_t nf = result.faces.size();
     const FaceMetrics& fm = report.faces;
-    MeshStyle style = base;
+    MeshStyle style = setup.base;
     style.polygon_edges = true;
     style.face_colors.assign(nf, kQuadColor);
     std::size_t inverted = 0;
@@ -348,7 +338,7 @@ PictureRow worst_row(const Report& report, const PolygonMesh& result, const std:
         }
     for (int f : worst)
         style.face_colors[f] = kWorstColor;
-    PictureRow row = render_row(result, style, views);
+    PictureRow row = render_row(result, style, setup.views);
     row.id = "worst";
     row.title = "Worst elements";
     row.caption = "The " + std::to_string(worst.size()) + " faces of largest E(f) (Section 6 rating) in red; " +

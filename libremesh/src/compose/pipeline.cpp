@@ -175,17 +175,14 @@ void refuse_opened_surface(const TriMesh& input, const RemeshResult& res)
     const int open = count_boundary_edges(res.mesh);
     if (open == 0)
         return;
+    const double penalty = SelectionOptions{}.topology_penalty; // the pipeline's selections keep the default
     std::string regions;
     for (std::size_t r = 0; r < res.selections.size(); ++r)
-        if (!(res.selections[r].energy < SelectionOptions{}.topology_penalty))
+        if (!(res.selections[r].energy < penalty))
             regions += (regions.empty() ? "" : ", ") + std::to_string(res.param.domains[r].region);
     throw TopologyError("the input is closed but the stitched mesh has " + std::to_string(open) + " boundary edges" +
                         (regions.empty() ? std::string() : "; the selection left a hole unconnected or a face invalid in regions " + regions));
 }
-
-} // namespace
-
-namespace {
 
 /// Section 3: the VSA segmentation (its region count chosen from the surface when options.regions is 0), or the
 /// given labels.

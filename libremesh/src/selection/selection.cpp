@@ -144,7 +144,7 @@ public:
             const double limit = -1e-10 * std::max(1.0, std::abs(energy()));
             double best_delta = limit;
             for_each_move([&](Move&& m) {
-                if (refuted_.count(move_key(m)) != 0)
+                if (!refuted_.empty() && refuted_.count(move_key(m)) != 0)
                     return;
                 const double d = delta(m);
                 if (d < best_delta) {

@@ -84,7 +84,7 @@ public:
     CurveSelector(const CurveSelector&) = delete;
     CurveSelector& operator=(const CurveSelector&) = delete;
 
-    double energy() const;                  ///< E(L) of the current selection, maintained incrementally
+    double energy() const;                  ///< E(L) of the current selection (summed over the faces after every move)
     std::vector<int> selected() const;      ///< current curves, ascending
     bool usable(int curve) const;           ///< whether the curve may be selected at all
     int curve_at_port(int port) const;      ///< the selected curve using a port, or -1
