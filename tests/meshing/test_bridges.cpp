@@ -72,6 +72,36 @@ TEST(SplitBridgedFaces, HoleTouchingTheOuterLoopAtOneVertex)
     EXPECT_DOUBLE_EQ(bridged_face_area(m, m.faces[0]) + bridged_face_area(m, m.faces[1]), before);
 }
 
+TEST(SplitBridgedFaces, InvertedHoleIsStillSplitOff)
+{
+    // A hole whose points a degenerate map turned counter-clockwise (as it does to holes of almost no area): no
+    // chord leaves two counter-clockwise parts, yet the face must become faces that visit no vertex twice, with
+    // every side of the region used once (what the stitching needs).
+    RegionMesh2D m;
+    for (const Vec2& p : {Vec2(0, 0), Vec2(4, 0), Vec2(4, 4), Vec2(0, 4)})
+        m.points.push_back({p, 0, static_cast<int>(m.points.size())});
+    for (const Vec2& p : {Vec2(5, 5), Vec2(7, 5), Vec2(7, 7), Vec2(5, 7)})
+        m.points.push_back({p, 1, static_cast<int>(m.points.size()) - 4});
+    m.faces = {{0, 1, 2, 3, 0, 4, 5, 6, 7, 4}};
+    std::multiset<std::pair<int, int>> sides; // of the region: the outer loop and the hole, not the bridge
+    for (int i = 0; i < 4; ++i) {
+        sides.insert({i, (i + 1) % 4});
+        sides.insert({4 + i, 4 + (i + 1) % 4});
+    }
+    EXPECT_GE(split_bridged_faces(m), 1);
+    std::map<std::pair<int, int>, int> directed;
+    for (const auto& f : m.faces) {
+        EXPECT_EQ(std::set<int>(f.begin(), f.end()).size(), f.size()) << "a face visits a vertex twice";
+        for (std::size_t i = 0; i < f.size(); ++i)
+            ++directed[std::make_pair(f[i], f[(i + 1) % f.size()])];
+    }
+    for (const auto& side : sides)
+        EXPECT_EQ(directed[side], 1) << side.first << " -> " << side.second;
+    for (const auto& [side, count] : directed) // a chord is used once each way
+        if (!sides.count(side))
+            EXPECT_EQ(directed[std::make_pair(side.second, side.first)], count) << side.first << " -> " << side.second;
+}
+
 TEST(SplitBridgedFaces, SimpleFacesAreLeftAsTheyAre)
 {
     RegionMesh2D m = bridged_annulus();

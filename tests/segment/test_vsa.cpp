@@ -297,6 +297,93 @@ TEST(Vsa, RegionTopologyOfKnownSurfaces)
     EXPECT_FALSE(t.is_disk_with_holes());
 }
 
+// The largest number of fans (runs of consecutive faces around a vertex) that one region has at a vertex.
+int most_fans_of_a_region(const TriMesh& mesh, const std::vector<int>& labels)
+{
+    int most = 0;
+    for (auto v : mesh.vertices()) {
+        std::vector<int> ring; // labels around v in order; -1 for the gap of a boundary vertex
+        for (auto h : mesh.vih_range(v)) {
+            const auto f = mesh.face_handle(h);
+            ring.push_back(f.is_valid() ? labels[f.idx()] : -1);
+        }
+        std::map<int, int> runs;
+        const int n = static_cast<int>(ring.size());
+        for (int i = 0; i < n; ++i)
+            if (ring[i] >= 0 && (n == 1 || ring[i] != ring[(i + n - 1) % n]))
+                most = std::max(most, ++runs[ring[i]]);
+    }
+    return most;
+}
+
+// Connected parts of each region through shared edges, by a flood of its own.
+std::vector<int> parts_per_region(const TriMesh& mesh, const std::vector<int>& labels, int regions)
+{
+    std::vector<int> parts(regions, 0), seen(mesh.n_faces(), 0);
+    for (auto f0 : mesh.faces()) {
+        if (seen[f0.idx()])
+            continue;
+        ++parts[labels[f0.idx()]];
+        std::vector<TriMesh::FaceHandle> stack{f0};
+        seen[f0.idx()] = 1;
+        while (!stack.empty()) {
+            const auto f = stack.back();
+            stack.pop_back();
+            for (auto g : mesh.ff_range(f))
+                if (!seen[g.idx()] && labels[g.idx()] == labels[f.idx()]) {
+                    seen[g.idx()] = 1;
+                    stack.push_back(g);
+                }
+        }
+    }
+    return parts;
+}
+
+// A flat 6 x 6 grid whose region 1 is two cells touching diagonally at the centre: region 0 around them is one
+// piece but touches itself at the centre (two fans there), and region 1 is two pieces.
+std::vector<int> pinched_labels(const TriMesh& mesh)
+{
+    std::vector<int> labels(mesh.n_faces(), 0);
+    for (auto f : mesh.faces()) {
+        const Vec3 c = to_eigen(mesh.calc_face_centroid(f));
+        const int i = static_cast<int>(c.x() * 6), j = static_cast<int>(c.y() * 6);
+        if ((i == 2 && j == 2) || (i == 3 && j == 3))
+            labels[f.idx()] = 1;
+    }
+    return labels;
+}
+
+TEST(Vsa, RegionTopologyCountsPinchedVertices)
+{
+    const TriMesh mesh = build_trimesh(test::make_grid(6, 6));
+    const std::vector<int> labels = pinched_labels(mesh);
+    ASSERT_EQ(most_fans_of_a_region(mesh, labels), 2);
+    const auto t = region_topology(mesh, labels, 2);
+    EXPECT_EQ(t[0].components, 1);
+    EXPECT_EQ(t[0].pinched_vertices, 1);
+    EXPECT_FALSE(t[0].is_plane_domain());
+    EXPECT_EQ(t[1].components, 2);
+    const auto whole = region_topology(mesh, std::vector<int>(mesh.n_faces(), 0), 1)[0];
+    EXPECT_EQ(whole.pinched_vertices, 0);
+    EXPECT_TRUE(whole.is_plane_domain());
+}
+
+TEST(Vsa, SplittingLeavesNoPinchedOrDisconnectedRegion)
+{
+    const TriMesh mesh = build_trimesh(test::make_grid(6, 6));
+    VsaOptions options;
+    options.regions = 2;
+    VsaSegmenter vsa(mesh, options);
+    vsa.assign(pinched_labels(mesh), 2);
+    vsa.split_non_disks();
+    const Segmentation s = vsa.result();
+    expect_partition(mesh, s);
+    EXPECT_EQ(most_fans_of_a_region(mesh, s.face_region), 1);
+    for (int parts : parts_per_region(mesh, s.face_region, s.num_regions))
+        EXPECT_EQ(parts, 1);
+    EXPECT_NEAR(s.energy, independent_energy(mesh, s.face_region, s.num_regions), 1e-9);
+}
+
 TEST(Vsa, RealMeshIsPartitionedIntoDisksWithTheReportedEnergy)
 {
     const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.ply")));

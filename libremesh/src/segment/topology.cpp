@@ -60,8 +60,11 @@ private:
                 if (separating(h))
                     ++it->second;
             }
-            for (const auto& [r, runs] : fans)
+            for (const auto& [r, runs] : fans) {
                 vertex_count_[r] += runs > 0 ? runs : 1;
+                if (runs > 1)
+                    ++result_[r].pinched_vertices;
+            }
         }
     }
 

@@ -301,6 +301,27 @@ double Configuration::apply(std::span<const int> removed, std::span<const int> a
     return energy_ == before ? 0.0 : energy_ < before ? -kInf : kInf;
 }
 
+int Configuration::nearest_cycle(const std::vector<std::vector<int>>& cycles, const Vec2& p) const
+{
+    int best = -1;
+    double best_d = kInf;
+    for (int i = 0; i < static_cast<int>(cycles.size()); ++i) {
+        const std::vector<int>& c = cycles[i];
+        for (std::size_t k = 0; k < c.size(); ++k) {
+            const Vec2& a = arrangement_.vertices[c[k]].p;
+            const Vec2& b = arrangement_.vertices[c[(k + 1) % c.size()]].p;
+            const Vec2 ab = b - a;
+            const double t = ab.squaredNorm() > 0.0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+            const double d = (a + t * ab - p).squaredNorm();
+            if (d < best_d) {
+                best_d = d;
+                best = i;
+            }
+        }
+    }
+    return best;
+}
+
 std::vector<std::vector<int>> Configuration::face_cycles() const
 {
     std::vector<std::vector<int>> cycles;
@@ -318,17 +339,23 @@ std::vector<std::vector<int>> Configuration::face_cycles() const
         if (arrangement_.kinds[f] != FaceKind::Outline)
             continue;
         const std::vector<int> outline = arrangement_.face_vertices(f);
-        const Vec2 p = arrangement_.vertices[outline[0]].p;
+        // The smallest face around a point of the outline; for a hole of almost no area, whose points may fall on
+        // or just outside the sides of the face around it, the face nearest to its first point.
         int best = -1;
         double best_area = kInf;
-        for (int i = 0; i < static_cast<int>(cycles.size()); ++i) {
-            const std::vector<Vec2> poly = positions(cycles[i]);
-            const double area = signed_area(poly);
-            if (area > 0.0 && area < best_area && inside_polygon(poly, p)) {
-                best = i;
-                best_area = area;
+        for (std::size_t k = 0; k < outline.size() && best < 0; ++k) {
+            const Vec2 p = arrangement_.vertices[outline[k]].p;
+            for (int i = 0; i < static_cast<int>(cycles.size()); ++i) {
+                const std::vector<Vec2> poly = positions(cycles[i]);
+                const double area = signed_area(poly);
+                if (area > 0.0 && area < best_area && inside_polygon(poly, p)) {
+                    best = i;
+                    best_area = area;
+                }
             }
         }
+        if (best < 0)
+            best = nearest_cycle(cycles, arrangement_.vertices[outline[0]].p);
         if (best < 0)
             continue;
         // Splice through a doubled edge between the closest vertices of the face and the outline.

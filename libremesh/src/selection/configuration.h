@@ -53,6 +53,8 @@ private:
     /// Vertex cycles of the regular faces; an outline (a hole not yet connected to the outer loop) is spliced
     /// into the face containing it through a doubled edge between their closest vertices.
     std::vector<std::vector<int>> face_cycles() const;
+    /// The cycle with a side nearest to p.
+    int nearest_cycle(const std::vector<std::vector<int>>& cycles, const Vec2& p) const;
 
     bool valid_move(std::span<const int> removed, std::span<const int> added) const;
     double face_energy(const Arrangement& arrangement, int face);
