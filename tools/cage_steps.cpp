@@ -32,6 +32,8 @@ remesh::PolygonMesh fit(const remesh::PolygonMesh& cage, const remesh::PolygonMe
     options.lambda = steps.fit_lambda;
     options.input_weight = steps.fit_input_weight;
     options.max_weighting = steps.fit_max_weighting;
+    options.prevent_folds = !steps.fit_allow_folds;
+    options.min_scaled_jacobian = steps.fit_min_scaled_jacobian;
     options.sharp = sharp_options(steps);
     options.progress = bar.callback();
     const std::vector<remesh::Vec3> samples = remesh::surface_points(input);
@@ -47,7 +49,12 @@ remesh::PolygonMesh fit(const remesh::PolygonMesh& cage, const remesh::PolygonMe
                   << result.before.max * pct << "% -> " << result.after.max * pct << "%; input to limit mean "
                   << result.before.input_mean * pct << "% -> " << result.after.input_mean * pct << "%, max "
                   << result.before.input_max * pct << "% -> " << result.after.input_max * pct
-                  << "% of the bounding box diagonal\n";
+                  << "% of the bounding box diagonal\n"
+                  << "fitted cage: smallest scaled Jacobian of a quad " << result.shape_before.min_scaled_jacobian
+                  << " -> " << result.shape_after.min_scaled_jacobian << ", quads with scaled Jacobian <= 0 "
+                  << result.shape_before.folded_quads << " -> " << result.shape_after.folded_quads << " ("
+                  << result.stiffened_faces << " faces held in shape, " << result.held_back_vertices
+                  << " vertex steps cut short)\n";
     }
     return result.cage;
 }

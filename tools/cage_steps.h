@@ -23,6 +23,8 @@ struct CageSteps {
     double fit_lambda = remesh::FitOptions{}.lambda; ///< fitting: fairness weight
     double fit_input_weight = remesh::FitOptions{}.input_weight; ///< fitting: weight of the input points (0 = one-sided)
     double fit_max_weighting = remesh::FitOptions{}.max_weighting; ///< fitting: reweighting exponent towards a smaller maximum (0 = least squares)
+    bool fit_allow_folds = !remesh::FitOptions{}.prevent_folds; ///< fitting: no fold guard
+    double fit_min_scaled_jacobian = remesh::FitOptions{}.min_scaled_jacobian; ///< fitting: floor of the faces' scaled Jacobian
     bool quiet = false;            ///< print nothing but errors
 };
 

@@ -67,6 +67,12 @@ Command register_subdiv(CLI::App& parent)
     app->add_option("--fit-max-weighting", s.fit_max_weighting,
                     "fitting: weigh each sample by 1 + (its distance / the mean)^X, towards a smaller maximum "
                     "distance (0 = plain least squares)");
+    app->add_option("--fit-min-scaled-jacobian", s.fit_min_scaled_jacobian,
+                    "fitting: no face's scaled Jacobian falls below this, or below its value in CAGE when that is "
+                    "smaller (0 to 1)")
+        ->check(CLI::Range(0.0, 0.999));
+    app->add_flag("--fit-allow-folds", s.fit_allow_folds,
+                  "fitting: let the least squares fold faces of the cage (no floor on the scaled Jacobian)");
     app->add_option("--cage-out", args->cage_output,
                     "write the fitted cage here, with its feature edges (those detected from --fit too)");
     app->add_flag("--quiet", s.quiet, "print nothing but errors");

@@ -2,12 +2,15 @@
 #include "remesh/subdiv/fit.h"
 
 #include "remesh/core/errors.h"
+#include "subdiv/fold_guard.h"
 #include "subdiv/point_grid.h"
 #include "subdiv/stencils.h"
 
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace remesh {
@@ -15,7 +18,7 @@ namespace remesh {
 namespace {
 
 using Matrix = Eigen::SparseMatrix<double>;
-using Points = Eigen::Matrix<double, Eigen::Dynamic, 3>;
+using Points = subdiv_detail::CagePoints;
 
 constexpr const char* kFitStage = "cage fitting";
 constexpr int kMaxSampleLevels = 5;
@@ -37,6 +40,8 @@ void check_options(const FitOptions& options, const ClosestPointFunction& closes
         throw InvalidInput("fit max_weighting must be finite and >= 0, got " + std::to_string(options.max_weighting));
     if (!(options.input_weight >= 0.0) || !std::isfinite(options.input_weight))
         throw InvalidInput("fit input_weight must be finite and >= 0, got " + std::to_string(options.input_weight));
+    if (!(options.min_scaled_jacobian >= 0.0 && options.min_scaled_jacobian < 1.0))
+        throw InvalidInput("fit min_scaled_jacobian must be in [0, 1), got " + std::to_string(options.min_scaled_jacobian));
 }
 
 /// The umbrella Laplacian of the cage's edge graph: (L P)_v = P_v - mean of P over v's neighbours.
@@ -177,24 +182,34 @@ void reweight(Eigen::VectorXd& weights, const Eigen::VectorXd& distances, double
         weights[i] += std::pow(distances[i] / mean, exponent);
 }
 
-/// The weighted least-squares problem min sum_i w_i |A_i P - T_i|^2 + f |L (P - P_cage)|^2.
+/// The weighted least-squares problem min sum_i w_i |A_i P - T_i|^2 + f |L D|^2 + D^T S D of the
+/// displacement D = P - P_cage, with the shape term S of the fold guard (zero without it).
 class CageFitter {
 public:
     CageFitter(Matrix stencils, const Matrix& laplacian, const Points& cage_points, double lambda)
-        : a_(std::move(stencils)), at_(a_.transpose()), ltl_(Matrix(laplacian.transpose()) * laplacian)
+        : a_(std::move(stencils)), at_(a_.transpose()), ltl_(Matrix(laplacian.transpose()) * laplacian),
+          cage_points_(cage_points)
     {
         // Scale the fairness weight by the sample count per control point so lambda does not depend on it.
-        fairness_ = lambda * static_cast<double>(a_.rows()) / static_cast<double>(a_.cols());
+        fairness_ = lambda * samples_per_control_point();
         fairness_rhs_ = fairness_ * (ltl_ * cage_points);
     }
 
     Points samples(const Points& controls) const { return a_ * controls; }
     Eigen::Index num_samples() const { return a_.rows(); }
+    double samples_per_control_point() const { return static_cast<double>(a_.rows()) / static_cast<double>(a_.cols()); }
 
-    /// The control points for per-sample weights (> 0) and targets.
-    Points solve(const Eigen::VectorXd& weights, const Points& targets)
+    /// Sets the per-sample weights (> 0) and targets of the following solves.
+    void set_data(const Eigen::VectorXd& weights, const Points& targets)
     {
-        const Matrix normal = Matrix(at_ * weights.asDiagonal() * a_) + fairness_ * ltl_;
+        data_ = Matrix(at_ * weights.asDiagonal() * a_) + fairness_ * ltl_;
+        data_rhs_ = at_ * (weights.asDiagonal() * targets) + fairness_rhs_;
+    }
+
+    /// The control points for the data of set_data() and the shape term `shape`.
+    Points solve(const Matrix& shape)
+    {
+        const Matrix normal = data_ + shape;
         if (!analyzed_) {
             solver_.analyzePattern(normal);
             analyzed_ = true;
@@ -202,7 +217,7 @@ public:
         solver_.factorize(normal);
         if (solver_.info() != Eigen::Success)
             throw SolverFailure("cage fitting: the least-squares normal equations could not be factored");
-        const Points rhs = at_ * (weights.asDiagonal() * targets) + fairness_rhs_;
+        const Points rhs = data_rhs_ + shape * cage_points_;
         Points p = solver_.solve(rhs);
         if (solver_.info() != Eigen::Success || !p.allFinite())
             throw SolverFailure("cage fitting: the least-squares solve failed");
@@ -210,12 +225,85 @@ public:
     }
 
 private:
-    Matrix a_, at_, ltl_;
+    Matrix a_, at_, ltl_, data_;
+    Points cage_points_, fairness_rhs_, data_rhs_;
     double fairness_ = 0.0;
-    Points fairness_rhs_;
     Eigen::SimplicialLDLT<Matrix> solver_;
     bool analyzed_ = false;
 };
+
+/// The fold guard (beyond the paper): every quad keeps its scaled Jacobian at or above its floor,
+/// min(options.min_scaled_jacobian, half its value in the unfitted cage; one and a half times that value when
+/// it is negative), and does not turn over (subdiv_detail::FaceLimits). A quad that a solve takes beyond
+/// gets a shape term that holds its shape (it moves as a translation), growing (up to a cap) with each
+/// solve that still does; whatever a few solves leave beyond, the step from the last valid points stops short of
+/// (subdiv_detail::step_without_folds).
+class FoldGuard {
+public:
+    FoldGuard(const PolygonMesh& cage, const Points& cage_points, const FitOptions& options, double scale)
+        : faces_(cage.faces), weights_(cage.faces.size(), 0.0), enabled_(options.prevent_folds),
+          initial_weight_(kInitialShapeWeight * scale), num_vertices_(static_cast<int>(cage.num_vertices()))
+    {
+        limits_ = subdiv_detail::face_limits(cage_points, faces_, options.min_scaled_jacobian);
+        shape_ = subdiv_detail::shape_matrix(faces_, weights_, num_vertices_);
+    }
+
+    /// The next control points after `previous` (valid) for the fitter's current data.
+    Points step(CageFitter& fitter, const Points& previous)
+    {
+        Points p = fitter.solve(shape_);
+        if (!enabled_)
+            return p;
+        for (int round = 0; round < kShapeRounds; ++round) {
+            const std::vector<int> beyond = subdiv_detail::faces_beyond(p, faces_, limits_);
+            if (beyond.empty())
+                return p;
+            for (int f : beyond) {
+                stiffened_ += weights_[f] == 0.0;
+                weights_[f] = weights_[f] == 0.0 ? initial_weight_
+                                                 : std::min(weights_[f] * kShapeGrowth, initial_weight_ * kMaxShapeGrowth);
+            }
+            shape_ = subdiv_detail::shape_matrix(faces_, weights_, num_vertices_);
+            p = fitter.solve(shape_);
+        }
+        int held = 0;
+        p = subdiv_detail::step_without_folds(previous, p, faces_, limits_, held);
+        held_back_ += held;
+        return p;
+    }
+
+    int stiffened_faces() const { return stiffened_; }
+    int held_back_vertices() const { return held_back_; }
+
+private:
+    static constexpr double kInitialShapeWeight = 0.1; // times the samples per control point
+    static constexpr double kShapeGrowth = 3.0;        // per solve that leaves the quad beyond its limits
+    static constexpr double kMaxShapeGrowth = 1e4;     // the largest weight, times the initial one
+    static constexpr int kShapeRounds = 6;             // solves per iteration before the step is cut short
+
+    std::vector<std::vector<int>> faces_;
+    subdiv_detail::FaceLimits limits_;
+    std::vector<double> weights_;
+    bool enabled_;
+    double initial_weight_;
+    int num_vertices_;
+    Matrix shape_;
+    int stiffened_ = 0, held_back_ = 0;
+};
+
+/// The smallest scaled Jacobian of the quads of a cage and how many are <= 0.
+CageShape cage_shape(const PolygonMesh& cage, const Points& points)
+{
+    CageShape shape;
+    for (const auto& face : cage.faces) {
+        if (face.size() != 4)
+            continue;
+        const double sj = subdiv_detail::face_scaled_jacobian(points, face);
+        shape.min_scaled_jacobian = std::min(shape.min_scaled_jacobian, sj);
+        shape.folded_quads += !(sj > 0.0);
+    }
+    return shape;
+}
 
 /// The data of one fit: the samples on both sides, their weights, and the next solve's weights and targets.
 class FitState {
@@ -293,28 +381,34 @@ FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_
     std::vector<std::array<int, 4>> sample_faces;
     CageFitter fitter(subdiv_detail::limit_stencil_matrix(cage, options.sharp, options.sample_levels, &sample_faces),
                       umbrella_laplacian(cage), cage_points, options.lambda);
+    FoldGuard guard(cage, cage_points, options, fitter.samples_per_control_point());
     FitResult result;
     result.samples = static_cast<int>(fitter.num_samples());
     FitState state(fitter, std::move(sample_faces), closest_point_on_input, input_samples, options);
-    Points best = cage_points;
+    Points best = cage_points, current_points = cage_points;
     result.before = result.after = state.measure(cage_points);
 
     // Stop when two iterations in a row improve the best score by less than the tolerance (with
     // reweighting the score is a maximum, which does not fall every iteration).
     int stalled = 0;
     for (int it = 0; it < options.iterations && stalled < 2; ++it) {
-        const Points controls = fitter.solve(state.weights(), state.targets());
-        const FitError error = state.measure(controls);
+        fitter.set_data(state.weights(), state.targets());
+        current_points = guard.step(fitter, current_points);
+        const FitError error = state.measure(current_points);
         result.history.push_back(error);
         result.iterations = it + 1;
         const double best_score = score(result.after, options), current = score(error, options);
         stalled = current < best_score * (1.0 - options.tolerance) ? 0 : stalled + 1;
         if (current < best_score) {
             result.after = error;
-            best = controls;
+            best = current_points;
         }
         report_progress(options.progress, kFitStage, static_cast<double>(it + 1) / options.iterations);
     }
+    result.shape_before = cage_shape(cage, cage_points);
+    result.shape_after = cage_shape(cage, best);
+    result.stiffened_faces = guard.stiffened_faces();
+    result.held_back_vertices = guard.held_back_vertices();
 
     result.cage = cage;
     for (std::size_t v = 0; v < cage.num_vertices(); ++v)

@@ -23,6 +23,8 @@ struct FitOptions {
     double tolerance = 1e-4;      ///< stop when two iterations in a row improve the best score (see fit_cage) by less than this fraction
     double input_weight = 1.0;    ///< weight of the input-to-limit term (input samples pulling their nearest limit sample) against the limit-to-input term, >= 0
     double max_weighting = 1.0;   ///< reweighting towards a smaller maximum distance: each sample's weight is 1 + (its last distance / the mean)^this; 0 = plain least squares
+    bool prevent_folds = true;    ///< no fitted face's scaled Jacobian falls below min_scaled_jacobian, or below half its value in the unfitted cage when that is smaller (beyond the paper)
+    double min_scaled_jacobian = 0.1; ///< ... that floor, in [0, 1) (1 for a rectangle, <= 0 for a folded or non-convex face)
     CreaseOptions sharp;          ///< creases, corners and boundary rule of the surface being fitted
     ProgressCallback progress;    ///< called with stage "cage fitting"
 };
@@ -37,6 +39,12 @@ struct FitError {
     double input_max = 0.0;
 };
 
+/// The quads of a cage by their scaled Jacobian (as VERDICT rates quads; <= 0: folded or non-convex).
+struct CageShape {
+    double min_scaled_jacobian = 1.0; ///< the smallest over the cage's quads (1 without quads)
+    int folded_quads = 0;             ///< quads with scaled Jacobian <= 0
+};
+
 struct FitResult {
     PolygonMesh cage;                 ///< the input cage with moved control points (faces, regions, feature edges kept; normals dropped)
     FitError before;                  ///< of the unfitted cage
@@ -44,6 +52,10 @@ struct FitResult {
     std::vector<FitError> history;    ///< after each iteration
     int samples = 0;                  ///< limit samples per iteration
     int iterations = 0;               ///< iterations run
+    CageShape shape_before;           ///< of the unfitted cage
+    CageShape shape_after;            ///< of the returned cage
+    int stiffened_faces = 0;          ///< faces the fold guard held in shape (a solve took them below their floor)
+    int held_back_vertices = 0;       ///< over all iterations, vertices that stopped short of the solve's points to keep their faces valid
 };
 
 /// Moves the control vertices of `cage` so that its Catmull-Clark limit surface approximates the surface
