@@ -239,6 +239,8 @@ const OptionTable<FO>& fit_table()
         {"tolerance", field<FO>([](FO& o) -> auto& { return o.tolerance; })},
         {"input_weight", field<FO>([](FO& o) -> auto& { return o.input_weight; })},
         {"max_weighting", field<FO>([](FO& o) -> auto& { return o.max_weighting; })},
+        {"prevent_folds", field<FO>([](FO& o) -> auto& { return o.prevent_folds; })},
+        {"min_scaled_jacobian", field<FO>([](FO& o) -> auto& { return o.min_scaled_jacobian; })},
     });
     return table;
 }

@@ -255,5 +255,7 @@ def test_fit_brings_the_limit_surface_closer_to_the_input():
         return np.abs(np.linalg.norm(limit.points, axis=1) - 1.0).max()
 
     assert radius_error(fitted) < 0.5 * radius_error(cage)
+    unguarded = quadmesh.fit(cage, target, iterations=2, prevent_folds=False, min_scaled_jacobian=0.2)
+    assert unguarded.points.shape == cage.points.shape
     with pytest.raises(TypeError, match="iterations"):
         quadmesh.fit(cage, target, iteration=5)

@@ -203,6 +203,64 @@ TEST(FitCage, ReturnsTheBestIterate)
     }
 }
 
+/// The scaled Jacobian of a quad as VERDICT defines it, computed here apart from the fitter: the smallest
+/// corner sine alpha_k / (|L_{k-1}| |L_k|), alpha_k the corner's cross product along the unit cross product of
+/// the principal axes (P1 - P0) + (P2 - P3) and (P2 - P1) + (P3 - P0).
+double verdict_scaled_jacobian(const std::array<Vec3, 4>& p)
+{
+    const Vec3 axes = ((p[1] - p[0]) + (p[2] - p[3])).cross((p[2] - p[1]) + (p[3] - p[0]));
+    double sj = 1.0;
+    for (int k = 0; k < 4; ++k) {
+        const Vec3 in = p[k] - p[(k + 3) % 4], out = p[(k + 1) % 4] - p[k];
+        sj = std::min(sj, axes.normalized().dot(in.cross(out)) / (in.norm() * out.norm()));
+    }
+    return sj;
+}
+
+std::vector<double> quad_scaled_jacobians(const PolygonMesh& cage)
+{
+    std::vector<double> sj;
+    for (const auto& f : cage.faces)
+        sj.push_back(verdict_scaled_jacobian({cage.points[f[0]], cage.points[f[1]], cage.points[f[2]], cage.points[f[3]]}));
+    return sj;
+}
+
+/// A surface that pulls everything near `pinch` into that one point and the rest onto the plane z = 0: the
+/// least squares folds the quads of a planar grid there unless something stops it.
+Vec3 pinched_plane(const Vec3& p)
+{
+    const Vec3 pinch(1.3, 0.9, 0.0);
+    return (p - pinch).norm() < 0.6 ? pinch : Vec3(p.x(), p.y(), 0.0);
+}
+
+TEST(FitCage, FoldGuardKeepsEveryQuadAboveItsFloor)
+{
+    PolygonMesh grid = test::make_grid(6, 4, 3.0, 2.0, true);
+    for (auto& p : grid.points) // a little off the regular grid, so that the quads differ
+        p.x() += 0.05 * std::sin(7.0 * p.y());
+    FitOptions guarded;
+    guarded.min_scaled_jacobian = 0.3;
+    FitOptions unguarded = guarded;
+    unguarded.prevent_folds = false;
+    const std::vector<double> before = quad_scaled_jacobians(grid);
+    const std::vector<double> free_fit = quad_scaled_jacobians(fit_cage(grid, pinched_plane, unguarded).cage);
+    const FitResult fit = fit_cage(grid, pinched_plane, guarded);
+    const std::vector<double> after = quad_scaled_jacobians(fit.cage);
+    int below_without = 0;
+    double smallest = 1.0;
+    for (std::size_t f = 0; f < grid.num_faces(); ++f) {
+        const double floor = std::min(guarded.min_scaled_jacobian, before[f] / 2.0);
+        below_without += free_fit[f] < floor;
+        EXPECT_GE(after[f], floor) << "quad " << f;
+        smallest = std::min(smallest, after[f]);
+    }
+    ASSERT_GT(below_without, 0) << "the unguarded fit leaves every quad above its floor: nothing to guard against";
+    EXPECT_NEAR(fit.shape_after.min_scaled_jacobian, smallest, 1e-9);
+    EXPECT_EQ(fit.shape_after.folded_quads, 0);
+    EXPECT_GT(fit.stiffened_faces, 0);
+    EXPECT_LT(fit.after.max, fit.before.max); // it still fits (the score with reweighting is the maximum)
+}
+
 TEST(FitCage, BadInputsThrow)
 {
     const PolygonMesh cage = test::quad_sphere_cage(2);
@@ -224,6 +282,11 @@ TEST(FitCage, BadInputsThrow)
     EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
     o = {};
     o.max_weighting = -1;
+    EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
+    o = {};
+    o.min_scaled_jacobian = 1.0;
+    EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
+    o.min_scaled_jacobian = -0.1;
     EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
     const std::vector<Vec3> bad_samples = {Vec3(0, 0, std::nan(""))};
     EXPECT_THROW(fit_cage(cage, sphere(1.0), bad_samples), InvalidInput);

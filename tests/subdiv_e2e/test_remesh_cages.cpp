@@ -3,6 +3,7 @@
 #include "remesh/evaluation/distance.h"
 #include "remesh/evaluation/features.h"
 #include "remesh/evaluation/projector.h"
+#include "remesh/evaluation/quad_quality.h"
 #include "remesh/io/io.h"
 #include "remesh/subdiv/creases.h"
 #include "remesh/subdiv/fit.h"
@@ -182,6 +183,19 @@ TEST(RemeshedCage, FittingBringsTheLimitSurfaceCloser)
     EXPECT_LT(after, before);
     EXPECT_EQ(fit.cage.faces, cage.faces);
     EXPECT_EQ(fit.cage.feature_edges, cage.feature_edges);
+    // The fitted cage has no folded quad (VERDICT's scaled Jacobian, as the evaluation computes it), and its
+    // creased limit surface still follows the fandisk's sharp edges.
+    for (std::size_t f = 0; f < fit.cage.num_faces(); ++f) {
+        const auto& q = fit.cage.faces[f];
+        if (q.size() == 4)
+            EXPECT_GT(eval::quad_quality({fit.cage.points[q[0]], fit.cage.points[q[1]], fit.cage.points[q[2]],
+                                          fit.cage.points[q[3]]})
+                          .scaled_jacobian,
+                      0.0)
+                << "quad " << f;
+    }
+    EXPECT_EQ(fit.shape_after.folded_quads, 0);
+    EXPECT_GE(eval::measure_features(limit_surface(fit.cage, true).mesh, r.input).share_percent(), 90.0);
 }
 
 TEST(RemeshedCage, ToolWritesTheLimitSurfaceAndTheCage)
