@@ -1,4 +1,4 @@
-// Cage fitting: control points solved by sparse least squares so that the Catmull-Clark limit surface and the input come close both ways.
+// Cage fitting (beyond the paper): control points solved by sparse least squares so that the Catmull-Clark limit surface and the input come close both ways, with a fold guard that keeps every quad of the cage valid.
 #include "remesh/subdiv/fit.h"
 
 #include "remesh/core/errors.h"

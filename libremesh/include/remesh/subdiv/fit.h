@@ -61,8 +61,12 @@ struct FitResult {
 /// Moves the control vertices of `cage` so that its Catmull-Clark limit surface approximates the surface
 /// behind `closest_point_on_input`: samples the limit surface (as fixed linear combinations of the control
 /// points), projects the samples with the callback, and solves the sparse linear least-squares problem
-/// with a small fairness term; then re-projects and solves again (one-sided: limit to input). Throws what validate_cage() throws,
-/// InvalidInput for bad options or an empty callback, SolverFailure if the normal equations are singular.
+/// with a small fairness term; then re-projects and solves again (one-sided: limit to input). With
+/// options.prevent_folds no step takes a quad below its scaled-Jacobian floor or turns it over: such a quad
+/// gets a growing term that holds its shape, and a step that still would is cut short vertex by vertex (so
+/// the returned cage's quads are valid whenever the input cage's are). Throws what validate_cage() throws,
+/// InvalidInput for bad options (min_scaled_jacobian outside [0, 1) among them) or an empty callback,
+/// SolverFailure if the normal equations are singular.
 FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_point_on_input,
                    const FitOptions& options = {});
 
