@@ -235,6 +235,7 @@ const OptionTable<FO>& fit_table()
     static const OptionTable<FO> table = with_crease_fields<FO>({
         {"sample_levels", field<FO>([](FO& o) -> auto& { return o.sample_levels; })},
         {"iterations", field<FO>([](FO& o) -> auto& { return o.iterations; })},
+        {"passes", field<FO>([](FO& o) -> auto& { return o.passes; })},
         {"lambda_", field<FO>([](FO& o) -> auto& { return o.lambda; })},
         {"tolerance", field<FO>([](FO& o) -> auto& { return o.tolerance; })},
         {"input_weight", field<FO>([](FO& o) -> auto& { return o.input_weight; })},

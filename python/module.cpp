@@ -220,7 +220,7 @@ PYBIND11_MODULE(quadmesh, m)
           "subdivide(cage, levels=2, limit=False, creases=True, corners_at_crease_ends=True, boundary_corners=True) -> "
           "Mesh: Catmull-Clark refinement with OpenSubdiv; the cage's feature edges become creases");
     m.def("fit", &fit, "cage"_a, "input"_a,
-          "fit(cage, input, sample_levels=3, iterations=10, lambda_=0.05, input_weight=1.0, max_weighting=1.0, "
+          "fit(cage, input, sample_levels=3, iterations=25, passes=2, lambda_=0.05, input_weight=1.0, max_weighting=1.0, "
           "prevent_folds=True, min_scaled_jacobian=0.1, creases=True, ...) -> Mesh: the cage with its control points moved so that its Catmull-Clark limit "
           "surface approximates input (the fields of FitOptions; as `quadmesh subdiv --fit`)");
 }

@@ -29,6 +29,7 @@ remesh::PolygonMesh fit(const remesh::PolygonMesh& cage, const remesh::PolygonMe
     remesh::FitOptions options;
     options.sample_levels = steps.fit_levels;
     options.iterations = steps.fit_iterations;
+    options.passes = steps.fit_passes;
     options.lambda = steps.fit_lambda;
     options.input_weight = steps.fit_input_weight;
     options.max_weighting = steps.fit_max_weighting;

@@ -20,6 +20,7 @@ struct CageSteps {
     bool fit = false;              ///< fit the cage to the input first
     int fit_levels = remesh::FitOptions{}.sample_levels; ///< fitting samples: limit points of this level
     int fit_iterations = remesh::FitOptions{}.iterations; ///< fitting: at most this many project / solve rounds
+    int fit_passes = remesh::FitOptions{}.passes; ///< fitting: passes, each from the last one's cage, reweighted harder
     double fit_lambda = remesh::FitOptions{}.lambda; ///< fitting: fairness weight
     double fit_input_weight = remesh::FitOptions{}.input_weight; ///< fitting: weight of the input points (0 = one-sided)
     double fit_max_weighting = remesh::FitOptions{}.max_weighting; ///< fitting: reweighting exponent towards a smaller maximum (0 = least squares)

@@ -59,7 +59,11 @@ Command register_subdiv(CLI::App& parent)
                     "with --fit and --creases: dihedral angle (degrees) of the input above which a line is sharp")
         ->check(CLI::Range(1.0, 179.0));
     app->add_option("--fit-levels", s.fit_levels, "fitting samples: limit points of this refinement level (1 to 5)");
-    app->add_option("--fit-iterations", s.fit_iterations, "fitting: at most this many project / solve rounds");
+    app->add_option("--fit-iterations", s.fit_iterations,
+                    "fitting: at most this many project / solve rounds in all, 3/5 of them for the first pass");
+    app->add_option("--fit-passes", s.fit_passes,
+                    "fitting: passes, each from the best cage of the one before with the reweighting exponent doubled "
+                    "(1 to 4)");
     app->add_option("--fit-lambda", s.fit_lambda, "fitting: weight of the fairness of the control-point displacement");
     app->add_option("--fit-input-weight", s.fit_input_weight,
                     "fitting: weight of the input's points pulling the limit surface against the limit samples pulled "

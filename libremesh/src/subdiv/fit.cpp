@@ -22,6 +22,7 @@ using Points = subdiv_detail::CagePoints;
 
 constexpr const char* kFitStage = "cage fitting";
 constexpr int kMaxSampleLevels = 5;
+constexpr int kMaxPasses = 4;
 
 void check_options(const FitOptions& options, const ClosestPointFunction& closest)
 {
@@ -32,6 +33,9 @@ void check_options(const FitOptions& options, const ClosestPointFunction& closes
                            std::to_string(options.sample_levels));
     if (options.iterations < 0)
         throw InvalidInput("fit iterations must be >= 0, got " + std::to_string(options.iterations));
+    if (options.passes < 1 || options.passes > kMaxPasses)
+        throw InvalidInput("fit passes must be in [1, " + std::to_string(kMaxPasses) + "], got " +
+                           std::to_string(options.passes));
     if (!(options.lambda >= 0.0) || !std::isfinite(options.lambda))
         throw InvalidInput("fit lambda must be finite and >= 0, got " + std::to_string(options.lambda));
     if (!(options.tolerance >= 0.0))
@@ -199,6 +203,13 @@ public:
     Eigen::Index num_samples() const { return a_.rows(); }
     double samples_per_control_point() const { return static_cast<double>(a_.rows()) / static_cast<double>(a_.cols()); }
 
+    /// Measures the displacement of the fairness and shape terms from `points` from now on.
+    void anchor(const Points& points)
+    {
+        cage_points_ = points;
+        fairness_rhs_ = fairness_ * (ltl_ * points);
+    }
+
     /// Sets the per-sample weights (> 0) and targets of the following solves.
     void set_data(const Eigen::VectorXd& weights, const Points& targets)
     {
@@ -272,6 +283,13 @@ public:
         return p;
     }
 
+    /// Drops the shape terms (for a pass that measures displacements from a new cage).
+    void relax()
+    {
+        std::fill(weights_.begin(), weights_.end(), 0.0);
+        shape_ = subdiv_detail::shape_matrix(faces_, weights_, num_vertices_);
+    }
+
     int stiffened_faces() const { return stiffened_; }
     int held_back_vertices() const { return held_back_; }
 
@@ -310,9 +328,13 @@ class FitState {
 public:
     FitState(const CageFitter& fitter, std::vector<std::array<int, 4>> faces, const ClosestPointFunction& closest,
              std::span<const Vec3> input, const FitOptions& options)
-        : fitter_(fitter), faces_(std::move(faces)), closest_(closest), input_(input), options_(options)
+        : fitter_(fitter), faces_(std::move(faces)), closest_(closest), input_(input), options_(options),
+          exponent_(options.max_weighting)
     {
     }
+
+    /// The reweighting exponent of the following measure() calls (options.max_weighting at first).
+    void set_exponent(double exponent) { exponent_ = exponent; }
 
     /// The errors of the samples of `controls`; prepares the weights and targets of the next solve.
     FitError measure(const Points& controls)
@@ -324,8 +346,8 @@ public:
         FitError error = project_samples(samples, closest_, targets_, limit_distance);
         if (!input_.empty())
             pull_targets(samples, faces_, input_, nearest, pulled, input_distance, error);
-        reweight(limit_weight_, limit_distance, options_.max_weighting);
-        reweight(input_weight_, input_distance, options_.max_weighting);
+        reweight(limit_weight_, limit_distance, exponent_);
+        reweight(input_weight_, input_distance, exponent_);
         weights_ = limit_weight_;
         targets_ = (targets_.array().colwise() * weights_.array()).matrix();
         // The input samples' total weight is input_weight times the limit samples' count.
@@ -350,6 +372,7 @@ private:
     const ClosestPointFunction& closest_;
     std::span<const Vec3> input_;
     const FitOptions& options_;
+    double exponent_;
     Eigen::VectorXd limit_weight_, input_weight_, weights_;
     Points targets_;
 };
@@ -358,6 +381,44 @@ private:
 double score(const FitError& e, const FitOptions& o)
 {
     return o.max_weighting > 0.0 ? std::max(e.max, e.input_max) : e.mean + e.input_mean;
+}
+
+/// The rounds of pass `pass` of a fit: the first pass, which does most of the work, takes 3/5 of
+/// options.iterations (rounded up; all of them when it is the only pass), the others share the rest evenly.
+int pass_rounds(const FitOptions& options, int pass)
+{
+    if (options.passes == 1)
+        return options.iterations;
+    const int first = (3 * options.iterations + 4) / 5, later = options.passes - 1;
+    if (pass == 0)
+        return first;
+    return (options.iterations - first + later - pass) / later;
+}
+
+/// One pass of project / solve rounds from `best` (valid), pass_rounds() at most; keeps in `best` and
+/// result.after the iterate of the best score. Stops when two rounds in a row improve the best score by less
+/// than the tolerance (with reweighting the score is a maximum, which does not fall every round).
+void run_pass(CageFitter& fitter, FoldGuard& guard, FitState& state, const FitOptions& options, int pass,
+              FitResult& result, Points& best)
+{
+    const int rounds = pass_rounds(options, pass);
+    const double total = std::max(1, options.iterations);
+    Points current = best;
+    int stalled = 0;
+    for (int it = 0; it < rounds && stalled < 2; ++it) {
+        fitter.set_data(state.weights(), state.targets());
+        current = guard.step(fitter, current);
+        const FitError error = state.measure(current);
+        result.history.push_back(error);
+        ++result.iterations;
+        const double best_score = score(result.after, options), now = score(error, options);
+        stalled = now < best_score * (1.0 - options.tolerance) ? 0 : stalled + 1;
+        if (now < best_score) {
+            result.after = error;
+            best = current;
+        }
+        report_progress(options.progress, kFitStage, std::min(1.0, result.iterations / total));
+    }
 }
 
 } // namespace
@@ -385,25 +446,16 @@ FitResult fit_cage(const PolygonMesh& cage, const ClosestPointFunction& closest_
     FitResult result;
     result.samples = static_cast<int>(fitter.num_samples());
     FitState state(fitter, std::move(sample_faces), closest_point_on_input, input_samples, options);
-    Points best = cage_points, current_points = cage_points;
+    Points best = cage_points;
     result.before = result.after = state.measure(cage_points);
-
-    // Stop when two iterations in a row improve the best score by less than the tolerance (with
-    // reweighting the score is a maximum, which does not fall every iteration).
-    int stalled = 0;
-    for (int it = 0; it < options.iterations && stalled < 2; ++it) {
-        fitter.set_data(state.weights(), state.targets());
-        current_points = guard.step(fitter, current_points);
-        const FitError error = state.measure(current_points);
-        result.history.push_back(error);
-        result.iterations = it + 1;
-        const double best_score = score(result.after, options), current = score(error, options);
-        stalled = current < best_score * (1.0 - options.tolerance) ? 0 : stalled + 1;
-        if (current < best_score) {
-            result.after = error;
-            best = current_points;
+    for (int pass = 0; pass < options.passes; ++pass) {
+        if (pass > 0) { // from the best cage so far, its displacements measured from it, reweighted harder
+            fitter.anchor(best);
+            guard.relax();
+            state.set_exponent(options.max_weighting * std::pow(2.0, pass));
+            state.measure(best);
         }
-        report_progress(options.progress, kFitStage, static_cast<double>(it + 1) / options.iterations);
+        run_pass(fitter, guard, state, options, pass, result, best);
     }
     result.shape_before = cage_shape(cage, cage_points);
     result.shape_after = cage_shape(cage, best);

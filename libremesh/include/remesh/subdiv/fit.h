@@ -18,7 +18,8 @@ using ClosestPointFunction = std::function<Vec3(const Vec3&)>;
 struct FitOptions {
     int sample_levels = 3;        ///< the limit points of the level-k refined vertices are the samples (64 per quad at k = 3), in [1, 5];
                                   ///< level 2 is about three times faster (rocker arm 3%: 0.50% Hausdorff against 0.48% at level 3)
-    int iterations = 10;          ///< at most this many project / solve rounds (the sparsity pattern is analyzed once)
+    int iterations = 25;          ///< at most this many project / solve rounds in all, 3/5 of them (rounded up) for the first pass, the rest shared by the others (the sparsity pattern is analyzed once)
+    int passes = 2;               ///< fits run one after another, each from the best cage of the one before, its fairness measured from that cage, with the reweighting exponent doubled (beyond the paper), in [1, 4]
     double lambda = 0.05;         ///< weight of the fairness term |L (P - P_cage)|^2 (umbrella Laplacian of the control-point displacement), >= 0
     double tolerance = 1e-4;      ///< stop when two iterations in a row improve the best score (see fit_cage) by less than this fraction
     double input_weight = 1.0;    ///< weight of the input-to-limit term (input samples pulling their nearest limit sample) against the limit-to-input term, >= 0
