@@ -261,6 +261,27 @@ TEST(FitCage, FoldGuardKeepsEveryQuadAboveItsFloor)
     EXPECT_LT(fit.after.max, fit.before.max); // it still fits (the score with reweighting is the maximum)
 }
 
+TEST(FitCage, TheSecondPassStartsFromTheFirstsBest)
+{
+    // The first pass of a two-pass fit is the one-pass fit with its share of the rounds; the second can only
+    // improve on it, since the best iterate is kept.
+    const PolygonMesh cage = test::make_cube(2, 1.0, true);
+    const std::vector<Vec3> samples = test::make_cube(6, 1.0).points;
+    FitOptions two;
+    two.iterations = 10;
+    FitOptions one = two;
+    one.passes = 1;
+    one.iterations = 6; // 3/5 of 10
+    const FitResult a = fit_cage(cage, closest_on_unit_cube, samples, one);
+    const FitResult b = fit_cage(cage, closest_on_unit_cube, samples, two);
+    const auto score = [](const FitError& e) { return std::max(e.max, e.input_max); };
+    ASSERT_GE(b.history.size(), a.history.size());
+    for (std::size_t i = 0; i < a.history.size(); ++i)
+        EXPECT_DOUBLE_EQ(score(a.history[i]), score(b.history[i])) << "round " << i;
+    EXPECT_LE(score(b.after), score(a.after));
+    EXPECT_LE(b.iterations, two.iterations);
+}
+
 TEST(FitCage, BadInputsThrow)
 {
     const PolygonMesh cage = test::quad_sphere_cage(2);
@@ -282,6 +303,11 @@ TEST(FitCage, BadInputsThrow)
     EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
     o = {};
     o.max_weighting = -1;
+    EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
+    o = {};
+    o.passes = 0;
+    EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
+    o.passes = 5;
     EXPECT_THROW(fit_cage(cage, sphere(1.0), o), InvalidInput);
     o = {};
     o.min_scaled_jacobian = 1.0;

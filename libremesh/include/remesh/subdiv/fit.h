@@ -62,7 +62,8 @@ struct FitResult {
 /// Moves the control vertices of `cage` so that its Catmull-Clark limit surface approximates the surface
 /// behind `closest_point_on_input`: samples the limit surface (as fixed linear combinations of the control
 /// points), projects the samples with the callback, and solves the sparse linear least-squares problem
-/// with a small fairness term; then re-projects and solves again (one-sided: limit to input). With
+/// with a small fairness term; then re-projects and solves again (one-sided: limit to input), in
+/// options.passes passes, each from the best cage of the one before, reweighted harder. With
 /// options.prevent_folds no step takes a quad below its scaled-Jacobian floor or turns it over: such a quad
 /// gets a growing term that holds its shape, and a step that still would is cut short vertex by vertex (so
 /// the returned cage's quads are valid whenever the input cage's are). Throws what validate_cage() throws,
