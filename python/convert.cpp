@@ -235,10 +235,13 @@ const OptionTable<FO>& fit_table()
     static const OptionTable<FO> table = with_crease_fields<FO>({
         {"sample_levels", field<FO>([](FO& o) -> auto& { return o.sample_levels; })},
         {"iterations", field<FO>([](FO& o) -> auto& { return o.iterations; })},
+        {"passes", field<FO>([](FO& o) -> auto& { return o.passes; })},
         {"lambda_", field<FO>([](FO& o) -> auto& { return o.lambda; })},
         {"tolerance", field<FO>([](FO& o) -> auto& { return o.tolerance; })},
         {"input_weight", field<FO>([](FO& o) -> auto& { return o.input_weight; })},
         {"max_weighting", field<FO>([](FO& o) -> auto& { return o.max_weighting; })},
+        {"prevent_folds", field<FO>([](FO& o) -> auto& { return o.prevent_folds; })},
+        {"min_scaled_jacobian", field<FO>([](FO& o) -> auto& { return o.min_scaled_jacobian; })},
     });
     return table;
 }

@@ -59,7 +59,11 @@ Command register_subdiv(CLI::App& parent)
                     "with --fit and --creases: dihedral angle (degrees) of the input above which a line is sharp")
         ->check(CLI::Range(1.0, 179.0));
     app->add_option("--fit-levels", s.fit_levels, "fitting samples: limit points of this refinement level (1 to 5)");
-    app->add_option("--fit-iterations", s.fit_iterations, "fitting: at most this many project / solve rounds");
+    app->add_option("--fit-iterations", s.fit_iterations,
+                    "fitting: at most this many project / solve rounds in all, 3/5 of them for the first pass");
+    app->add_option("--fit-passes", s.fit_passes,
+                    "fitting: passes, each from the best cage of the one before with the reweighting exponent doubled "
+                    "(1 to 4)");
     app->add_option("--fit-lambda", s.fit_lambda, "fitting: weight of the fairness of the control-point displacement");
     app->add_option("--fit-input-weight", s.fit_input_weight,
                     "fitting: weight of the input's points pulling the limit surface against the limit samples pulled "
@@ -67,6 +71,12 @@ Command register_subdiv(CLI::App& parent)
     app->add_option("--fit-max-weighting", s.fit_max_weighting,
                     "fitting: weigh each sample by 1 + (its distance / the mean)^X, towards a smaller maximum "
                     "distance (0 = plain least squares)");
+    app->add_option("--fit-min-scaled-jacobian", s.fit_min_scaled_jacobian,
+                    "fitting: no face's scaled Jacobian falls below this, or below its value in CAGE when that is "
+                    "smaller (0 to 1)")
+        ->check(CLI::Range(0.0, 0.999));
+    app->add_flag("--fit-allow-folds", s.fit_allow_folds,
+                  "fitting: let the least squares fold faces of the cage (no floor on the scaled Jacobian)");
     app->add_option("--cage-out", args->cage_output,
                     "write the fitted cage here, with its feature edges (those detected from --fit too)");
     app->add_flag("--quiet", s.quiet, "print nothing but errors");
