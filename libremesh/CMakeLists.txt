@@ -41,7 +41,7 @@ remesh_stage(param DEPS remesh_boundary PRIVATE_DEPS TBB::tbb)
 remesh_stage(candidates DEPS remesh_param)
 remesh_stage(selection DEPS remesh_candidates)
 remesh_stage(meshing DEPS remesh_selection)
-remesh_stage(compose DEPS remesh_meshing remesh_repair PRIVATE_DEPS TBB::tbb)
+remesh_stage(compose DEPS remesh_meshing remesh_repair PRIVATE_DEPS TBB::tbb remesh_evaluation)
 remesh_stage(subdiv DEPS remesh_core PRIVATE_DEPS OpenSubdiv::osdCPU)
 
 # The repair of input meshes is the library's one CGAL translation unit (CGAL is header-only, GPL and slow to

@@ -170,6 +170,7 @@ const OptionTable<RO>& remesh_table()
         {"delta", field<RO>([](RO& o) -> auto& { return o.delta; })},
         {"target_faces", field<RO>([](RO& o) -> auto& { return o.target_faces; })},
         {"faces", field<RO>([](RO& o) -> auto& { return o.target_faces; })},
+        {"quads_only", field<RO>([](RO& o) -> auto& { return o.quads_only; })},
         {"psi_deg", field<RO>([](RO& o) -> auto& { return o.psi_deg; })},
         {"selection_time_budget_s", field<RO>([](RO& o) -> auto& { return o.selection_time_budget_s; })},
         {"anneal_rounds", field<RO>([](RO& o) -> auto& { return o.experimental.anneal_rounds; })},

@@ -15,6 +15,8 @@ std::vector<CLI::Option*> RemeshSettings::add_to(CLI::App* app)
     keep(app->add_option("--regions", regions, "S: number of regions (0 = chosen from the surface)"));
     keep(app->add_option("--delta", delta, "delta: boundary sample spacing, fraction (0.05) or percent (5%) of the bbox diagonal"));
     keep(app->add_option("--faces", faces, "ask for about this many output faces (chooses delta)"));
+    keep(app->add_flag("--quads-only", quads_only,
+                       "only quads: remesh at twice the spacing and split every face into quads at its centre and edge midpoints, on the input surface"));
     keep(app->add_option("--w-tri", w_tri, "w_Delta: weight of triangles"));
     keep(app->add_option("--w-pent", w_pent, "w_PT: weight of pentagons"));
     keep(app->add_option("--w-t", w_t, "w_T: weight of a T-joint"));
@@ -74,6 +76,7 @@ remesh::RemeshOptions RemeshSettings::options() const
     opt.regions = regions;
     opt.delta = parse_fraction(delta, "--delta");
     opt.target_faces = faces; // 0: delta as given
+    opt.quads_only = quads_only;
     opt.energy.w_tri = w_tri;
     opt.energy.w_pent = w_pent;
     opt.energy.w_t = w_t;

@@ -1,6 +1,5 @@
 // The CGAL part of the evaluation: AABB trees of triangles (SurfaceProjector) and of segments (SegmentSet).
 #include "remesh/evaluation/projector.h"
-#include "segment_set.h"
 
 #include "remesh/core/errors.h"
 
@@ -121,6 +120,11 @@ double SegmentSet::distance(const Vec3& p) const
     if (empty())
         return std::numeric_limits<double>::infinity();
     return std::sqrt(impl_->tree.squared_distance(to_cgal(p)));
+}
+
+Vec3 SegmentSet::closest_point(const Vec3& p) const
+{
+    return empty() ? p : to_vec(impl_->tree.closest_point(to_cgal(p)));
 }
 
 bool SegmentSet::within(const Vec3& p, double r) const

@@ -3,7 +3,7 @@
 
 #include "remesh/core/errors.h"
 #include "remesh/evaluation/topology.h"
-#include "segment_set.h"
+#include "remesh/evaluation/projector.h"
 #include "remesh/core/math.h"
 
 #include <Eigen/Dense>

@@ -129,8 +129,9 @@ int append_mesh(PolygonMesh& mesh, const PolygonMesh& part, int regions)
     return labels;
 }
 
-/// All components: those that fit the spacing together, each of the others at a spacing of its own.
-RemeshResult remesh_components(const TriMesh& input, const RemeshOptions& options)
+} // namespace
+
+RemeshResult detail::remesh_components(const TriMesh& input, const RemeshOptions& options)
 {
     detail::check_remesh_options(input, options);
     const auto t_total = Clock::now();
@@ -195,6 +196,14 @@ RemeshResult remesh_components(const TriMesh& input, const RemeshOptions& option
     return res;
 }
 
+namespace {
+
+/// The components, quad-dominant or (quads_only) all quads.
+RemeshResult remesh_once(const TriMesh& input, const RemeshOptions& options)
+{
+    return options.quads_only ? detail::remesh_all_quads(input, options) : detail::remesh_components(input, options);
+}
+
 /// An output face covers about delta^2 / 2 of the surface (measured on the paper's models: the corners and short arcs
 /// of the boundaries add samples): the first run starts from there and keeps its regions while delta is corrected.
 /// Output size goes as delta^-k: k = 2 for faces of size delta, less where short arcs keep a minimum of samples.
@@ -210,7 +219,7 @@ RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& opt
     if (!(diag > 0.0))
         throw InvalidInput("the input's bounding-box diagonal is 0");
     o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / diag, 1e-4, 0.5);
-    RemeshResult res = remesh_components(input, o);
+    RemeshResult res = remesh_once(input, o);
     // The regions stay those of the first run, unless components were split off (the labels cover the others only).
     if (!o.segmentation && res.components_remeshed_apart + res.components_kept_as_triangles == 0)
         o.segmentation = res.segmentation.face_region;
@@ -225,7 +234,7 @@ RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& opt
         previous_delta = o.delta;
         previous_faces = f;
         o.delta = std::clamp(o.delta * std::pow(std::max(f, 1.0) / target, 1.0 / k), 1e-4, 0.5);
-        res = remesh_components(input, o);
+        res = remesh_once(input, o);
     }
     res.runs = runs;
     res.times.total_s = seconds_since(t_total);
@@ -238,7 +247,7 @@ RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
 {
     if (options.target_faces < 0)
         throw InvalidInput("target_faces must not be negative (0: use delta)");
-    return options.target_faces > 0 ? remesh_to_face_count(input, options) : remesh_components(input, options);
+    return options.target_faces > 0 ? remesh_to_face_count(input, options) : remesh_once(input, options);
 }
 
 RemeshResult remesh(const PolygonMesh& input, const RemeshOptions& options)

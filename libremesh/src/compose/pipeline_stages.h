@@ -20,6 +20,16 @@ void check_remesh_options(const TriMesh& input, const RemeshOptions& options);
 /// The method on a surface whose components all fit the sample spacing (Sections 3-7).
 RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options);
 
+/// All components: those that fit the sample spacing together, each of the others at a spacing of its own
+/// (components.cpp).
+RemeshResult remesh_components(const TriMesh& input, const RemeshOptions& options);
+
+/// quads_only: the mesh of remesh_components at twice the spacing, split into quads on the input (all_quads.cpp).
+RemeshResult remesh_all_quads(const TriMesh& input, const RemeshOptions& options);
+
+/// Splits res.mesh into quads whose new points lie on `input` and its sharp edges, and relaxes them there.
+void split_into_quads_on_input(const TriMesh& input, const RemeshOptions& options, RemeshResult& res);
+
 /// Serializes progress reports from worker threads.
 class StageProgress {
 public:

@@ -1,10 +1,12 @@
-// Closest-point queries on a polygon mesh through a CGAL AABB tree (used by the error measures and by cage fitting).
+// Closest-point queries on a polygon mesh and on a set of segments through CGAL AABB trees (used by the error measures, the feature measure and the all-quad output's snapping to the input).
 #pragma once
 
 #include "remesh/core/mesh.h"
 
+#include <array>
 #include <memory>
 #include <span>
+#include <vector>
 
 namespace remesh::eval {
 
@@ -33,6 +35,28 @@ public:
     /// The distances of a run of points (out[i] for points[i]); each query starts from the previous answer,
     /// which is faster than distance() when consecutive points are close. Same values up to rounding in ties.
     void distances(std::span<const Vec3> points, std::span<double> out) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Distance and closest-point queries to a fixed set of segments (zero-length segments are ignored). Thread-safe for
+/// queries.
+class SegmentSet {
+public:
+    explicit SegmentSet(const std::vector<std::array<Vec3, 2>>& segments);
+    ~SegmentSet();
+    SegmentSet(SegmentSet&&) noexcept;
+    SegmentSet& operator=(SegmentSet&&) noexcept;
+
+    bool empty() const;
+    /// The distance from p to the nearest segment (+infinity for an empty set).
+    double distance(const Vec3& p) const;
+    /// The closest point of the segments to p (p itself for an empty set).
+    Vec3 closest_point(const Vec3& p) const;
+    /// Whether some segment passes within distance r of p (a box test first, so far points are cheap).
+    bool within(const Vec3& p, double r) const;
 
 private:
     struct Impl;

@@ -57,6 +57,10 @@ struct RemeshOptions {
     int threads = 0;                  ///< worker threads; 0 = hardware concurrency (the result does not depend on it)
     double selection_time_budget_s = 60.0; ///< wall-time budget of the selection of one region
     double feature_angle_deg = kFeatureAngleDeg;  ///< dihedral angle above which an output boundary edge is recorded as a feature edge
+    bool quads_only = false;          ///< beyond the paper: an all-quad mesh. The method runs at twice the spacing (2 delta)
+                                      ///< and every face of n sides is split into n quads at its centre and edge midpoints,
+                                      ///< the new points on the input surface (feature midpoints on its sharp edges), then
+                                      ///< relaxed on it; delta and target_faces stay those of the output
     ExperimentalOptions experimental; ///< the steps beyond the paper and the knobs of the ablations (docs/experiments.md)
     std::optional<std::vector<int>> segmentation; ///< use this face labeling instead of running VSA
     VsaOptions vsa;                   ///< further segmentation options (regions and seed are taken from above)
@@ -100,6 +104,7 @@ struct RemeshResult {
     int components_remeshed_apart = 0;   ///< input components smaller or thinner than the sample spacing, remeshed on
                                          ///< their own at a spacing that fits them (the fields above describe the rest)
     int components_kept_as_triangles = 0; ///< such components that no spacing could remesh, kept as their triangles
+    QuadSplitResult quad_split;  ///< quads_only: the split into quads (odd_centres: its irregular vertices)
     RepairResult repair;         ///< what remesh(const PolygonMesh&, ...) repaired (its mesh left empty)
 };
 

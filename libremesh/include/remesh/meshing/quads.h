@@ -1,0 +1,52 @@
+// All-quad output: every face split into quads at its centre and edge midpoints, new points snapped to the input surface and its sharp edges, then a relaxation on the surface that keeps every quad convex (beyond the paper; its Section 7 ends at a quad-dominant mesh).
+#pragma once
+
+#include "remesh/core/mesh.h"
+
+#include <functional>
+
+namespace remesh {
+
+/// Where points of the all-quad mesh belong: the closest point of the input surface, and the closest point of its
+/// sharp edges (the input's feature lines). Both must be safe to call from several threads.
+struct SurfaceSnap {
+    std::function<Vec3(const Vec3&)> onto_surface; ///< the closest point of the surface (empty: points stay put)
+    std::function<Vec3(const Vec3&)> onto_feature; ///< the closest point of the sharp edges (empty: as onto_surface)
+};
+
+struct QuadSplitOptions {
+    const SurfaceSnap* snap = nullptr; ///< if given, every new point (face centre, edge midpoint) and every relaxed
+                                       ///< point is put on the surface, and points on feature edges on the features
+    double max_feature_snap = 0.5;     ///< a midpoint of a feature edge moves to the features only when its closest
+                                       ///< feature point lies within this times the edge's length (else: the surface)
+    int relax_rounds = 10;             ///< rounds of the relaxation after the split (0 = none)
+    double good_scaled_jacobian = 0.5; ///< relaxation: a move is kept when no quad around the point falls below this
+                                       ///< or below its scaled Jacobian before the move
+};
+
+struct QuadSplitResult {
+    int faces_split = 0;      ///< faces of the mesh before the split (each gives as many quads as it has sides)
+    int odd_centres = 0;      ///< centres of faces of other than 4 sides: the split's irregular vertices
+    int moves = 0;            ///< relaxation moves kept
+    int non_convex_quads = 0; ///< quads left with a scaled Jacobian <= 0 after the relaxation
+};
+
+/// Splits every face of n sides into n quads (its centre joined to the midpoints of its sides, as a Catmull-Clark
+/// step does), then relaxes the points on the surface. A midpoint of a feature edge (PolygonMesh::feature_edges) goes
+/// onto the features and both halves are feature edges; points of two feature edges move along the features only,
+/// and points of one or of three and more feature edges (the ends and corners of features) and points on the mesh
+/// boundary stay. Every relaxation move is kept only when the quads around the point stay above
+/// good_scaled_jacobian or improve (scaled Jacobian in VERDICT's sense, the corners signed by the quad's centre
+/// normal), so no quad gets worse than it was made. face_region follows the faces; normals are dropped. Throws
+/// InvalidInput for a face of fewer than three vertices or an index out of range.
+QuadSplitResult split_into_quads(PolygonMesh& mesh, const QuadSplitOptions& options = {});
+
+/// The relaxation alone, on a mesh of quads (other faces are left as they are and count as fixed corners):
+/// `rounds` sweeps, the rules of split_into_quads. Returns the moves kept.
+int relax_quads_on_surface(PolygonMesh& mesh, const QuadSplitOptions& options, int rounds);
+
+/// VERDICT's scaled Jacobian of the quad a b c d: the smallest sine of its corner angles, each signed by the
+/// normal of the quad's centre (<= 0: inverted or not convex); 0 for a quad with a side of zero length.
+double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+} // namespace remesh

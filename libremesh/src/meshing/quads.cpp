@@ -1,0 +1,291 @@
+// All-quad output: the split of every face into quads at its centre and edge midpoints, and the relaxation of the quads on the input surface (beyond the paper, after Section 7).
+#include "remesh/meshing/quads.h"
+
+#include "remesh/core/errors.h"
+#include "remesh/core/math.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace remesh {
+
+double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+    const std::array<Vec3, 4> p = {a, b, c, d};
+    const Vec3 centre_normal = ((b - a) + (c - d)).cross((c - b) + (d - a));
+    const double normal_length = centre_normal.norm();
+    double sj = 1.0;
+    for (int k = 0; k < 4; ++k) {
+        const Vec3 in = p[k] - p[(k + 3) % 4], out = p[(k + 1) % 4] - p[k];
+        const double lengths = in.norm() * out.norm();
+        if (!(lengths > 0.0) || !(normal_length > 0.0))
+            return 0.0;
+        sj = std::min(sj, centre_normal.dot(in.cross(out)) / (normal_length * lengths));
+    }
+    return sj;
+}
+
+namespace {
+
+/// Where a point of the split goes: the snap's closest surface point, or for a feature midpoint the closest point
+/// of the features when that lies near enough.
+class Snapper {
+public:
+    Snapper(const SurfaceSnap* snap, double max_feature_snap) : snap_(snap), max_feature_snap_(max_feature_snap) {}
+    Vec3 surface(const Vec3& p) const { return snap_ && snap_->onto_surface ? snap_->onto_surface(p) : p; }
+    /// A point of a feature line between two points `span` apart along it.
+    Vec3 feature(const Vec3& p, double span) const
+    {
+        if (!snap_ || !snap_->onto_feature)
+            return surface(p);
+        const Vec3 q = snap_->onto_feature(p);
+        return (q - p).norm() <= max_feature_snap_ * span ? q : surface(p);
+    }
+
+private:
+    const SurfaceSnap* snap_;
+    double max_feature_snap_;
+};
+
+void check_faces(const PolygonMesh& mesh)
+{
+    const int n = static_cast<int>(mesh.points.size());
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        if (mesh.faces[f].size() < 3)
+            throw InvalidInput("split_into_quads: face " + std::to_string(f) + " has fewer than three vertices");
+        for (int v : mesh.faces[f])
+            if (v < 0 || v >= n)
+                throw InvalidInput("split_into_quads: face " + std::to_string(f) + " has a vertex index out of range");
+    }
+}
+
+std::unordered_set<std::uint64_t> feature_keys(const PolygonMesh& mesh)
+{
+    std::unordered_set<std::uint64_t> keys;
+    for (const auto& [a, b] : mesh.feature_edges)
+        keys.insert(undirected_edge_key(a, b));
+    return keys;
+}
+
+/// The points, faces, regions and feature edges of the split (before the relaxation).
+PolygonMesh split_faces(const PolygonMesh& mesh, const Snapper& snap, QuadSplitResult& result)
+{
+    PolygonMesh out;
+    out.points = mesh.points;
+    const std::unordered_set<std::uint64_t> features = feature_keys(mesh);
+    std::unordered_map<std::uint64_t, int> midpoint;
+    const auto midpoint_of = [&](int a, int b) {
+        const auto [it, added] = midpoint.try_emplace(undirected_edge_key(a, b), static_cast<int>(out.points.size()));
+        if (added) {
+            const Vec3 m = 0.5 * (mesh.points[a] + mesh.points[b]);
+            const bool feature = features.count(undirected_edge_key(a, b)) > 0;
+            out.points.push_back(feature ? snap.feature(m, (mesh.points[b] - mesh.points[a]).norm()) : snap.surface(m));
+            if (feature) {
+                out.feature_edges.push_back({a, it->second});
+                out.feature_edges.push_back({it->second, b});
+            }
+        }
+        return it->second;
+    };
+    const bool regions = mesh.face_region.size() == mesh.faces.size();
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        const std::vector<int>& face = mesh.faces[f];
+        const int n = static_cast<int>(face.size());
+        Vec3 centre = Vec3::Zero();
+        for (int v : face)
+            centre += mesh.points[v];
+        const int c = static_cast<int>(out.points.size());
+        out.points.push_back(snap.surface(centre / n));
+        result.odd_centres += n != 4 ? 1 : 0;
+        for (int k = 0; k < n; ++k) {
+            const int prev = face[(k + n - 1) % n], v = face[k], next = face[(k + 1) % n];
+            const int m_next = midpoint_of(v, next), m_prev = midpoint_of(prev, v);
+            out.faces.push_back({v, m_next, c, m_prev});
+            if (regions)
+                out.face_region.push_back(mesh.face_region[f]);
+        }
+    }
+    result.faces_split = static_cast<int>(mesh.faces.size());
+    return out;
+}
+
+/// How a point may move in the relaxation.
+enum class Freedom { fixed, along_feature, on_surface };
+
+struct QuadTopology {
+    std::vector<std::vector<int>> faces_of;      ///< the faces around each point
+    std::vector<std::vector<int>> neighbours;    ///< the points joined to each point by an edge
+    std::vector<std::vector<int>> feature_next;  ///< the points joined to each point by a feature edge
+    std::vector<Freedom> freedom;
+};
+
+QuadTopology quad_topology(const PolygonMesh& mesh)
+{
+    const std::size_t n = mesh.points.size();
+    QuadTopology t;
+    t.faces_of.resize(n);
+    t.neighbours.resize(n);
+    t.feature_next.resize(n);
+    t.freedom.assign(n, Freedom::on_surface);
+    std::unordered_map<std::uint64_t, int> edge_faces;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        const std::vector<int>& face = mesh.faces[f];
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int a = face[k], b = face[(k + 1) % face.size()];
+            t.faces_of[a].push_back(static_cast<int>(f));
+            if (++edge_faces[undirected_edge_key(a, b)] == 1) {
+                t.neighbours[a].push_back(b);
+                t.neighbours[b].push_back(a);
+            }
+            if (face.size() != 4)
+                t.freedom[a] = Freedom::fixed;
+        }
+    }
+    for (const auto& [key, count] : edge_faces)
+        if (count != 2) {
+            const auto [a, b] = edge_key_vertices(key);
+            t.freedom[a] = t.freedom[b] = Freedom::fixed;
+        }
+    for (const auto& [a, b] : mesh.feature_edges) {
+        t.feature_next[a].push_back(b);
+        t.feature_next[b].push_back(a);
+    }
+    for (std::size_t v = 0; v < n; ++v)
+        if (!t.feature_next[v].empty() && t.freedom[v] != Freedom::fixed)
+            t.freedom[v] = t.feature_next[v].size() == 2 ? Freedom::along_feature : Freedom::fixed;
+    return t;
+}
+
+/// Relaxes one point at a time, keeping a move only when it leaves the quads around the point good or better.
+class QuadRelaxer {
+public:
+    QuadRelaxer(PolygonMesh& mesh, const Snapper& snap, double good) : mesh_(mesh), snap_(snap), good_(good), t_(quad_topology(mesh)) {}
+
+    int sweep()
+    {
+        int moves = 0;
+        for (std::size_t v = 0; v < mesh_.points.size(); ++v)
+            if (t_.freedom[v] != Freedom::fixed && !t_.faces_of[v].empty())
+                moves += relax_point(static_cast<int>(v)) ? 1 : 0;
+        return moves;
+    }
+
+private:
+    /// The smallest scaled Jacobian of the quads around v with v at p; -2 when one of them turns over (its centre
+    /// normal against the one it has now).
+    double worst_around(int v, const Vec3& p) const
+    {
+        double worst = 1.0;
+        const Vec3 old = mesh_.points[v];
+        for (int f : t_.faces_of[v]) {
+            const std::vector<int>& q = mesh_.faces[f];
+            const auto at = [&](int k) -> Vec3 { return q[k] == v ? p : mesh_.points[q[k]]; };
+            const auto now = [&](int k) -> Vec3 { return q[k] == v ? old : mesh_.points[q[k]]; };
+            const Vec3 n_new = ((at(1) - at(0)) + (at(2) - at(3))).cross((at(2) - at(1)) + (at(3) - at(0)));
+            const Vec3 n_old = ((now(1) - now(0)) + (now(2) - now(3))).cross((now(2) - now(1)) + (now(3) - now(0)));
+            if (!(n_new.dot(n_old) > 0.0))
+                return -2.0;
+            worst = std::min(worst, quad_scaled_jacobian(at(0), at(1), at(2), at(3)));
+        }
+        return worst;
+    }
+
+    /// The smoothed position of v: the mean of its neighbours on the surface, or of its two feature neighbours on
+    /// the features.
+    Vec3 smoothed(int v) const
+    {
+        Vec3 mean = Vec3::Zero();
+        if (t_.freedom[v] == Freedom::along_feature) {
+            const int a = t_.feature_next[v][0], b = t_.feature_next[v][1];
+            mean = 0.5 * (mesh_.points[a] + mesh_.points[b]);
+            return snap_.feature(mean, (mesh_.points[a] - mesh_.points[b]).norm());
+        }
+        for (int w : t_.neighbours[v])
+            mean += mesh_.points[w];
+        return snap_.surface(mean / static_cast<double>(t_.neighbours[v].size()));
+    }
+
+    /// Positions tried for a point whose quads are poor: halfway towards the centroid of each quad around it.
+    std::vector<Vec3> rescue_positions(int v) const
+    {
+        std::vector<Vec3> out;
+        if (t_.freedom[v] != Freedom::on_surface)
+            return out;
+        for (int f : t_.faces_of[v]) {
+            Vec3 centroid = Vec3::Zero();
+            for (int w : mesh_.faces[f])
+                centroid += mesh_.points[w];
+            centroid /= static_cast<double>(mesh_.faces[f].size());
+            out.push_back(snap_.surface(0.5 * (mesh_.points[v] + centroid)));
+        }
+        return out;
+    }
+
+    bool relax_point(int v)
+    {
+        const double before = worst_around(v, mesh_.points[v]);
+        const Vec3 target = smoothed(v);
+        const double after = worst_around(v, target);
+        if (after >= std::min(before, good_) && after > -2.0) {
+            mesh_.points[v] = target;
+            return true;
+        }
+        if (before >= good_)
+            return false;
+        Vec3 best = mesh_.points[v];
+        double best_worst = before;
+        for (const Vec3& p : rescue_positions(v)) {
+            const double w = worst_around(v, p);
+            if (w > best_worst) {
+                best_worst = w;
+                best = p;
+            }
+        }
+        if (best_worst <= before)
+            return false;
+        mesh_.points[v] = best;
+        return true;
+    }
+
+    PolygonMesh& mesh_;
+    const Snapper& snap_;
+    double good_;
+    QuadTopology t_;
+};
+
+int count_non_convex(const PolygonMesh& mesh)
+{
+    int count = 0;
+    for (const std::vector<int>& q : mesh.faces)
+        if (q.size() == 4 && !(quad_scaled_jacobian(mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[2]], mesh.points[q[3]]) > 0.0))
+            ++count;
+    return count;
+}
+
+} // namespace
+
+int relax_quads_on_surface(PolygonMesh& mesh, const QuadSplitOptions& options, int rounds)
+{
+    check_faces(mesh);
+    const Snapper snap(options.snap, options.max_feature_snap);
+    QuadRelaxer relaxer(mesh, snap, options.good_scaled_jacobian);
+    int moves = 0;
+    for (int round = 0; round < rounds; ++round)
+        moves += relaxer.sweep();
+    return moves;
+}
+
+QuadSplitResult split_into_quads(PolygonMesh& mesh, const QuadSplitOptions& options)
+{
+    check_faces(mesh);
+    QuadSplitResult result;
+    const Snapper snap(options.snap, options.max_feature_snap);
+    mesh = split_faces(mesh, snap, result);
+    result.moves = relax_quads_on_surface(mesh, options, options.relax_rounds);
+    result.non_convex_quads = count_non_convex(mesh);
+    return result;
+}
+
+} // namespace remesh
