@@ -43,10 +43,14 @@ RemeshResult remesh_all_quads(const TriMesh& input, const RemeshOptions& options
     if (!(options.delta < 0.5))
         throw InvalidInput("with quads_only, delta must be below 0.5 (the method remeshes at twice the spacing), got " +
                            std::to_string(options.delta));
+    const auto t0 = Clock::now();
     RemeshOptions coarse = options;
     coarse.quads_only = false;
     coarse.delta = 2.0 * options.delta;
-    const auto t0 = Clock::now();
+    if (coarse.regions == 0 && !coarse.segmentation) {
+        RemeshOptions regions = options;
+        coarse.regions = segment_surface(input, regions).num_regions;
+    }
     RemeshResult res = remesh_components(input, coarse);
     split_into_quads_on_input(input, options, res);
     res.delta = options.delta;

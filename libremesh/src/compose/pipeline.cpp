@@ -162,6 +162,39 @@ int region_cap(const TriMesh& mesh, double delta)
     return std::max(1, static_cast<int>(std::lround(expected_faces / kFacesPerRegion)));
 }
 
+Segmentation detail::segment_surface(const TriMesh& input, const RemeshOptions& options)
+{
+    Segmentation seg;
+    if (options.segmentation) {
+        seg = given_segmentation(input, *options.segmentation);
+    } else {
+        VsaOptions vsa = options.vsa;
+        vsa.regions = options.regions;
+        vsa.seed = options.seed;
+        vsa.progress = options.progress;
+        if (vsa.regions == 0) {
+            // The count follows the surface's structure (an L2,1 tolerance), kept between a quarter of the
+            // cap and the cap: a region should carry at least about 8 output faces at this delta (or its
+            // samples leave no room for curves), and not so many that it is far from flat (organic shapes).
+            if (!(vsa.tolerance > 0.0))
+                vsa.tolerance = 0.05;
+            // A region holds at least one face: a tiny mesh (a tetrahedron) caps the count at its faces.
+            const int cap = std::min(region_cap(input, options.delta), static_cast<int>(input.n_faces()));
+            vsa.max_regions = cap; // a noisy surface never reaches the tolerance
+            seg = segment_vsa(input, vsa);
+            const int floor = std::max(1, cap / 4);
+            if (seg.num_regions > cap || seg.num_regions < floor) {
+                vsa.regions = std::clamp(seg.num_regions, floor, cap);
+                vsa.tolerance = 0.0;
+                seg = segment_vsa(input, vsa);
+            }
+        } else {
+            seg = segment_vsa(input, vsa);
+        }
+    }
+    return seg;
+}
+
 namespace {
 
 /// A closed input gives a closed output: a boundary edge after stitching is a hole that a region's selection
@@ -189,33 +222,7 @@ void refuse_opened_surface(const TriMesh& input, const RemeshResult& res)
 void segment(const TriMesh& input, const RemeshOptions& options, RemeshResult& res)
 {
     const auto t0 = Clock::now();
-    if (options.segmentation) {
-        res.segmentation = given_segmentation(input, *options.segmentation);
-    } else {
-        VsaOptions vsa = options.vsa;
-        vsa.regions = options.regions;
-        vsa.seed = options.seed;
-        vsa.progress = options.progress;
-        if (vsa.regions == 0) {
-            // The count follows the surface's structure (an L2,1 tolerance), kept between a quarter of the
-            // cap and the cap: a region should carry at least about 8 output faces at this delta (or its
-            // samples leave no room for curves), and not so many that it is far from flat (organic shapes).
-            if (!(vsa.tolerance > 0.0))
-                vsa.tolerance = 0.05;
-            // A region holds at least one face: a tiny mesh (a tetrahedron) caps the count at its faces.
-            const int cap = std::min(region_cap(input, options.delta), static_cast<int>(input.n_faces()));
-            vsa.max_regions = cap; // a noisy surface never reaches the tolerance
-            res.segmentation = segment_vsa(input, vsa);
-            const int floor = std::max(1, cap / 4);
-            if (res.segmentation.num_regions > cap || res.segmentation.num_regions < floor) {
-                vsa.regions = std::clamp(res.segmentation.num_regions, floor, cap);
-                vsa.tolerance = 0.0;
-                res.segmentation = segment_vsa(input, vsa);
-            }
-        } else {
-            res.segmentation = segment_vsa(input, vsa);
-        }
-    }
+    res.segmentation = detail::segment_surface(input, options);
     res.times.segmentation_s = seconds_since(t0);
 }
 

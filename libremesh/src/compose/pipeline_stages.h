@@ -17,6 +17,10 @@ inline double seconds_since(Clock::time_point t0) { return std::chrono::duration
 /// Throws InvalidInput for bad options or an input the method cannot take (no faces, a diagonal out of range).
 void check_remesh_options(const TriMesh& input, const RemeshOptions& options);
 
+/// Section 3: the VSA segmentation of options (its region count chosen from the surface at options.delta when
+/// options.regions is 0), or the given labels.
+Segmentation segment_surface(const TriMesh& input, const RemeshOptions& options);
+
 /// The method on a surface whose components all fit the sample spacing (Sections 3-7).
 RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options);
 

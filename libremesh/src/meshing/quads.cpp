@@ -11,6 +11,12 @@
 
 namespace remesh {
 
+namespace detail {
+Vec3 snapped_point_on_edge(const PolygonMesh& mesh, int a, int b, double t, bool feature, const QuadSplitOptions& options);
+/// Removes every point of two edges inside the mesh from its two faces (when both keep three corners); returns how many.
+int dissolve_two_edge_points(PolygonMesh& mesh);
+} // namespace detail
+
 double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
     const std::array<Vec3, 4> p = {a, b, c, d};
@@ -111,6 +117,12 @@ PolygonMesh split_faces(const PolygonMesh& mesh, const Snapper& snap, QuadSplitR
     return out;
 }
 
+/// A relaxation move goes at most this times the mean length of the point's edges (a longer one was snapped onto
+/// another sheet of the surface, across a thin part).
+constexpr double kMaxMove = 0.5;
+/// ... and its candidate lies within this times that length of the surface (farther: it cuts across a crease).
+constexpr double kMaxOffSurface = 0.05;
+
 /// How a point may move in the relaxation.
 enum class Freedom { fixed, along_feature, on_surface };
 
@@ -161,7 +173,12 @@ QuadTopology quad_topology(const PolygonMesh& mesh)
 /// Relaxes one point at a time, keeping a move only when it leaves the quads around the point good or better.
 class QuadRelaxer {
 public:
-    QuadRelaxer(PolygonMesh& mesh, const Snapper& snap, double good) : mesh_(mesh), snap_(snap), good_(good), t_(quad_topology(mesh)) {}
+    QuadRelaxer(PolygonMesh& mesh, const Snapper& snap, double good, int first_movable)
+        : mesh_(mesh), snap_(snap), good_(good), t_(quad_topology(mesh))
+    {
+        for (int v = 0; v < first_movable && v < static_cast<int>(t_.freedom.size()); ++v)
+            t_.freedom[v] = Freedom::fixed;
+    }
 
     int sweep()
     {
@@ -204,39 +221,52 @@ private:
         }
         for (int w : t_.neighbours[v])
             mean += mesh_.points[w];
-        return snap_.surface(mean / static_cast<double>(t_.neighbours[v].size()));
+        return mean / static_cast<double>(t_.neighbours[v].size()); // put on the surface by relax_point
     }
 
-    /// Positions tried for a point whose quads are poor: halfway towards the centroid of each quad around it.
+    /// Positions tried for a point whose quads are poor: a quarter, half and three quarters of the way towards the
+    /// centroid and towards the opposite corner of each quad around it.
     std::vector<Vec3> rescue_positions(int v) const
     {
         std::vector<Vec3> out;
         if (t_.freedom[v] != Freedom::on_surface)
             return out;
+        const Vec3& p = mesh_.points[v];
         for (int f : t_.faces_of[v]) {
+            const std::vector<int>& q = mesh_.faces[f];
             Vec3 centroid = Vec3::Zero();
-            for (int w : mesh_.faces[f])
+            for (int w : q)
                 centroid += mesh_.points[w];
-            centroid /= static_cast<double>(mesh_.faces[f].size());
-            out.push_back(snap_.surface(0.5 * (mesh_.points[v] + centroid)));
+            centroid /= static_cast<double>(q.size());
+            const int k = static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin());
+            const Vec3& opposite = mesh_.points[q[(k + 2) % q.size()]];
+            for (double t : {0.25, 0.5, 0.75}) {
+                out.push_back(p + t * (centroid - p));
+                out.push_back(p + 0.5 * t * (opposite - p));
+            }
         }
         return out;
     }
 
+    /// Moves a point whose quads are poor (one below good_) to the candidate that improves the worst of them most:
+    /// the smoothed position, or halfway towards the centroid of one of its quads.
     bool relax_point(int v)
     {
         const double before = worst_around(v, mesh_.points[v]);
-        const Vec3 target = smoothed(v);
-        const double after = worst_around(v, target);
-        if (after >= std::min(before, good_) && after > -2.0) {
-            mesh_.points[v] = target;
-            return true;
-        }
         if (before >= good_)
             return false;
+        std::vector<Vec3> candidates = rescue_positions(v);
+        candidates.push_back(smoothed(v));
         Vec3 best = mesh_.points[v];
         double best_worst = before;
-        for (const Vec3& p : rescue_positions(v)) {
+        double reach = 0.0; // the mean edge length around v
+        for (int w : t_.neighbours[v])
+            reach += (mesh_.points[w] - mesh_.points[v]).norm();
+        reach /= static_cast<double>(t_.neighbours[v].size());
+        for (const Vec3& raw : candidates) {
+            const Vec3 p = t_.freedom[v] == Freedom::on_surface ? snap_.surface(raw) : raw;
+            if ((p - mesh_.points[v]).norm() > kMaxMove * reach || (p - raw).norm() > kMaxOffSurface * reach)
+                continue; // far from the surface (across a crease that is no feature edge) or onto another sheet
             const double w = worst_around(v, p);
             if (w > best_worst) {
                 best_worst = w;
@@ -264,13 +294,97 @@ int count_non_convex(const PolygonMesh& mesh)
     return count;
 }
 
+/// Drops the points that no face uses, renumbering the others in order (feature edges and normals follow).
+void drop_unused_points(PolygonMesh& mesh)
+{
+    std::vector<int> index(mesh.points.size(), -1);
+    for (const std::vector<int>& face : mesh.faces)
+        for (int v : face)
+            index[v] = 0;
+    std::vector<Vec3> points;
+    for (std::size_t v = 0; v < index.size(); ++v)
+        if (index[v] == 0) {
+            index[v] = static_cast<int>(points.size());
+            points.push_back(mesh.points[v]);
+        }
+    mesh.points = std::move(points);
+    for (std::vector<int>& face : mesh.faces)
+        for (int& v : face)
+            v = index[v];
+    std::vector<std::array<int, 2>> features;
+    for (const auto& [a, b] : mesh.feature_edges)
+        if (index[a] >= 0 && index[b] >= 0)
+            features.push_back({index[a], index[b]});
+    mesh.feature_edges = std::move(features);
+    mesh.normals.clear();
+}
+
 } // namespace
 
-int relax_quads_on_surface(PolygonMesh& mesh, const QuadSplitOptions& options, int rounds)
+int detail::dissolve_two_edge_points(PolygonMesh& mesh)
+{
+    // A point of two edges inside the mesh lies in two faces that share both its edges: split, it would leave two
+    // quads whose corners there add up to 360 degrees, one of them not convex.
+    std::unordered_map<int, std::vector<int>> faces_of;
+    std::unordered_map<std::uint64_t, int> edge_count;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+        for (std::size_t k = 0; k < mesh.faces[f].size(); ++k) {
+            faces_of[mesh.faces[f][k]].push_back(static_cast<int>(f));
+            ++edge_count[undirected_edge_key(mesh.faces[f][k], mesh.faces[f][(k + 1) % mesh.faces[f].size()])];
+        }
+    std::vector<char> touched(mesh.faces.size(), 0);
+    int dissolved = 0;
+    for (int v = 0; v < static_cast<int>(mesh.points.size()); ++v) {
+        const auto it = faces_of.find(v);
+        if (it == faces_of.end() || it->second.size() != 2)
+            continue;
+        const int f = it->second[0], g = it->second[1];
+        if (touched[f] || touched[g] || mesh.faces[f].size() < 4 || mesh.faces[g].size() < 4)
+            continue;
+        bool inside = true; // both edges of v have two faces
+        for (int h : {f, g}) {
+            const std::vector<int>& face = mesh.faces[h];
+            const int n = static_cast<int>(face.size());
+            const int k = static_cast<int>(std::find(face.begin(), face.end(), v) - face.begin());
+            inside = inside && edge_count[undirected_edge_key(v, face[(k + 1) % n])] == 2 &&
+                     edge_count[undirected_edge_key(v, face[(k + n - 1) % n])] == 2;
+        }
+        if (!inside)
+            continue;
+        for (int h : {f, g}) {
+            std::vector<int>& face = mesh.faces[h];
+            face.erase(std::find(face.begin(), face.end(), v));
+            touched[h] = 1;
+        }
+        std::vector<int> ends; // a feature through v becomes one edge between its neighbours
+        std::vector<std::array<int, 2>> kept;
+        for (const auto& [a, b] : mesh.feature_edges)
+            if (a == v || b == v)
+                ends.push_back(a == v ? b : a);
+            else
+                kept.push_back({a, b});
+        if (ends.size() == 2)
+            kept.push_back({ends[0], ends[1]});
+        mesh.feature_edges = std::move(kept);
+        ++dissolved;
+    }
+    if (dissolved > 0)
+        drop_unused_points(mesh);
+    return dissolved;
+}
+
+Vec3 detail::snapped_point_on_edge(const PolygonMesh& mesh, int a, int b, double t, bool feature, const QuadSplitOptions& options)
+{
+    const Snapper snap(options.snap, options.max_feature_snap);
+    const Vec3 m = (1.0 - t) * mesh.points[a] + t * mesh.points[b];
+    return feature ? snap.feature(m, (mesh.points[b] - mesh.points[a]).norm()) : snap.surface(m);
+}
+
+int relax_quads_on_surface(PolygonMesh& mesh, const QuadSplitOptions& options, int rounds, int first_movable)
 {
     check_faces(mesh);
     const Snapper snap(options.snap, options.max_feature_snap);
-    QuadRelaxer relaxer(mesh, snap, options.good_scaled_jacobian);
+    QuadRelaxer relaxer(mesh, snap, options.good_scaled_jacobian, first_movable);
     int moves = 0;
     for (int round = 0; round < rounds; ++round)
         moves += relaxer.sweep();
@@ -282,8 +396,12 @@ QuadSplitResult split_into_quads(PolygonMesh& mesh, const QuadSplitOptions& opti
     check_faces(mesh);
     QuadSplitResult result;
     const Snapper snap(options.snap, options.max_feature_snap);
+    result.dissolved = detail::dissolve_two_edge_points(mesh);
+    const int old_points = options.move_old_points ? 0 : static_cast<int>(mesh.points.size());
     mesh = split_faces(mesh, snap, result);
-    result.moves = relax_quads_on_surface(mesh, options, options.relax_rounds);
+    result.moves = relax_quads_on_surface(mesh, options, options.relax_rounds, old_points);
+    if (count_non_convex(mesh) > 0) // then the mesh's own points around the poor quads may move too
+        result.moves += relax_quads_on_surface(mesh, options, 3 * options.relax_rounds, 0);
     result.non_convex_quads = count_non_convex(mesh);
     return result;
 }

@@ -1,4 +1,4 @@
-// All-quad output: every face split into quads at its centre and edge midpoints, new points snapped to the input surface and its sharp edges, then a relaxation on the surface that keeps every quad convex (beyond the paper; its Section 7 ends at a quad-dominant mesh).
+// All-quad output: odd faces matched through strips of quads cut along their length, or every face split into quads at its centre and edge midpoints; new points snapped to the input surface and its sharp edges, then a relaxation on the surface that keeps every quad convex (beyond the paper; its Section 7 ends at a quad-dominant mesh).
 #pragma once
 
 #include "remesh/core/mesh.h"
@@ -19,16 +19,21 @@ struct QuadSplitOptions {
                                        ///< point is put on the surface, and points on feature edges on the features
     double max_feature_snap = 0.5;     ///< a midpoint of a feature edge moves to the features only when its closest
                                        ///< feature point lies within this times the edge's length (else: the surface)
+    bool move_old_points = false;      ///< the relaxation moves the mesh's own points too (false: only the new ones)
     int relax_rounds = 10;             ///< rounds of the relaxation after the split (0 = none)
     double good_scaled_jacobian = 0.5; ///< relaxation: a move is kept when no quad around the point falls below this
                                        ///< or below its scaled Jacobian before the move
 };
 
 struct QuadSplitResult {
+    int dissolved = 0;        ///< points of two edges removed from their two faces before the split
     int faces_split = 0;      ///< faces of the mesh before the split (each gives as many quads as it has sides)
     int odd_centres = 0;      ///< centres of faces of other than 4 sides: the split's irregular vertices
     int moves = 0;            ///< relaxation moves kept
     int non_convex_quads = 0; ///< quads left with a scaled Jacobian <= 0 after the relaxation
+    int strips = 0;           ///< quads_by_strips: odd faces matched (pairs, and single faces led to the boundary)
+    int strip_quads = 0;      ///< quads_by_strips: quads the strips cut in two
+    int unmatched_odd_faces = 0; ///< quads_by_strips: odd faces no strip reached (then the mesh is left as it was)
 };
 
 /// Splits every face of n sides into n quads (its centre joined to the midpoints of its sides, as a Catmull-Clark
@@ -41,9 +46,20 @@ struct QuadSplitResult {
 /// InvalidInput for a face of fewer than three vertices or an index out of range.
 QuadSplitResult split_into_quads(PolygonMesh& mesh, const QuadSplitOptions& options = {});
 
+/// Makes quads of a polygon mesh at about its face count: each odd face (3, 5, ... sides) is matched with another
+/// one, or with the mesh boundary, by the shortest strip of quads between them that crosses each quad straight (in by
+/// one side, out by the opposite one) and no quad of another strip, the shortest strips first; two odd faces side by
+/// side are merged instead when both ends of their edge keep three edges. Each crossed edge gets its midpoint (on the
+/// surface, or on the features for a feature edge), each crossed quad is cut in two through the midpoints, and every
+/// face, now of an even count of corners, is cut into quads by diagonals (the corners they make least flat first,
+/// then the fewest vertices of other than 4 edges). Then the relaxation of split_into_quads. When some odd face
+/// cannot be matched (unmatched_odd_faces > 0) the mesh is left as it was. Throws InvalidInput as split_into_quads.
+QuadSplitResult quads_by_strips(PolygonMesh& mesh, const QuadSplitOptions& options = {});
+
 /// The relaxation alone, on a mesh of quads (other faces are left as they are and count as fixed corners):
 /// `rounds` sweeps, the rules of split_into_quads. Returns the moves kept.
-int relax_quads_on_surface(PolygonMesh& mesh, const QuadSplitOptions& options, int rounds);
+/// Points below first_movable stay.
+int relax_quads_on_surface(PolygonMesh& mesh, const QuadSplitOptions& options, int rounds, int first_movable = 0);
 
 /// VERDICT's scaled Jacobian of the quad a b c d: the smallest sine of its corner angles, each signed by the
 /// normal of the quad's centre (<= 0: inverted or not convex); 0 for a quad with a side of zero length.
