@@ -131,9 +131,8 @@ void add_stats(nlohmann::json& row, const remesh::eval::TopologyStats& topology,
     row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
     if (res.quad_split.faces_split > 0) // --quads-only: the split of the mesh at twice the spacing
         row["quad_split"] = {{"faces_split", res.quad_split.faces_split}, {"odd_centres", res.quad_split.odd_centres},
-                             {"moves", res.quad_split.moves}, {"non_convex_quads", res.quad_split.non_convex_quads},
-                             {"strips", res.quad_split.strips}, {"strip_quads", res.quad_split.strip_quads},
-                             {"unmatched_odd_faces", res.quad_split.unmatched_odd_faces}};
+                             {"dissolved", res.quad_split.dissolved}, {"moves", res.quad_split.moves},
+                             {"non_convex_quads", res.quad_split.non_convex_quads}};
     // E(L) summed over the regions, after phase III and at the end (they differ with --anneal).
     double energy = 0.0, energy_phase3 = 0.0;
     int improved = 0;

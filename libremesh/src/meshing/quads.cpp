@@ -124,7 +124,7 @@ constexpr double kMaxMove = 0.5;
 constexpr double kMaxOffSurface = 0.05;
 
 /// How a point may move in the relaxation.
-enum class Freedom { fixed, along_feature, on_surface };
+enum class Freedom { fixed, feature_corner, along_feature, on_surface };
 
 struct QuadTopology {
     std::vector<std::vector<int>> faces_of;      ///< the faces around each point
@@ -166,7 +166,7 @@ QuadTopology quad_topology(const PolygonMesh& mesh)
     }
     for (std::size_t v = 0; v < n; ++v)
         if (!t.feature_next[v].empty() && t.freedom[v] != Freedom::fixed)
-            t.freedom[v] = t.feature_next[v].size() == 2 ? Freedom::along_feature : Freedom::fixed;
+            t.freedom[v] = t.feature_next[v].size() == 2 ? Freedom::along_feature : Freedom::feature_corner;
     return t;
 }
 
@@ -226,11 +226,12 @@ private:
 
     /// Positions tried for a point whose quads are poor: a quarter, half and three quarters of the way towards the
     /// centroid and towards the opposite corner of each quad around it.
-    std::vector<Vec3> rescue_positions(int v) const
+    std::vector<Vec3> rescue_positions(int v, bool untangle) const
     {
         std::vector<Vec3> out;
-        if (t_.freedom[v] != Freedom::on_surface)
+        if (t_.freedom[v] != Freedom::on_surface && !untangle)
             return out;
+        const std::array<double, 3> steps = untangle ? std::array<double, 3>{0.1, 0.2, 0.3} : std::array<double, 3>{0.25, 0.5, 0.75};
         const Vec3& p = mesh_.points[v];
         for (int f : t_.faces_of[v]) {
             const std::vector<int>& q = mesh_.faces[f];
@@ -240,7 +241,7 @@ private:
             centroid /= static_cast<double>(q.size());
             const int k = static_cast<int>(std::find(q.begin(), q.end(), v) - q.begin());
             const Vec3& opposite = mesh_.points[q[(k + 2) % q.size()]];
-            for (double t : {0.25, 0.5, 0.75}) {
+            for (double t : steps) {
                 out.push_back(p + t * (centroid - p));
                 out.push_back(p + 0.5 * t * (opposite - p));
             }
@@ -255,16 +256,24 @@ private:
         const double before = worst_around(v, mesh_.points[v]);
         if (before >= good_)
             return false;
-        std::vector<Vec3> candidates = rescue_positions(v);
-        candidates.push_back(smoothed(v));
+        // A point of a feature leaves it only to mend a quad that is not convex, and then only a little.
+        const bool untangle = t_.freedom[v] != Freedom::on_surface && before <= 0.0;
+        if (t_.freedom[v] == Freedom::feature_corner && !untangle)
+            return false;
+        std::vector<Vec3> candidates = rescue_positions(v, untangle);
+        if (t_.freedom[v] != Freedom::feature_corner)
+            candidates.push_back(smoothed(v));
+        const std::size_t smoothed_at = candidates.size() - 1;
         Vec3 best = mesh_.points[v];
         double best_worst = before;
         double reach = 0.0; // the mean edge length around v
         for (int w : t_.neighbours[v])
             reach += (mesh_.points[w] - mesh_.points[v]).norm();
         reach /= static_cast<double>(t_.neighbours[v].size());
-        for (const Vec3& raw : candidates) {
-            const Vec3 p = t_.freedom[v] == Freedom::on_surface ? snap_.surface(raw) : raw;
+        for (std::size_t i = 0; i < candidates.size(); ++i) {
+            const Vec3& raw = candidates[i];
+            const bool on_features = t_.freedom[v] == Freedom::along_feature && i == smoothed_at;
+            const Vec3 p = on_features ? raw : snap_.surface(raw);
             if ((p - mesh_.points[v]).norm() > kMaxMove * reach || (p - raw).norm() > kMaxOffSurface * reach)
                 continue; // far from the surface (across a crease that is no feature edge) or onto another sheet
             const double w = worst_around(v, p);

@@ -1,4 +1,4 @@
-// All-quad output: odd faces matched through strips of quads cut along their length, or every face split into quads at its centre and edge midpoints; new points snapped to the input surface and its sharp edges, then a relaxation on the surface that keeps every quad convex (beyond the paper; its Section 7 ends at a quad-dominant mesh).
+// All-quad output: every face split into quads at its centre and edge midpoints, new points snapped to the input surface and its sharp edges, then a relaxation on the surface that keeps every quad convex (beyond the paper; its Section 7 ends at a quad-dominant mesh).
 #pragma once
 
 #include "remesh/core/mesh.h"
@@ -31,9 +31,6 @@ struct QuadSplitResult {
     int odd_centres = 0;      ///< centres of faces of other than 4 sides: the split's irregular vertices
     int moves = 0;            ///< relaxation moves kept
     int non_convex_quads = 0; ///< quads left with a scaled Jacobian <= 0 after the relaxation
-    int strips = 0;           ///< quads_by_strips: odd faces matched (pairs, and single faces led to the boundary)
-    int strip_quads = 0;      ///< quads_by_strips: quads the strips cut in two
-    int unmatched_odd_faces = 0; ///< quads_by_strips: odd faces no strip reached (then the mesh is left as it was)
 };
 
 /// Splits every face of n sides into n quads (its centre joined to the midpoints of its sides, as a Catmull-Clark
@@ -45,16 +42,6 @@ struct QuadSplitResult {
 /// normal), so no quad gets worse than it was made. face_region follows the faces; normals are dropped. Throws
 /// InvalidInput for a face of fewer than three vertices or an index out of range.
 QuadSplitResult split_into_quads(PolygonMesh& mesh, const QuadSplitOptions& options = {});
-
-/// Makes quads of a polygon mesh at about its face count: each odd face (3, 5, ... sides) is matched with another
-/// one, or with the mesh boundary, by the shortest strip of quads between them that crosses each quad straight (in by
-/// one side, out by the opposite one) and no quad of another strip, the shortest strips first; two odd faces side by
-/// side are merged instead when both ends of their edge keep three edges. Each crossed edge gets its midpoint (on the
-/// surface, or on the features for a feature edge), each crossed quad is cut in two through the midpoints, and every
-/// face, now of an even count of corners, is cut into quads by diagonals (the corners they make least flat first,
-/// then the fewest vertices of other than 4 edges). Then the relaxation of split_into_quads. When some odd face
-/// cannot be matched (unmatched_odd_faces > 0) the mesh is left as it was. Throws InvalidInput as split_into_quads.
-QuadSplitResult quads_by_strips(PolygonMesh& mesh, const QuadSplitOptions& options = {});
 
 /// The relaxation alone, on a mesh of quads (other faces are left as they are and count as fixed corners):
 /// `rounds` sweeps, the rules of split_into_quads. Returns the moves kept.
