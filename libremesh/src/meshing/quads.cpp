@@ -348,8 +348,8 @@ int detail::dissolve_two_edge_points(PolygonMesh& mesh)
         if (it == faces_of.end() || it->second.size() != 2)
             continue;
         const int f = it->second[0], g = it->second[1];
-        if (touched[f] || touched[g] || mesh.faces[f].size() < 4 || mesh.faces[g].size() < 4)
-            continue;
+        if (touched[f] || touched[g] || mesh.faces[f].size() + mesh.faces[g].size() < 7)
+            continue; // two triangles: a pair of faces on their own
         bool inside = true; // both edges of v have two faces
         for (int h : {f, g}) {
             const std::vector<int>& face = mesh.faces[h];
@@ -360,10 +360,12 @@ int detail::dissolve_two_edge_points(PolygonMesh& mesh)
         }
         if (!inside)
             continue;
-        for (int h : {f, g}) {
+        for (int h : {f, g}) { // a triangle goes (its third side is the other face's side then)
             std::vector<int>& face = mesh.faces[h];
             face.erase(std::find(face.begin(), face.end(), v));
             touched[h] = 1;
+            if (face.size() < 3)
+                face.clear();
         }
         std::vector<int> ends; // a feature through v becomes one edge between its neighbours
         std::vector<std::array<int, 2>> kept;
@@ -377,8 +379,20 @@ int detail::dissolve_two_edge_points(PolygonMesh& mesh)
         mesh.feature_edges = std::move(kept);
         ++dissolved;
     }
-    if (dissolved > 0)
+    if (dissolved > 0) {
+        std::vector<std::vector<int>> faces;
+        std::vector<int> regions;
+        const bool labelled = mesh.face_region.size() == mesh.faces.size();
+        for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+            if (!mesh.faces[f].empty()) {
+                faces.push_back(std::move(mesh.faces[f]));
+                if (labelled)
+                    regions.push_back(mesh.face_region[f]);
+            }
+        mesh.faces = std::move(faces);
+        mesh.face_region = std::move(regions);
         drop_unused_points(mesh);
+    }
     return dissolved;
 }
 
