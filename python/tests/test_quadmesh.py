@@ -142,6 +142,14 @@ def test_files_that_cannot_be_read_are_os_errors(tmp_path):
         quadmesh.Mesh(points, quads).write(tmp_path / "no" / "such" / "folder.obj")
 
 
+def test_quads_only_gives_a_closed_mesh_of_quads():
+    points, triangles = fandisk()
+    res = quadmesh.remesh(points, triangles, delta=0.08, quads_only=True)
+    assert len(res.faces) > 50 and all(len(f) == 4 for f in res.faces)
+    directed, undirected = edge_face_counts(res.faces)
+    assert set(undirected.values()) == {2} and set(directed.values()) == {1}
+
+
 def test_subdivide_refines_every_face_into_quads():
     points, quads = cube(2)
     cage = quadmesh.Mesh(points, quads)

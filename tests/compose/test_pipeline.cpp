@@ -3,12 +3,15 @@
 #include "remesh/core/errors.h"
 #include "remesh/io/io.h"
 #include "remesh/io/validate.h"
+#include "remesh/meshing/near_surface.h"
 
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <map>
 
 namespace remesh {
 namespace {
@@ -36,6 +39,60 @@ TEST(Pipeline, TargetFacesReachesTheCountWithinTenPercent)
         again.segmentation = r.segmentation.face_region;
         EXPECT_EQ(remesh::remesh(fandisk(), again).mesh.faces, r.mesh.faces);
     }
+}
+
+/// The distance from p to the nearest triangle of `mesh` (every triangle tried).
+double distance_to(const TriMesh& mesh, const Vec3& p)
+{
+    double best = kInf;
+    for (auto f : mesh.faces()) {
+        std::array<Vec3, 3> t;
+        int i = 0;
+        for (auto v : mesh.fv_range(f))
+            t[i++] = to_eigen(mesh.point(v));
+        best = std::min(best, point_triangle_distance(p, t[0], t[1], t[2]));
+    }
+    return best;
+}
+
+TEST(Pipeline, QuadsOnlyGivesAClosedMeshOfConvexQuadsOnTheInput)
+{
+    RemeshOptions o;
+    o.delta = 0.06;
+    o.quads_only = true;
+    const RemeshResult r = remesh::remesh(fandisk(), o);
+    const PolygonMesh& m = r.mesh;
+    ASSERT_GT(m.faces.size(), 100u);
+    std::map<std::pair<int, int>, int> sides;
+    for (const auto& q : m.faces) {
+        ASSERT_EQ(q.size(), 4u);
+        const Vec3 normal = (m.points[q[2]] - m.points[q[0]]).cross(m.points[q[3]] - m.points[q[1]]);
+        for (int k = 0; k < 4; ++k) { // convex: every corner turns along the diagonals' normal
+            const Vec3& p = m.points[q[k]];
+            EXPECT_GT((m.points[q[(k + 1) % 4]] - p).cross(m.points[q[(k + 3) % 4]] - p).dot(normal), 0.0);
+            ++sides[{std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4])}];
+        }
+    }
+    for (const auto& [edge, faces] : sides)
+        EXPECT_EQ(faces, 2); // closed, manifold
+    const io::MeshDiagnosis d = io::validate(m);
+    EXPECT_EQ(d.boundary_edges + d.non_manifold_edges + d.non_manifold_vertices + d.inconsistent_orientation_edges, 0);
+    EXPECT_EQ(d.genus, 0);
+    const double diagonal = bounding_box_diagonal(fandisk());
+    for (const Vec3& p : m.points) // every point on the input
+        EXPECT_LT(distance_to(fandisk(), p), 1e-6 * diagonal);
+    for (const auto& [a, b] : m.feature_edges) // feature edges are edges of the quads
+        EXPECT_EQ(sides.count({std::min(a, b), std::max(a, b)}), 1u);
+    EXPECT_FALSE(m.feature_edges.empty());
+    EXPECT_EQ(r.delta, o.delta); // the output's spacing, not the one of the run at twice it
+}
+
+TEST(Pipeline, QuadsOnlyRefusesADeltaOfHalfTheDiagonal)
+{
+    RemeshOptions o;
+    o.delta = 0.5;
+    o.quads_only = true;
+    EXPECT_THROW(remesh::remesh(fandisk(), o), InvalidInput);
 }
 
 TEST(Pipeline, TargetFacesMustNotBeNegative)

@@ -80,6 +80,14 @@ PolygonMesh split_faces(const PolygonMesh& mesh, const Snapper& snap, QuadSplitR
 {
     PolygonMesh out;
     out.points = mesh.points;
+    std::vector<double> feature_span(mesh.points.size(), kInf); // the shortest feature edge at each point
+    for (const auto& [a, b] : mesh.feature_edges) {
+        const double length = (mesh.points[a] - mesh.points[b]).norm();
+        feature_span[a] = std::min(feature_span[a], length);
+        feature_span[b] = std::min(feature_span[b], length);
+    }
+    for (std::size_t v = 0; v < out.points.size(); ++v) // the mesh's own points too, where they left the surface
+        out.points[v] = feature_span[v] < kInf ? snap.feature(out.points[v], feature_span[v]) : snap.surface(out.points[v]);
     const std::unordered_set<std::uint64_t> features = feature_keys(mesh);
     std::unordered_map<std::uint64_t, int> midpoint;
     const auto midpoint_of = [&](int a, int b) {

@@ -15,8 +15,8 @@ struct SurfaceSnap {
 };
 
 struct QuadSplitOptions {
-    const SurfaceSnap* snap = nullptr; ///< if given, every new point (face centre, edge midpoint) and every relaxed
-                                       ///< point is put on the surface, and points on feature edges on the features
+    const SurfaceSnap* snap = nullptr; ///< if given, every point (the mesh's own, face centres, edge midpoints, relaxed
+                                       ///< ones) is put on the surface, and points on feature edges on the features
     double max_feature_snap = 0.5;     ///< a midpoint of a feature edge moves to the features only when its closest
                                        ///< feature point lies within this times the edge's length (else: the surface)
     bool move_old_points = false;      ///< the relaxation moves the mesh's own points too (false: only the new ones)
