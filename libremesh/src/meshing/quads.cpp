@@ -5,17 +5,12 @@
 #include "remesh/core/math.h"
 
 #include <algorithm>
+#include <array>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
 
 namespace remesh {
-
-namespace detail {
-Vec3 snapped_point_on_edge(const PolygonMesh& mesh, int a, int b, double t, bool feature, const QuadSplitOptions& options);
-/// Removes every point of two edges inside the mesh from its two faces (when both keep three corners); returns how many.
-int dissolve_two_edge_points(PolygonMesh& mesh);
-} // namespace detail
 
 double quad_scaled_jacobian(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 {
@@ -336,9 +331,9 @@ void drop_unused_points(PolygonMesh& mesh)
     mesh.normals.clear();
 }
 
-} // namespace
-
-int detail::dissolve_two_edge_points(PolygonMesh& mesh)
+/// Removes every point of two edges inside the mesh from its two faces (a triangle among them goes: its third side
+/// is the other face's side then); returns how many.
+int dissolve_two_edge_points(PolygonMesh& mesh)
 {
     // A point of two edges inside the mesh lies in two faces that share both its edges: split, it would leave two
     // quads whose corners there add up to 360 degrees, one of them not convex.
@@ -404,12 +399,7 @@ int detail::dissolve_two_edge_points(PolygonMesh& mesh)
     return dissolved;
 }
 
-Vec3 detail::snapped_point_on_edge(const PolygonMesh& mesh, int a, int b, double t, bool feature, const QuadSplitOptions& options)
-{
-    const Snapper snap(options.snap, options.max_feature_snap);
-    const Vec3 m = (1.0 - t) * mesh.points[a] + t * mesh.points[b];
-    return feature ? snap.feature(m, (mesh.points[b] - mesh.points[a]).norm()) : snap.surface(m);
-}
+} // namespace
 
 int relax_quads_on_surface(PolygonMesh& mesh, const QuadSplitOptions& options, int rounds, int first_movable)
 {
@@ -427,7 +417,7 @@ QuadSplitResult split_into_quads(PolygonMesh& mesh, const QuadSplitOptions& opti
     check_faces(mesh);
     QuadSplitResult result;
     const Snapper snap(options.snap, options.max_feature_snap);
-    result.dissolved = detail::dissolve_two_edge_points(mesh);
+    result.dissolved = dissolve_two_edge_points(mesh);
     const int old_points = options.move_old_points ? 0 : static_cast<int>(mesh.points.size());
     mesh = split_faces(mesh, snap, result);
     result.moves = relax_quads_on_surface(mesh, options, options.relax_rounds, old_points);

@@ -34,18 +34,19 @@ struct QuadSplitResult {
 };
 
 /// Splits every face of n sides into n quads (its centre joined to the midpoints of its sides, as a Catmull-Clark
-/// step does), then relaxes the points on the surface. A midpoint of a feature edge (PolygonMesh::feature_edges) goes
-/// onto the features and both halves are feature edges; points of two feature edges move along the features only,
-/// and points of one or of three and more feature edges (the ends and corners of features) and points on the mesh
-/// boundary stay. Every relaxation move is kept only when the quads around the point stay above
-/// good_scaled_jacobian or improve (scaled Jacobian in VERDICT's sense, the corners signed by the quad's centre
-/// normal), so no quad gets worse than it was made. face_region follows the faces; normals are dropped. Throws
-/// InvalidInput for a face of fewer than three vertices or an index out of range.
+/// step does), then relaxes the points on the surface. A point of two edges inside the mesh is dissolved from its
+/// two faces first (a triangle among them goes), since its two quads would share two sides. A midpoint of a feature
+/// edge (PolygonMesh::feature_edges) goes onto the features and both halves are feature edges. In the relaxation
+/// only points with a quad below good_scaled_jacobian around them move: the new points first, the mesh's own too
+/// where a quad stays not convex; points of two feature edges along the features, and points of features off them
+/// a little only to mend a quad that is not convex; points on the mesh boundary stay. Each goes to the candidate
+/// that improves the worst quad around it most (scaled Jacobian in VERDICT's sense, the corners signed by the quad's
+/// centre normal), so no quad gets worse than it was made. face_region follows the faces; normals are dropped.
+/// Throws InvalidInput for a face of fewer than three vertices or an index out of range.
 QuadSplitResult split_into_quads(PolygonMesh& mesh, const QuadSplitOptions& options = {});
 
 /// The relaxation alone, on a mesh of quads (other faces are left as they are and count as fixed corners):
-/// `rounds` sweeps, the rules of split_into_quads. Returns the moves kept.
-/// Points below first_movable stay.
+/// `rounds` sweeps, the rules of split_into_quads; points of index below first_movable stay. Returns the moves kept.
 int relax_quads_on_surface(PolygonMesh& mesh, const QuadSplitOptions& options, int rounds, int first_movable = 0);
 
 /// VERDICT's scaled Jacobian of the quad a b c d: the smallest sine of its corner angles, each signed by the
