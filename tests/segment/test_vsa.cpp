@@ -368,17 +368,25 @@ TEST(Vsa, RegionTopologyCountsPinchedVertices)
     EXPECT_TRUE(whole.is_plane_domain());
 }
 
-TEST(Vsa, SplittingLeavesNoPinchedOrDisconnectedRegion)
+TEST(Vsa, SplittingLeavesNoRegionInPieces)
 {
+    // A region in six pieces: a flood from two seeds reaches two of them, and the others must become regions of
+    // their own rather than stay with the label.
     const TriMesh mesh = build_trimesh(test::make_grid(6, 6));
     VsaOptions options;
     options.regions = 2;
     VsaSegmenter vsa(mesh, options);
-    vsa.assign(pinched_labels(mesh), 2);
+    std::vector<int> labels(mesh.n_faces(), 0); // region 1: the diagonal cells (i, i), pieces that meet at corners
+    for (auto f : mesh.faces()) {
+        const Vec3 c = to_eigen(mesh.calc_face_centroid(f));
+        if (static_cast<int>(c.x() * 6) == static_cast<int>(c.y() * 6))
+            labels[f.idx()] = 1;
+    }
+    ASSERT_EQ(parts_per_region(mesh, labels, 2)[1], 6);
+    vsa.assign(labels, 2);
     vsa.split_non_disks();
     const Segmentation s = vsa.result();
     expect_partition(mesh, s);
-    EXPECT_EQ(most_fans_of_a_region(mesh, s.face_region), 1);
     for (int parts : parts_per_region(mesh, s.face_region, s.num_regions))
         EXPECT_EQ(parts, 1);
     EXPECT_NEAR(s.energy, independent_energy(mesh, s.face_region, s.num_regions), 1e-9);

@@ -119,8 +119,6 @@ private:
                     const std::vector<double>& areas) const;
     void split_region(int region, int best);
     void label_unreached_parts();
-    int resolve_pinches();
-    int resolve_pinch(const std::vector<int>& ring, const std::vector<int>& ring_faces);
 
     const TriMesh& mesh_;
     VsaOptions options_;

@@ -1,4 +1,4 @@
-// Reshaping VSA regions after relaxation: splitting regions that are not topological disks (closed, with a handle, in pieces, or touching themselves at a vertex) or too far from flat, smoothing zigzag boundaries, taking a given labeling (paper Section 3).
+// Reshaping VSA regions after relaxation: splitting regions that are not topological disks (closed, with a handle, or in pieces) or too far from flat, smoothing zigzag boundaries, taking a given labeling (paper Section 3).
 #include "vsa_impl.h"
 
 #include "remesh/core/errors.h"
@@ -19,7 +19,7 @@ namespace remesh {
 bool VsaSegmenter::Impl::acceptable(int region, const RegionTopology& topology, const std::vector<Vec3>& sums,
                                     const std::vector<double>& areas) const
 {
-    if (!topology.is_plane_domain())
+    if (!topology.is_disk_with_holes())
         return false;
     return topology.boundary_loops == 1 || sums[region].norm() >= options_.hole_min_flatness * areas[region];
 }
@@ -66,85 +66,12 @@ void VsaSegmenter::Impl::label_unreached_parts()
     }
 }
 
-// A region whose faces around a vertex form more than one fan touches itself there: the map to the plane would
-// make two of its loops (or one loop twice) meet in a point. The faces of every fan but the largest go to the
-// region of the face before the fan around the vertex (which meets the fan along its first edge), so the
-// region keeps one fan there. Returns the number of faces given away.
-int VsaSegmenter::Impl::resolve_pinches()
-{
-    int moved = 0;
-    std::vector<int> ring;                // labels of the faces around a vertex, in order (-1: mesh boundary)
-    std::vector<int> ring_faces;
-    for (auto v : mesh_.vertices()) {
-        ring.clear();
-        ring_faces.clear();
-        for (auto h : mesh_.voh_range(v)) {
-            const auto f = mesh_.face_handle(h);
-            ring_faces.push_back(f.is_valid() ? f.idx() : -1);
-            ring.push_back(f.is_valid() ? labels_[f.idx()] : -1);
-        }
-        moved += resolve_pinch(ring, ring_faces);
-    }
-    if (moved > 0) {
-        fit_proxies();
-        energy_ = compute_energy();
-    }
-    return moved;
-}
-
-// One vertex: `ring` holds the labels of the faces around it in order; the fans of a label are its maximal runs.
-int VsaSegmenter::Impl::resolve_pinch(const std::vector<int>& ring, const std::vector<int>& ring_faces)
-{
-    const int n = static_cast<int>(ring.size());
-    struct Fan {
-        int label, first, size;
-    };
-    int start = 0; // a position where a run begins (none if one label goes all around)
-    while (start < n && ring[start] == ring[(start + n - 1) % n])
-        ++start;
-    if (start == n)
-        return 0;
-    std::vector<Fan> fans;
-    for (int k = 0; k < n;) {
-        const int i = (start + k) % n;
-        int size = 1;
-        while (k + size < n && ring[(i + size) % n] == ring[i])
-            ++size;
-        if (ring[i] >= 0)
-            fans.push_back({ring[i], i, size});
-        k += size;
-    }
-    int moved = 0;
-    for (const Fan& fan : fans) {
-        const Fan* largest = &fan;
-        int count = 0;
-        for (const Fan& other : fans)
-            if (other.label == fan.label) {
-                ++count;
-                if (other.size > largest->size || (other.size == largest->size && other.first < largest->first))
-                    largest = &other;
-            }
-        if (count < 2 || largest == &fan)
-            continue;
-        int to = ring[(fan.first + n - 1) % n];
-        if (to < 0)
-            to = ring[(fan.first + fan.size) % n];
-        if (to < 0)
-            continue;
-        for (int k = 0; k < fan.size; ++k)
-            labels_[ring_faces[(fan.first + k) % n]] = to;
-        moved += fan.size;
-    }
-    return moved;
-}
-
 int VsaSegmenter::Impl::split_non_disks()
 {
     if (regions_ == 0)
         seed();
     const int before = regions_split_;
     for (int pass = 0; pass < kMaxSplitPasses; ++pass) {
-        resolve_pinches();
         const auto topology = region_topology(mesh_, labels_, regions_);
         const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
         std::vector<double> areas(regions_, 0.0);
