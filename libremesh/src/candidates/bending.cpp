@@ -269,11 +269,13 @@ bool self_intersects(const Bezier2& b)
 
 double bending_energy(const Bezier2& curve)
 {
-    const int pieces = 8;
+    constexpr int pieces = 8;
+    std::array<double, pieces> coarse{}; // each piece's 5-point estimate, the refinement's starting value
     double total = 0.0;
     for (int s = 0; s < pieces; ++s) {
         const double a = double(s) / pieces, c = double(s + 1) / pieces;
-        total += gauss5(curve, a, c);
+        coarse[s] = gauss5(curve, a, c);
+        total += coarse[s];
     }
     if (!std::isfinite(total))
         return kInf;
@@ -284,7 +286,7 @@ double bending_energy(const Bezier2& curve)
     int budget = 600;
     for (int s = 0; s < pieces; ++s) {
         const double a = double(s) / pieces, c = double(s + 1) / pieces;
-        refined += adaptive_gauss(curve, a, c, gauss5(curve, a, c), tol, 40, budget);
+        refined += adaptive_gauss(curve, a, c, coarse[s], tol, 40, budget);
     }
     return refined;
 }

@@ -3,12 +3,58 @@
 #include "remesh/core/math.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 namespace remesh {
 
 namespace {
+
+/// Per-corner scratch values of one polygon: on the stack for the usual small faces, on the heap beyond
+/// (element_energy runs for every face of every trial arrangement, so it should not allocate).
+template <class T>
+class CornerBuffer {
+public:
+    explicit CornerBuffer(std::size_t n, T fill = T{}) : size_(n)
+    {
+        if (n > kSmall) {
+            heap_.assign(n, fill);
+            data_ = heap_.data();
+        } else {
+            std::fill_n(small_.begin(), n, fill);
+            data_ = small_.data();
+        }
+    }
+    CornerBuffer(const CornerBuffer&) = delete;
+    CornerBuffer& operator=(const CornerBuffer&) = delete;
+
+    T& operator[](std::size_t i) { return data_[i]; }
+    const T& operator[](std::size_t i) const { return data_[i]; }
+    std::span<const T> span() const { return {data_, size_}; }
+
+private:
+    static constexpr std::size_t kSmall = 16;
+    std::array<T, kSmall> small_;
+    std::vector<T> heap_;
+    T* data_ = nullptr;
+    std::size_t size_;
+};
+
+/// The interior angle at every corner of a counter-clockwise polygon, written to angles[0..n).
+void fill_interior_angles(std::span<const Vec2> poly, double* angles)
+{
+    const std::size_t n = poly.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 a = poly[(i + n - 1) % n] - poly[i]; // towards the previous corner
+        const Vec2 b = poly[(i + 1) % n] - poly[i];     // towards the next corner
+        double g = std::atan2(b.x() * a.y() - b.y() * a.x(), b.dot(a)); // from b counter-clockwise to a
+        if (g < 0.0)
+            g += 2 * kPi;
+        angles[i] = g;
+    }
+}
+
 } // namespace
 
 double quad_energy(const std::array<double, 4>& g, const std::array<double, 4>& l)
@@ -42,16 +88,8 @@ double angle_deviation(std::span<const double> angles, double beta)
 
 std::vector<double> interior_angles(std::span<const Vec2> poly)
 {
-    const std::size_t n = poly.size();
-    std::vector<double> angles(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        const Vec2 a = poly[(i + n - 1) % n] - poly[i]; // towards the previous corner
-        const Vec2 b = poly[(i + 1) % n] - poly[i];     // towards the next corner
-        double g = std::atan2(b.x() * a.y() - b.y() * a.x(), b.dot(a)); // from b counter-clockwise to a
-        if (g < 0.0)
-            g += 2 * kPi;
-        angles[i] = g;
-    }
+    std::vector<double> angles(poly.size(), 0.0);
+    fill_interior_angles(poly, angles.data());
     return angles;
 }
 
@@ -78,7 +116,7 @@ ElementEnergy element_energy(std::span<const Vec2> poly, const ElementEnergyOpti
         result.energy = kInf;
         return result;
     }
-    std::vector<double> side(n);
+    CornerBuffer<double> side(n);
     for (int i = 0; i < n; ++i) {
         side[i] = (poly[(i + 1) % n] - poly[i]).norm();
         if (!(side[i] > 0.0)) {
@@ -87,28 +125,29 @@ ElementEnergy element_energy(std::span<const Vec2> poly, const ElementEnergyOpti
             return result;
         }
     }
-    const std::vector<double> angles = interior_angles(poly);
+    CornerBuffer<double> angles(n);
+    fill_interior_angles(poly, &angles[0]);
 
     // Corners: all vertices, except T-joints (angle close to pi) of faces with more than 4 vertices.
-    std::vector<int> corners;
+    CornerBuffer<int> corners(n);
+    int m = 0;
     if (n > 4) {
         for (int i = 0; i < n; ++i)
             if (std::abs(angles[i] - kPi) >= opt.t_joint_tolerance)
-                corners.push_back(i);
-        if (n - static_cast<int>(corners.size()) >= n - 2) // k < n - 2 is required: not enough real corners
-            corners.clear();
+                corners[m++] = i;
+        if (n - m >= n - 2) // k < n - 2 is required: not enough real corners
+            m = 0;
     }
-    if (corners.empty()) {
-        corners.resize(n);
+    if (m == 0) {
         for (int i = 0; i < n; ++i)
             corners[i] = i;
+        m = n;
     }
-    const int m = static_cast<int>(corners.size());
     const int k = n - m;
     result.t_joints = k;
     result.effective_valence = m;
 
-    std::vector<double> g(m), l(m, 0.0);
+    CornerBuffer<double> g(m), l(m, 0.0);
     for (int c = 0; c < m; ++c) {
         g[c] = angles[corners[c]];
         const int end = corners[(c + 1) % m];
@@ -119,17 +158,17 @@ ElementEnergy element_energy(std::span<const Vec2> poly, const ElementEnergyOpti
     double e = 0.0;
     switch (m) {
     case 3:
-        e = opt.w_tri * (opt.odd_face_offset + angle_deviation(g, kPi / 3));
+        e = opt.w_tri * (opt.odd_face_offset + angle_deviation(g.span(), kPi / 3));
         break;
     case 4:
         e = quad_energy({g[0], g[1], g[2], g[3]}, {l[0], l[1], l[2], l[3]});
         break;
     case 5:
-        e = opt.w_pent * (opt.odd_face_offset + angle_deviation(g, 3 * kPi / 5));
+        e = opt.w_pent * (opt.odd_face_offset + angle_deviation(g.span(), 3 * kPi / 5));
         break;
     default: {
         const double beta = kPi * (m - 2) / m;
-        e = opt.high_valence_penalty * std::abs(m - 4) + opt.w_pent * angle_deviation(g, beta);
+        e = opt.high_valence_penalty * std::abs(m - 4) + opt.w_pent * angle_deviation(g.span(), beta);
         break;
     }
     }

@@ -283,6 +283,8 @@ public:
 
     void run(std::span<const int> curves, std::span<const int> boundary_edges)
     {
+        a_.vertices.reserve(boundary_edges.size() + curves.size());
+        a_.edges.reserve(boundary_edges.size() + 2 * curves.size());
         for (int b : boundary_edges) {
             Arrangement::Edge e;
             e.u = boundary_vertex(b);
@@ -341,6 +343,7 @@ private:
                 }
             }
         std::sort(stops.begin(), stops.end());
+        a_.edges.reserve(a_.edges.size() + stops.size());
         for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
             if (stops[k].curve != stops[k + 1].curve)
                 continue; // the last stop of one curve and the first of the next
@@ -408,16 +411,17 @@ private:
     {
         const int nh = static_cast<int>(a_.next.size());
         a_.face_of.assign(nh, -1);
+        std::vector<int> cycle; // traced here, then copied at its size: one allocation per face
         for (int start = 0; start < nh; ++start) {
             if (a_.face_of[start] >= 0)
                 continue;
             const int f = static_cast<int>(a_.faces.size());
-            std::vector<int> cycle;
+            cycle.clear();
             for (int h = start; a_.face_of[h] < 0; h = a_.next[h]) {
                 a_.face_of[h] = f;
                 cycle.push_back(h);
             }
-            a_.faces.push_back(std::move(cycle));
+            a_.faces.emplace_back(cycle.begin(), cycle.end());
             a_.kinds.push_back(classify(f));
         }
     }
@@ -446,14 +450,18 @@ private:
                 area += cross2(a_.vertices[a_.origin(h)].p, a_.vertices[a_.target(h)].p);
                 continue;
             }
-            std::vector<Vec2> pts{g_.point_at(e.curve, e.s0)};
-            for (int k = static_cast<int>(std::floor(e.s0)) + 1; k < e.s1; ++k)
-                pts.push_back(g_.polyline(e.curve)[k]);
-            pts.push_back(g_.point_at(e.curve, e.s1));
-            if (h & 1)
-                std::reverse(pts.begin(), pts.end());
-            for (std::size_t k = 0; k + 1 < pts.size(); ++k)
-                area += cross2(pts[k], pts[k + 1]);
+            // The edge's polyline: its two end points and the curve's polyline vertices strictly between them,
+            // walked forwards or (for the twin) backwards.
+            const auto& line = g_.polyline(e.curve);
+            const Vec2 p0 = g_.point_at(e.curve, e.s0), p1 = g_.point_at(e.curve, e.s1);
+            const int first = static_cast<int>(std::floor(e.s0)) + 1;
+            int last = first;
+            while (last < e.s1)
+                ++last; // inner vertices are line[first .. last)
+            const int count = last - first + 2;
+            auto point = [&](int i) -> const Vec2& { return i == 0 ? p0 : (i == count - 1 ? p1 : line[first + i - 1]); };
+            for (int k = 0; k + 1 < count; ++k)
+                area += (h & 1) ? cross2(point(count - 1 - k), point(count - 2 - k)) : cross2(point(k), point(k + 1));
         }
         return area;
     }
