@@ -5,6 +5,7 @@
 #include "remesh/core/math.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -245,7 +246,19 @@ std::uint64_t Arrangement::face_hash(int f) const
 {
     const auto& cycle = faces[f];
     const int n = static_cast<int>(cycle.size());
-    auto item = [&](int i) { return std::pair<std::uint64_t, int>(vertices[origin(cycle[i])].key, source(cycle[i])); };
+    // Each half-edge's (vertex key, source), looked up once: the rotation search compares them many times.
+    using Item = std::pair<std::uint64_t, int>;
+    constexpr int kSmall = 32;
+    std::array<Item, kSmall> small;
+    std::vector<Item> large;
+    Item* items = small.data();
+    if (n > kSmall) {
+        large.resize(n);
+        items = large.data();
+    }
+    for (int i = 0; i < n; ++i)
+        items[i] = Item(vertices[origin(cycle[i])].key, source(cycle[i]));
+    auto item = [&](int i) -> const Item& { return items[i]; };
     int best = 0;
     for (int i = 1; i < n; ++i) { // the lexicographically smallest rotation
         for (int k = 0; k < n; ++k) {
