@@ -38,9 +38,22 @@ void bucket_by_edge(std::vector<EdgeUse>& uses, int num_vertices)
     std::vector<int> next(start.begin(), start.end() - 1);
     for (const EdgeUse& u : uses) // uses arrive in corner order, so each bucket is already sorted by corner
         sorted[next[u.lo()]++] = u;
-    for (int v = 0; v < num_vertices; ++v)
-        std::stable_sort(sorted.begin() + start[v], sorted.begin() + start[v + 1],
-                         [](const EdgeUse& x, const EdgeUse& y) { return x.hi() < y.hi(); });
+    const auto by_hi = [](const EdgeUse& x, const EdgeUse& y) { return x.hi() < y.hi(); };
+    constexpr int kSmallBucket = 32; // a vertex's few uses: insertion sort, stable and without stable_sort's buffer
+    for (int v = 0; v < num_vertices; ++v) {
+        const auto first = sorted.begin() + start[v], last = sorted.begin() + start[v + 1];
+        if (last - first > kSmallBucket) {
+            std::stable_sort(first, last, by_hi);
+            continue;
+        }
+        for (auto i = first + (first != last); i < last; ++i) {
+            const EdgeUse u = *i;
+            auto j = i;
+            for (; j != first && by_hi(u, *(j - 1)); --j)
+                *j = *(j - 1);
+            *j = u;
+        }
+    }
     uses = std::move(sorted);
 }
 
@@ -54,6 +67,10 @@ MeshTopology build_topology(const PolygonMesh& mesh)
     t.usable_face.resize(nf);
     t.corner_offset.resize(nf + 1, 0);
     t.vertex_use_count.assign(nv, 0);
+    std::size_t corners = 0;
+    for (const auto& face : mesh.faces)
+        corners += face.size();
+    t.uses.reserve(corners);
     for (std::size_t f = 0; f < nf; ++f) {
         const auto& face = mesh.faces[f];
         t.usable_face[f] = is_usable_face(face, nv);
