@@ -361,11 +361,9 @@ TEST(Vsa, RegionTopologyCountsPinchedVertices)
     const auto t = region_topology(mesh, labels, 2);
     EXPECT_EQ(t[0].components, 1);
     EXPECT_EQ(t[0].pinched_vertices, 1);
-    EXPECT_FALSE(t[0].is_plane_domain());
     EXPECT_EQ(t[1].components, 2);
     const auto whole = region_topology(mesh, std::vector<int>(mesh.n_faces(), 0), 1)[0];
     EXPECT_EQ(whole.pinched_vertices, 0);
-    EXPECT_TRUE(whole.is_plane_domain());
 }
 
 TEST(Vsa, SplittingLeavesNoRegionInPieces)

@@ -341,18 +341,21 @@ std::vector<std::vector<int>> Configuration::face_cycles() const
         const std::vector<int> outline = arrangement_.face_vertices(f);
         // The smallest face around a point of the outline; for a hole of almost no area, whose points may fall on
         // or just outside the sides of the face around it, the face nearest to its first point.
+        std::vector<std::vector<Vec2>> polys;
+        std::vector<double> areas;
+        for (const std::vector<int>& c : cycles) {
+            polys.push_back(positions(c));
+            areas.push_back(signed_area(polys.back()));
+        }
         int best = -1;
         double best_area = kInf;
         for (std::size_t k = 0; k < outline.size() && best < 0; ++k) {
             const Vec2 p = arrangement_.vertices[outline[k]].p;
-            for (int i = 0; i < static_cast<int>(cycles.size()); ++i) {
-                const std::vector<Vec2> poly = positions(cycles[i]);
-                const double area = signed_area(poly);
-                if (area > 0.0 && area < best_area && inside_polygon(poly, p)) {
+            for (int i = 0; i < static_cast<int>(cycles.size()); ++i)
+                if (areas[i] > 0.0 && areas[i] < best_area && inside_polygon(polys[i], p)) {
                     best = i;
-                    best_area = area;
+                    best_area = areas[i];
                 }
-            }
         }
         if (best < 0)
             best = nearest_cycle(cycles, arrangement_.vertices[outline[0]].p);

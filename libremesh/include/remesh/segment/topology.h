@@ -16,13 +16,11 @@ struct RegionTopology {
     int boundary_loops = 0; ///< closed loops of region-boundary edges (against other regions or the mesh boundary)
     int genus = 0;          ///< (2 * components - euler - boundary_loops) / 2
 
-    int pinched_vertices = 0; ///< vertices where the region touches itself: more than one fan of its faces around them
+    int pinched_vertices = 0; ///< vertices where the region touches itself (more than one fan of its faces around them): two of
+                              ///< its loops, or one loop twice, meet there, which no map to the plane keeps apart
 
     /// One connected set of faces, genus 0, at least one boundary loop: a disk, possibly with holes.
     bool is_disk_with_holes() const { return components == 1 && genus == 0 && boundary_loops >= 1; }
-    /// A disk with holes whose loops are disjoint simple curves, as a map to the plane needs them: no
-    /// pinched vertex (where two loops, or one loop twice, would meet in one point of the domain).
-    bool is_plane_domain() const { return is_disk_with_holes() && pinched_vertices == 0; }
 };
 
 /// The topology of every region of `face_region` (labels in [0, num_regions)).
