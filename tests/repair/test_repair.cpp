@@ -216,6 +216,27 @@ TEST(Repair, CleanMeshIsLeftAsItIs)
     EXPECT_TRUE(r.messages.empty());
     EXPECT_EQ(r.mesh.points, cube.points);
     EXPECT_EQ(r.mesh.faces, cube.faces);
+    EXPECT_EQ(r.components, 1);
+
+    const PolygonMesh two = make_union(make_cube(2), make_cube(3), Vec3(5, 0, 0)); // apart: two closed components
+    ASSERT_EQ(io::validate(two).components, 2);
+    const RepairResult both = repair_mesh(two);
+    EXPECT_FALSE(both.changed_surface());
+    EXPECT_EQ(both.components, 2);
+    EXPECT_EQ(both.mesh.faces, two.faces);
+}
+
+TEST(Repair, OneInsideOutComponentAmongCleanOnesIsTurned)
+{
+    PolygonMesh inverted = make_cube(2);
+    for (auto& f : inverted.faces)
+        std::reverse(f.begin(), f.end());
+    const PolygonMesh input = make_union(make_cube(3), inverted, Vec3(5, 0, 0));
+    ASSERT_TRUE(io::validate(input).is_clean_manifold()); // consistent within each component, so only its volume tells
+    const RepairResult r = repair_mesh(input);
+    EXPECT_EQ(r.orientation_flips, static_cast<int>(inverted.faces.size()));
+    EXPECT_EQ(r.components, 2);
+    EXPECT_GT(six_volume(r.mesh), six_volume(make_cube(3))); // both now enclose a positive volume
 }
 
 TEST(Repair, StrictRefusesWhatItWouldHaveToCut)

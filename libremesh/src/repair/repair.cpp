@@ -5,6 +5,8 @@
 #include "remesh/core/math.h"
 #include "remesh/io/validate.h"
 
+#include "io/mesh_topology.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -19,6 +21,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <string>
 
@@ -285,6 +288,53 @@ void check_result(const PolygonMesh& mesh)
         throw InvalidInput("repair: no face is left");
 }
 
+/// True where the surface repair could change nothing on this triangle mesh (cleaned, fan-triangulated): a closed,
+/// consistently oriented manifold (nothing to cut, stitch or fill) without two faces on the same three vertices,
+/// whose components all have at least the least area kept and enclose a positive volume. Sets `components`.
+bool needs_no_surface_repair(const PolygonMesh& mesh, const RepairOptions& options, int& components)
+{
+    const io::MeshDiagnosis d = io::validate(mesh);
+    if (!d.is_clean_manifold() || d.boundary_edges > 0)
+        return false;
+    std::vector<std::array<int, 3>> sorted(mesh.faces.size());
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        const auto& t = mesh.faces[f];
+        sorted[f] = {t[0], t[1], t[2]};
+        std::sort(sorted[f].begin(), sorted[f].end());
+    }
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        return false;
+    const int n = static_cast<int>(mesh.points.size());
+    io::detail::UnionFind sets(n);
+    for (const auto& t : mesh.faces) {
+        sets.unite(t[0], t[1]);
+        sets.unite(t[0], t[2]);
+    }
+    std::vector<int> root_component(n, -1), apex(n, -1);
+    std::vector<double> area, volume;
+    for (const auto& t : mesh.faces) {
+        const int root = sets.find(t[0]);
+        if (root_component[root] < 0) {
+            root_component[root] = static_cast<int>(area.size());
+            apex[root] = t[0]; // a vertex of the component: a far-away origin would lose the volume to rounding
+            area.push_back(0.0);
+            volume.push_back(0.0);
+        }
+        const int c = root_component[root];
+        const Vec3& o = mesh.points[apex[root]];
+        const Vec3 a = mesh.points[t[0]] - o, b = mesh.points[t[1]] - o, e = mesh.points[t[2]] - o;
+        area[c] += 0.5 * (b - a).cross(e - a).norm();
+        volume[c] += a.dot(b.cross(e));
+    }
+    const double total = std::accumulate(area.begin(), area.end(), 0.0);
+    for (std::size_t c = 0; c < area.size(); ++c)
+        if (area[c] < options.min_component_area * total || !(volume[c] > 0.0))
+            return false;
+    components = static_cast<int>(area.size());
+    return true;
+}
+
 } // namespace
 
 bool RepairResult::changed_surface() const
@@ -323,6 +373,12 @@ RepairResult repair_mesh(const PolygonMesh& input, const RepairOptions& options)
     if (mesh.faces.empty())
         throw InvalidInput("repair: every face of the mesh is degenerate");
     fan_triangulate(mesh);
+    if (needs_no_surface_repair(mesh, options, result.components)) { // most inputs: no CGAL round trip
+        describe(result);
+        result.mesh = std::move(mesh);
+        report_progress(options.progress, "repair", 1.0);
+        return result;
+    }
     std::vector<Point> points;
     std::vector<Polygon> triangles;
     to_triangle_soup(mesh, points, triangles);
