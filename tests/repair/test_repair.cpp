@@ -1,5 +1,6 @@
 // Tests of the repair stage (remesh/repair/repair.h) on hand-built broken meshes, each checked by an independent count of the topology (io::validate on the raw indices, signed volumes, areas).
 #include "remesh/core/errors.h"
+#include "remesh/io/io.h"
 #include "remesh/io/validate.h"
 #include "remesh/repair/repair.h"
 #include "test_meshes.h"
@@ -7,7 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
+#include <random>
+#include <vector>
 
 namespace remesh {
 namespace {
@@ -191,6 +195,28 @@ TEST(Repair, SmallHolesAreFilledAndLargeOpeningsKept)
     RepairOptions none;
     none.fill_holes = 0.0;
     EXPECT_EQ(repair_mesh(small, none).holes_filled, 0);
+}
+
+// The same input gives the same repaired mesh whatever the allocator did before: the second repair runs with
+// the heap scattered by blocks of random sizes still held. (A hole filler searching the 3D Delaunay triangulation
+// of the boundary depends on where its cells lie in memory: this mesh's 85 holes got 9,468 to 9,508 triangles.)
+TEST(Repair, HoleFillingDoesNotDependOnTheHeap)
+{
+    const PolygonMesh input = io::read_mesh(test::data_path("bad_broken_multicomp.ply"));
+    const RepairResult first = repair_mesh(input);
+    ASSERT_GT(first.holes_filled, 10);
+    std::mt19937 rng(7);
+    std::vector<std::unique_ptr<char[]>> held;
+    for (int i = 0; i < 4000; ++i) {
+        held.emplace_back(new char[std::uniform_int_distribution<int>(16, 4096)(rng)]);
+        if (i % 3 == 0)
+            held[std::uniform_int_distribution<std::size_t>(0, held.size() - 1)(rng)].reset();
+    }
+    const RepairResult second = repair_mesh(input);
+    EXPECT_EQ(second.hole_faces_added, first.hole_faces_added);
+    EXPECT_EQ(second.orientation_flips, first.orientation_flips);
+    EXPECT_EQ(second.mesh.faces, first.mesh.faces);
+    EXPECT_EQ(second.mesh.points, first.mesh.points);
 }
 
 TEST(Repair, ComponentsOfNegligibleAreaAreDroppedAndReported)

@@ -185,7 +185,11 @@ private:
             }
             std::vector<Surface::Face_index> added;
             std::vector<Surface::Vertex_index> inner;
-            PMP::triangulate_refine_and_fair_hole(surface_, h, std::back_inserter(added), std::back_inserter(inner));
+            // The search over the boundary's own triangulations, not the 3D Delaunay one: that one's result
+            // depends on where the allocator put its cells (bad_broken_multicomp filled its holes with 9,468 to
+            // 9,508 triangles as malloc's settings changed), and a repair must give the same mesh every run.
+            PMP::triangulate_refine_and_fair_hole(surface_, h, std::back_inserter(added), std::back_inserter(inner),
+                                                  CGAL::parameters::use_delaunay_triangulation(false));
             if (added.empty()) {
                 ++result_.holes_kept;
                 continue;
