@@ -181,6 +181,10 @@ int run_remesh(const RemeshArgs& args)
                   << ", regular F/V " << std::round(row["regular_faces_pct"].get<double>()) << "% / "
                   << std::round(row["regular_vertices_pct"].get<double>()) << "%, max valence F/V "
                   << row["max_face_valence"] << " / " << row["max_vertex_valence"] << ", " << total << " s\n";
+    if (!args.quiet && res.faces_against_input > 0)
+        std::cerr << "warning: " << res.faces_against_input
+                  << " faces turn against the input's normal (their region's map to the plane folded); a smaller"
+                     " --delta or more --regions may avoid them\n";
     if (!args.stats_file.empty()) {
         add_stats(row, topology, in, res, args.input, total);
         std::ofstream(args.stats_file) << row.dump(2) << "\n";

@@ -136,5 +136,41 @@ TEST(SplitPinchedFaces, StitchedFaceTouchingItselfIsSplitInItsPlane)
     EXPECT_EQ(d.inconsistent_orientation_edges, 0);
 }
 
+/// The faces that have the side a b (either way).
+int faces_on_side(const PolygonMesh& m, int a, int b)
+{
+    int n = 0;
+    for (const auto& f : m.faces)
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            const int s = f[i], t = f[(i + 1) % f.size()];
+            if ((s == a && t == b) || (s == b && t == a))
+                ++n;
+        }
+    return n;
+}
+
+TEST(SplitPinchedFaces, NoChordDoublesAnEdgeOtherFacesHave)
+{
+    // The pinched square with its hole (0 5 4) in z = 0: the chords 1-4 and 3-5 are the shortest (both sqrt 5), and
+    // 1-4 is tried first. Another face already has the side 1-4; a chord there would give that edge three faces.
+    PolygonMesh m;
+    for (const Vec3& p : {Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(4, 4, 0), Vec3(0, 4, 0), Vec3(2, 1, 0), Vec3(1, 2, 0),
+                          Vec3(3, 0.5, 3)})
+        m.points.push_back(p);
+    m.faces = {{0, 1, 2, 3, 0, 5, 4}, {0, 4, 5}, {1, 6, 4}};
+    ASSERT_EQ(faces_on_side(m, 1, 4), 1);
+    const double before = doubled_vector_area(m.points, m.faces[0]).norm();
+    EXPECT_EQ(split_pinched_faces(m), 1);
+    ASSERT_EQ(m.faces.size(), 4u);
+    EXPECT_EQ(faces_on_side(m, 1, 4), 1) << "the chord doubled the side 1-4";
+    EXPECT_EQ(faces_on_side(m, 3, 5), 2) << "the other shortest chord, 3-5, splits the face";
+    double after = 0.0;
+    for (const std::size_t f : {std::size_t{0}, std::size_t{3}}) {
+        EXPECT_EQ(std::set<int>(m.faces[f].begin(), m.faces[f].end()).size(), m.faces[f].size());
+        after += doubled_vector_area(m.points, m.faces[f]).norm();
+    }
+    EXPECT_NEAR(after, before, 1e-12);
+}
+
 } // namespace
 } // namespace remesh

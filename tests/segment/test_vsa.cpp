@@ -191,6 +191,31 @@ TEST(Vsa, SplittingARegionKeepsTheOthers)
     EXPECT_THROW(split_regions(mesh, short_labels, regions, options), InvalidInput);
 }
 
+TEST(Vsa, BisectingAFlatRegionHalvesItAcrossItsLongSide)
+{
+    // A flat 4 x 1 strip as one region: every normal is the same, so only geometry can cut it. The cut runs
+    // across the long side through the area centroid: each half lies on one side of x = 2 and has half the area.
+    const TriMesh mesh = build_trimesh(test::make_grid(16, 4, 4.0, 1.0));
+    Segmentation one;
+    one.face_region.assign(mesh.n_faces(), 0);
+    one.num_regions = 1;
+    const std::vector<int> regions{0};
+    const Segmentation halves = bisect_regions(mesh, one, regions);
+    ASSERT_EQ(halves.num_regions, 2);
+    expect_partition(mesh, halves);
+    expect_disks(mesh, halves);
+    double area[2] = {0, 0};
+    for (auto f : mesh.faces()) {
+        const int r = halves.face_region[f.idx()];
+        const double x = mesh.calc_face_centroid(f)[0];
+        EXPECT_TRUE(r == 0 ? x < 2.0 : x > 2.0) << "face " << f.idx() << " at x = " << x << " in region " << r;
+        area[r] += mesh.calc_face_area(f);
+    }
+    EXPECT_NEAR(area[0], 2.0, 1e-9);
+    EXPECT_NEAR(area[1], 2.0, 1e-9);
+    EXPECT_THROW(bisect_regions(mesh, one, std::vector<int>{3}), InvalidInput);
+}
+
 // Faces with exactly one neighbour in their own region and two in one other region (teeth).
 int count_teeth(const TriMesh& mesh, const std::vector<int>& labels)
 {

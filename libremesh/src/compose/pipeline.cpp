@@ -256,17 +256,22 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
     // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
     // in 3D: it is split in two and everything from the graph on is computed again.
     for (int round = 0; !options.segmentation && round < options.experimental.max_flatness_splits; ++round) {
-        std::vector<int> bent;
+        std::vector<int> bent, unmapped;
         for (const RegionParam& p : res.param.params)
-            if (p.angle_distortion > options.experimental.max_angle_distortion)
+            if (!p.embedding) // no one-to-one map: halved, whatever its normals say
+                unmapped.push_back(p.region);
+            else if (p.angle_distortion > options.experimental.max_angle_distortion)
                 bent.push_back(p.region);
-        if (bent.empty())
+        if (bent.empty() && unmapped.empty())
             break;
         const auto t = Clock::now();
         VsaOptions vsa = options.vsa;
         vsa.seed = options.seed;
-        res.segmentation = split_regions(input, res.segmentation, bent, vsa);
-        res.regions_split_for_flatness += static_cast<int>(bent.size());
+        if (!bent.empty())
+            res.segmentation = split_regions(input, res.segmentation, bent, vsa);
+        if (!unmapped.empty())
+            res.segmentation = bisect_regions(input, res.segmentation, unmapped, vsa);
+        res.regions_split_for_flatness += static_cast<int>(bent.size() + unmapped.size());
         res.times.segmentation_s += seconds_since(t);
         const std::vector<RegionParam> earlier = std::move(res.param.params); // regions left whole keep their map
         popt.reuse = earlier;
@@ -436,6 +441,10 @@ RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& o
         const std::vector<LiftedRegion> lifted = lift_regions(input, options, res);
         stitch_mesh(input, options, spacing, lifted, res);
         reduce_irregular_elements(input, options, spacing, res);
+        // The stitch checked its mesh; the splits and edits after it must keep it a manifold: never hand one back that is not.
+        if (const int bad = count_non_manifold_edges(res.mesh); bad > 0)
+            throw TopologyError("the remeshed surface has " + std::to_string(bad) +
+                                " non-manifold or inconsistently oriented edges after the splits and edits that follow the stitching");
 #ifdef REMESH_CHECK_INVARIANTS
         check_feature_edges(res.mesh, "remesh");
 #endif

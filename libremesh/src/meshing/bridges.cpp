@@ -3,8 +3,10 @@
 
 #include "remesh/core/math.h"
 
+#include <cstdint>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace remesh {
 namespace {
@@ -20,6 +22,31 @@ double doubled_area_2d(const Uv& uv, const std::vector<int>& face)
 }
 
 using FacePair = std::optional<std::pair<std::vector<int>, std::vector<int>>>;
+
+/// The edges of a mesh by their end points (either order), so that a chord never doubles an edge that other faces
+/// already share: that edge would then have three or four faces.
+class EdgeSet {
+public:
+    explicit EdgeSet(const std::vector<std::vector<int>>& faces)
+    {
+        for (const auto& face : faces)
+            for (std::size_t i = 0; i < face.size(); ++i)
+                insert(face[i], face[(i + 1) % face.size()]);
+    }
+    bool contains(int a, int b) const { return keys_.count(key(a, b)) > 0; }
+    void insert(int a, int b) { keys_.insert(key(a, b)); }
+
+private:
+    static std::uint64_t key(int a, int b)
+    {
+        const auto lo = static_cast<std::uint32_t>(std::min(a, b)), hi = static_cast<std::uint32_t>(std::max(a, b));
+        return (std::uint64_t{lo} << 32) | hi;
+    }
+    std::unordered_set<std::uint64_t> keys_;
+};
+
+/// Whether a chord p q may be added: not where `edges` (if given) already has an edge.
+bool chord_is_new(const EdgeSet* edges, int p, int q) { return !edges || !edges->contains(p, q); }
 
 /// Whether the open segments p q and r s cross (touching at an end point does not count).
 bool segments_cross(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s)
@@ -56,7 +83,7 @@ std::optional<std::pair<int, int>> find_bridge(const std::vector<int>& face)
 
 /// Two simple polygons for a bridged face, or nothing when no chord fits.
 template <typename Uv>
-FacePair split_at_bridge(const Uv& uv, const std::vector<int>& face, int i, int j)
+FacePair split_at_bridge(const Uv& uv, const std::vector<int>& face, int i, int j, const EdgeSet* edges)
 {
     const int n = static_cast<int>(face.size());
     // The cycle is a O[1..] a b I[1..] b (a): outer loop O from a, inner loop I from b, the bridge a - b twice.
@@ -74,7 +101,7 @@ FacePair split_at_bridge(const Uv& uv, const std::vector<int>& face, int i, int 
     for (int x = 1; x < ko; ++x)
         for (int y = 1; y < ki; ++y) {
             const int o = outer[x], in = inner[y];
-            if (o == in)
+            if (o == in || !chord_is_new(edges, o, in))
                 continue;
             const double length = (uv(o) - uv(in)).norm();
             if (!(length < best_length))
@@ -109,7 +136,7 @@ std::optional<std::pair<int, int>> find_pinch(const std::vector<int>& face)
 /// Two simple polygons for a face that touches itself at one vertex v (v A v B: a hole whose boundary meets the
 /// outer one at v), by the shortest chord from A to B that crosses none of its sides, or nothing.
 template <typename Uv>
-FacePair split_at_pinch(const Uv& uv, const std::vector<int>& face, int i, int j)
+FacePair split_at_pinch(const Uv& uv, const std::vector<int>& face, int i, int j, const EdgeSet* edges)
 {
     const int n = static_cast<int>(face.size());
     const int v = face[i];
@@ -122,7 +149,7 @@ FacePair split_at_pinch(const Uv& uv, const std::vector<int>& face, int i, int j
         for (std::size_t y = 0; y < b.size(); ++y) {
             const int p = a[x], q = b[y];
             const double length = (uv(p) - uv(q)).norm();
-            if (p == q || p == v || q == v || !(length < best_length))
+            if (p == q || p == v || q == v || !(length < best_length) || !chord_is_new(edges, p, q))
                 continue;
             if (chord_crosses_a_side(uv, face, p, q))
                 continue;
@@ -141,20 +168,42 @@ FacePair split_at_pinch(const Uv& uv, const std::vector<int>& face, int i, int j
     return best;
 }
 
+/// The chord that split `face` into `parts`: the side of the first part that is no side of the face.
+std::pair<int, int> chord_of(const std::vector<int>& face, const std::pair<std::vector<int>, std::vector<int>>& parts)
+{
+    const auto is_side = [&](int a, int b) {
+        for (std::size_t k = 0; k < face.size(); ++k) {
+            const int s = face[k], t = face[(k + 1) % face.size()];
+            if ((s == a && t == b) || (s == b && t == a))
+                return true;
+        }
+        return false;
+    };
+    const std::vector<int>& first = parts.first;
+    for (std::size_t k = 0; k < first.size(); ++k)
+        if (!is_side(first[k], first[(k + 1) % first.size()]))
+            return {first[k], first[(k + 1) % first.size()]};
+    return {first.front(), first.back()};
+}
+
 /// Splits faces[f] until it visits no vertex twice (or no chord fits); returns the chords added, the new parts at
-/// the end of faces.
+/// the end of faces. With `edges`, no chord doubles an edge in it, and every chord added is put in it.
 template <typename Uv>
-int split_face(std::vector<std::vector<int>>& faces, std::size_t f, const Uv& uv)
+int split_face(std::vector<std::vector<int>>& faces, std::size_t f, const Uv& uv, EdgeSet* edges = nullptr)
 {
     int chords = 0;
     while (true) { // a face of several holes has a bridge or pinch for each
         FacePair parts;
         if (const auto bridge = find_bridge(faces[f]))
-            parts = split_at_bridge(uv, faces[f], bridge->first, bridge->second);
+            parts = split_at_bridge(uv, faces[f], bridge->first, bridge->second, edges);
         else if (const auto pinch = find_pinch(faces[f]))
-            parts = split_at_pinch(uv, faces[f], pinch->first, pinch->second);
+            parts = split_at_pinch(uv, faces[f], pinch->first, pinch->second, edges);
         if (!parts)
             return chords;
+        if (edges) {
+            const auto [a, b] = chord_of(faces[f], *parts);
+            edges->insert(a, b);
+        }
         faces[f] = std::move(parts->first);
         faces.push_back(std::move(parts->second));
         ++chords;
@@ -163,7 +212,7 @@ int split_face(std::vector<std::vector<int>>& faces, std::size_t f, const Uv& uv
 
 /// For a face too far from planar for a chord test in its plane: the shortest chord in 3D between the two loops at
 /// its first pinch, each part with three vertices at least (combinatorially a split; the parts may be bent).
-FacePair split_at_pinch_3d(const std::vector<Vec3>& points, const std::vector<int>& face)
+FacePair split_at_pinch_3d(const std::vector<Vec3>& points, const std::vector<int>& face, const EdgeSet& edges)
 {
     const auto pinch = find_pinch(face);
     if (!pinch)
@@ -176,7 +225,7 @@ FacePair split_at_pinch_3d(const std::vector<Vec3>& points, const std::vector<in
         for (int k = j + 1; k < i + n; ++k) {
             const int p = face[x], q = face[k % n];
             const double length = (points[p] - points[q]).norm();
-            if (p == q || !(length < best_length))
+            if (p == q || !(length < best_length) || edges.contains(p, q))
                 continue;
             std::vector<int> first, second;
             for (int t = x; t != k; ++t) // p ... v ... q
@@ -207,6 +256,7 @@ int split_bridged_faces(RegionMesh2D& mesh)
 int split_pinched_faces(PolygonMesh& mesh)
 {
     int chords = 0;
+    EdgeSet edges(mesh.faces);
     const bool regions = mesh.face_region.size() == mesh.faces.size();
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
         if (!find_pinch(mesh.faces[f]))
@@ -220,11 +270,13 @@ int split_pinched_faces(PolygonMesh& mesh)
             std::unordered_map<int, Vec2> plane;
             for (int p : mesh.faces[f])
                 plane[p] = Vec2((mesh.points[p] - origin).dot(u), (mesh.points[p] - origin).dot(v));
-            chords += split_face(mesh.faces, f, [&](int p) -> const Vec2& { return plane.at(p); });
+            chords += split_face(mesh.faces, f, [&](int p) -> const Vec2& { return plane.at(p); }, &edges);
         }
         // What no chord in the plane could split (a face bent too far from its plane) is split in 3D.
         for (std::size_t g = f; g < mesh.faces.size(); g = g == f ? before : g + 1) { // the face and its new parts
-            while (auto parts = split_at_pinch_3d(mesh.points, mesh.faces[g])) {
+            while (auto parts = split_at_pinch_3d(mesh.points, mesh.faces[g], edges)) {
+                const auto [a, b] = chord_of(mesh.faces[g], *parts);
+                edges.insert(a, b);
                 mesh.faces[g] = std::move(parts->first);
                 mesh.faces.push_back(std::move(parts->second));
                 ++chords;

@@ -305,6 +305,7 @@ int VsaSegmenter::split_non_disks() { return impl_->split_non_disks(); }
 int VsaSegmenter::smooth_boundaries() { return impl_->smooth_boundaries(); }
 void VsaSegmenter::assign(const std::vector<int>& face_region, int num_regions) { impl_->assign(face_region, num_regions); }
 int VsaSegmenter::split_regions(std::span<const int> regions) { return impl_->split_regions(regions); }
+int VsaSegmenter::bisect_regions(std::span<const int> regions) { return impl_->bisect_regions(regions); }
 const std::vector<int>& VsaSegmenter::labels() const { return impl_->labels(); }
 int VsaSegmenter::num_regions() const { return impl_->num_regions(); }
 double VsaSegmenter::energy() const { return impl_->energy(); }

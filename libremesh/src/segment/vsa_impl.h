@@ -77,6 +77,7 @@ public:
     int smooth_boundaries();
     void assign(const std::vector<int>& face_region, int num_regions);
     int split_regions(std::span<const int> regions);
+    int bisect_regions(std::span<const int> regions);
 
     const std::vector<int>& labels() const { return labels_; }
     int num_regions() const { return regions_; }
@@ -119,6 +120,7 @@ private:
                     const std::vector<double>& areas) const;
     void split_region(int region, int best);
     void label_unreached_parts();
+    void separate_disconnected_parts();
 
     const TriMesh& mesh_;
     VsaOptions options_;

@@ -3,6 +3,8 @@
 
 #include "remesh/core/errors.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -190,13 +192,90 @@ int VsaSegmenter::Impl::split_regions(std::span<const int> regions)
     return regions_split_ - before;
 }
 
-Segmentation split_regions(const TriMesh& mesh, const Segmentation& segmentation, std::span<const int> regions,
-                           VsaOptions options)
+// Every part of a region not connected through edges to the region's first face becomes a region of its own.
+void VsaSegmenter::Impl::separate_disconnected_parts()
+{
+    std::vector<char> seen(regions_, 0), reached(faces_.size(), 0);
+    std::vector<int> stack;
+    for (int f = 0; f < faces_.size(); ++f) {
+        const int r = labels_[f];
+        if (seen[r])
+            continue;
+        seen[r] = 1;
+        reached[f] = 1;
+        stack.assign(1, f);
+        while (!stack.empty()) {
+            const int g = stack.back();
+            stack.pop_back();
+            for (int h : faces_.adjacent[g])
+                if (h >= 0 && !reached[h] && labels_[h] == r) {
+                    reached[h] = 1;
+                    stack.push_back(h);
+                }
+        }
+    }
+    for (int f = 0; f < faces_.size(); ++f)
+        if (!reached[f])
+            unlabel(f);
+    label_unreached_parts();
+}
+
+int VsaSegmenter::Impl::bisect_regions(std::span<const int> regions)
+{
+    if (regions_ == 0)
+        seed();
+    const int before = regions_;
+    for (int r : regions) {
+        if (r < 0 || r >= before)
+            throw InvalidInput("VsaSegmenter::bisect_regions: no region " + std::to_string(r) + " among " +
+                               std::to_string(before));
+        double area = 0.0;
+        Vec3 centre = Vec3::Zero();
+        for (int f = 0; f < faces_.size(); ++f)
+            if (labels_[f] == r) {
+                area += faces_.area[f];
+                centre += faces_.area[f] * faces_.centroid[f];
+            }
+        if (!(area > 0.0))
+            continue;
+        centre /= area;
+        Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+        for (int f = 0; f < faces_.size(); ++f)
+            if (labels_[f] == r) {
+                const Vec3 d = faces_.centroid[f] - centre;
+                scatter += faces_.area[f] * d * d.transpose();
+            }
+        const Vec3 axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
+        const int added = regions_;
+        bool any = false;
+        for (int f = 0; f < faces_.size(); ++f)
+            if (labels_[f] == r && (faces_.centroid[f] - centre).dot(axis) > 0.0) {
+                labels_[f] = added;
+                any = true;
+            }
+        if (!any)
+            continue;
+        proxies_.push_back(proxies_[r]);
+        ++regions_;
+        ++regions_split_;
+    }
+    separate_disconnected_parts();
+    fit_proxies();
+    energy_ = compute_energy();
+    if (options_.split_non_disks)
+        split_non_disks();
+    return regions_ - before;
+}
+
+namespace {
+
+template <typename Reshape>
+Segmentation reshaped(const TriMesh& mesh, const Segmentation& segmentation, VsaOptions options, const Reshape& reshape)
 {
     options.regions = std::max(1, std::min(segmentation.num_regions, static_cast<int>(mesh.n_faces())));
     VsaSegmenter vsa(mesh, options);
     vsa.assign(segmentation.face_region, segmentation.num_regions);
-    vsa.split_regions(regions);
+    reshape(vsa);
     Segmentation s = vsa.result();
     s.iterations = segmentation.iterations;
     s.teleports_tried = segmentation.teleports_tried;
@@ -204,6 +283,20 @@ Segmentation split_regions(const TriMesh& mesh, const Segmentation& segmentation
     s.regions_split += segmentation.regions_split;
     s.faces_smoothed += segmentation.faces_smoothed;
     return s;
+}
+
+} // namespace
+
+Segmentation split_regions(const TriMesh& mesh, const Segmentation& segmentation, std::span<const int> regions,
+                           VsaOptions options)
+{
+    return reshaped(mesh, segmentation, std::move(options), [&](VsaSegmenter& vsa) { vsa.split_regions(regions); });
+}
+
+Segmentation bisect_regions(const TriMesh& mesh, const Segmentation& segmentation, std::span<const int> regions,
+                            VsaOptions options)
+{
+    return reshaped(mesh, segmentation, std::move(options), [&](VsaSegmenter& vsa) { vsa.bisect_regions(regions); });
 }
 
 } // namespace remesh

@@ -77,6 +77,11 @@ public:
     /// worst), then every region that is no longer a disk (with split_non_disks). The other regions keep their
     /// index; the new ones are appended. Returns the number of splits. Throws InvalidInput for an unknown region.
     int split_regions(std::span<const int> regions);
+    /// Cuts each listed region in two by the plane through its area centroid across its longest extent (the
+    /// principal axis of its face centroids); every part left unconnected becomes a region of its own, then every
+    /// region that is no longer a disk is split (split_non_disks). Unlike split_regions this halves a region
+    /// whatever its normals: it is used on regions that no map to the plane embeds. Returns the regions added.
+    int bisect_regions(std::span<const int> regions);
 
     const std::vector<int>& labels() const;
     int num_regions() const;
@@ -100,6 +105,11 @@ Segmentation segment_vsa(const TriMesh& mesh, const VsaOptions& options = {});
 /// too far from flat to be mapped to the plane. Indices of the other regions are kept.
 Segmentation split_regions(const TriMesh& mesh, const Segmentation& segmentation, std::span<const int> regions,
                            VsaOptions options = {});
+
+/// `segmentation` with the listed regions bisected as VsaSegmenter::bisect_regions does. Indices of the other
+/// regions are kept.
+Segmentation bisect_regions(const TriMesh& mesh, const Segmentation& segmentation, std::span<const int> regions,
+                            VsaOptions options = {});
 
 /// The L2,1 energy of a labeling (independent of how it was produced).
 double l21_energy(const TriMesh& mesh, const std::vector<int>& face_region, int num_regions);
