@@ -256,12 +256,17 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
     // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
     // in 3D: it is split in two and everything from the graph on is computed again.
     for (int round = 0; !options.segmentation && round < options.experimental.max_flatness_splits; ++round) {
+        // A region without a one-to-one map, or one whose LSCM map failed and whose mean-value replacement is
+        // too distorted, is halved whatever its normals say (split by them, such regions, a plate with walls
+        // around holes, lost a few faces a round); one too far from flat otherwise is split by its normals.
         std::vector<int> bent, unmapped;
-        for (const RegionParam& p : res.param.params)
-            if (!p.embedding) // no one-to-one map: halved, whatever its normals say
+        for (const RegionParam& p : res.param.params) {
+            const bool distorted = p.angle_distortion > options.experimental.max_angle_distortion;
+            if (!p.embedding || (p.fallback && distorted))
                 unmapped.push_back(p.region);
-            else if (p.angle_distortion > options.experimental.max_angle_distortion)
+            else if (distorted)
                 bent.push_back(p.region);
+        }
         if (bent.empty() && unmapped.empty())
             break;
         const auto t = Clock::now();
