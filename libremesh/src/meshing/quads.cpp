@@ -126,6 +126,10 @@ constexpr double kMaxMove = 0.5;
 /// ... and its candidate lies within this times that length of the surface (farther: it cuts across a crease).
 constexpr double kMaxOffSurface = 0.05;
 
+/// A quad whose scaled Jacobian is at most this has a corner within 0.06 degrees of straight (or folded): as good as
+/// degenerate for a solver, so it counts as not convex (chassis_upright's all-quad mesh kept one at 2e-15).
+constexpr double kDegenerateScaledJacobian = 1e-3;
+
 /// How a point may move in the relaxation.
 enum class Freedom { fixed, feature_corner, along_feature, on_surface };
 
@@ -259,8 +263,8 @@ private:
         const double before = worst_around(v, mesh_.points[v]);
         if (before >= good_)
             return false;
-        // A point of a feature leaves it only to mend a quad that is not convex, and then only a little.
-        const bool untangle = t_.freedom[v] != Freedom::on_surface && before <= 0.0;
+        // A point of a feature leaves it only to mend a quad that is not convex (or nearly degenerate), and then only a little.
+        const bool untangle = t_.freedom[v] != Freedom::on_surface && before <= kDegenerateScaledJacobian;
         if (t_.freedom[v] == Freedom::feature_corner && !untangle)
             return false;
         std::vector<Vec3> candidates = rescue_positions(v, untangle);
@@ -301,7 +305,8 @@ int count_non_convex(const PolygonMesh& mesh)
 {
     int count = 0;
     for (const std::vector<int>& q : mesh.faces)
-        if (q.size() == 4 && !(quad_scaled_jacobian(mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[2]], mesh.points[q[3]]) > 0.0))
+        if (q.size() == 4 && !(quad_scaled_jacobian(mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[2]], mesh.points[q[3]]) >
+                               kDegenerateScaledJacobian))
             ++count;
     return count;
 }

@@ -30,7 +30,7 @@ struct QuadSplitResult {
     int faces_split = 0;      ///< faces of the mesh before the split (each gives as many quads as it has sides)
     int odd_centres = 0;      ///< centres of faces of other than 4 sides: the split's irregular vertices
     int moves = 0;            ///< relaxation moves kept
-    int non_convex_quads = 0; ///< quads left with a scaled Jacobian <= 0 after the relaxation
+    int non_convex_quads = 0; ///< quads left not convex or nearly degenerate (scaled Jacobian <= 1e-3) after the relaxation
 };
 
 /// Splits every face of n sides into n quads (its centre joined to the midpoints of its sides, as a Catmull-Clark
