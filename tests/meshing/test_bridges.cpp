@@ -1,10 +1,13 @@
 // Tests of the splitting of faces that visit a vertex twice (split_bridged_faces, split_pinched_faces), against independent counts of the faces, their areas and their sides (paper Section 7).
+#include "remesh/core/errors.h"
 #include "remesh/io/validate.h"
 #include "remesh/meshing/meshing.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 
 namespace remesh {
@@ -170,6 +173,43 @@ TEST(SplitPinchedFaces, NoChordDoublesAnEdgeOtherFacesHave)
         after += doubled_vector_area(m.points, m.faces[f]).norm();
     }
     EXPECT_NEAR(after, before, 1e-12);
+}
+
+TEST(SplitLargeFaces, AFaceOfTwelveSidesBecomesFacesOfAtMostEight)
+{
+    // A regular 12-gon in a tilted plane, and a triangle on one of its chords (0-6, the one that halves it) so that
+    // the split must take another.
+    PolygonMesh m;
+    const Vec3 u = Vec3(1, 0, 1).normalized(), v(0, 1, 0);
+    std::vector<int> face;
+    for (int k = 0; k < 12; ++k) {
+        const double t = 2.0 * std::numbers::pi * k / 12;
+        m.points.push_back(std::cos(t) * u + std::sin(t) * v);
+        face.push_back(k);
+    }
+    m.points.push_back(Vec3(0, 0, 5));
+    m.faces = {face, {6, 0, 12}};
+    m.face_region = {3, 4};
+    const Vec3 before = doubled_vector_area(m.points, m.faces[0]);
+    const int chords = split_large_faces(m, 8);
+    EXPECT_GE(chords, 1);
+    ASSERT_EQ(m.faces.size(), static_cast<std::size_t>(2 + chords));
+    EXPECT_EQ(faces_on_side(m, 0, 6), 1) << "a chord doubled the side of the other face";
+    Vec3 after = Vec3::Zero();
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (f == 1)
+            continue;
+        EXPECT_LE(m.faces[f].size(), 8u);
+        EXPECT_EQ(std::set<int>(m.faces[f].begin(), m.faces[f].end()).size(), m.faces[f].size());
+        EXPECT_GT(doubled_vector_area(m.points, m.faces[f]).dot(before), 0.0) << "a part turned over";
+        EXPECT_EQ(m.face_region[f], 3);
+        after += doubled_vector_area(m.points, m.faces[f]);
+    }
+    EXPECT_LT((after - before).norm(), 1e-12);
+    const io::MeshDiagnosis d = io::validate(m);
+    EXPECT_EQ(d.non_manifold_edges, 0);
+    EXPECT_EQ(d.inconsistent_orientation_edges, 0);
+    EXPECT_THROW(split_large_faces(m, 2), InvalidInput);
 }
 
 } // namespace

@@ -85,7 +85,7 @@ TEST(Sweep, EveryCleanMeshAtFourSpacingsGivesAClosedManifoldWithoutInvertedQuads
 TEST(Sweep, EveryBrokenMeshIsRepairedAndRemeshedCloseToItsInput)
 {
     // Known open failure of the pipeline on a repaired mesh, left out until it is fixed: bad_thingi37989_nonmanifold,
-    // repaired into 100 sheets, comes out a closed manifold but 4.4% of its diagonal from the input (thin walls and
+    // repaired into 100 sheets, comes out a closed manifold but 3.1% of its diagonal from the input (thin walls and
     // plates with holes at 5% spacing). The 202K-face dragon is measured by scripts/repair-table.
     std::vector<std::string> files = manifest_files({"bad-input"});
     ASSERT_GE(files.size(), 8u);

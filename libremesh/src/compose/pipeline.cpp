@@ -63,6 +63,8 @@ void detail::check_remesh_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("experimental.defect_surface_tolerance must be positive");
     if (!(o.experimental.max_angle_distortion > 0.0) || o.experimental.max_flatness_splits < 0)
         throw InvalidInput("experimental.max_angle_distortion must be positive and experimental.max_flatness_splits not negative");
+    if (o.experimental.max_face_sides != 0 && o.experimental.max_face_sides < 3)
+        throw InvalidInput("experimental.max_face_sides must be 0 (no split) or at least 3");
     // Squared lengths and areas reach the fourth power of the size and more: outside [1e-50, 1e50] they overflow or
     // lose all precision (a coordinate of 1e308 made every face's area infinite and left faces unlabelled).
     const double diagonal = bounding_box_diagonal(input);
@@ -446,6 +448,8 @@ RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& o
         const std::vector<LiftedRegion> lifted = lift_regions(input, options, res);
         stitch_mesh(input, options, spacing, lifted, res);
         reduce_irregular_elements(input, options, spacing, res);
+        if (options.experimental.max_face_sides > 0)
+            res.large_faces_split = split_large_faces(res.mesh, options.experimental.max_face_sides);
         // The stitch checked its mesh; the splits and edits after it must keep it a manifold: never hand one back that is not.
         if (const int bad = count_non_manifold_edges(res.mesh); bad > 0)
             throw TopologyError("the remeshed surface has " + std::to_string(bad) +

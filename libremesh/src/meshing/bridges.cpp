@@ -1,10 +1,13 @@
-// Splitting of region faces that visit a vertex twice (an annulus left unconnected by the curve selection: a bridge, or a hole touching the outer boundary) into simple polygons, before lifting (paper Section 7).
+// Splitting of faces that visit a vertex twice (an annulus left unconnected by the curve selection: a bridge, or a hole touching the outer boundary) into simple polygons, before lifting and after stitching, and of faces of many sides (paper Section 7).
 #include "remesh/meshing/bridges.h"
 
+#include "remesh/core/errors.h"
 #include "remesh/core/math.h"
 
 #include <cstdint>
+#include <cstdlib>
 #include <optional>
+#include <string>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -242,6 +245,38 @@ FacePair split_at_pinch_3d(const std::vector<Vec3>& points, const std::vector<in
     return best;
 }
 
+/// Splits a simple face of more than max_sides vertices in two by the chord that halves its vertices most evenly
+/// (then the shortest), crossing none of its sides, leaving both parts counter-clockwise in the plane, and not on an
+/// edge of `edges`; nothing where no chord fits.
+template <typename Uv>
+FacePair split_large(const Uv& uv, const std::vector<int>& face, const EdgeSet& edges)
+{
+    const int n = static_cast<int>(face.size());
+    FacePair best;
+    int best_imbalance = n;
+    double best_length = kInf;
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 2; j < n; ++j) {
+            if (i == 0 && j == n - 1)
+                continue; // a side, not a chord
+            const int p = face[i], q = face[j];
+            const int imbalance = std::abs((j - i + 1) - (n - (j - i) + 1));
+            const double length = (uv(p) - uv(q)).norm();
+            if (imbalance > best_imbalance || (imbalance == best_imbalance && !(length < best_length)))
+                continue;
+            if (edges.contains(p, q) || chord_crosses_a_side(uv, face, p, q))
+                continue;
+            std::vector<int> first(face.begin() + i, face.begin() + j + 1), second(face.begin() + j, face.end());
+            second.insert(second.end(), face.begin(), face.begin() + i + 1);
+            if (!(doubled_area_2d(uv, first) > 0.0) || !(doubled_area_2d(uv, second) > 0.0))
+                continue;
+            best_imbalance = imbalance;
+            best_length = length;
+            best.emplace(std::move(first), std::move(second));
+        }
+    return best;
+}
+
 } // namespace
 
 int split_bridged_faces(RegionMesh2D& mesh)
@@ -284,6 +319,38 @@ int split_pinched_faces(PolygonMesh& mesh)
         }
         if (regions)
             mesh.face_region.resize(mesh.faces.size(), mesh.face_region[f]);
+    }
+    return chords;
+}
+
+int split_large_faces(PolygonMesh& mesh, int max_sides)
+{
+    if (max_sides < 3)
+        throw InvalidInput("split_large_faces: max_sides must be at least 3, got " + std::to_string(max_sides));
+    int chords = 0;
+    EdgeSet edges(mesh.faces);
+    const bool regions = mesh.face_region.size() == mesh.faces.size();
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        while (static_cast<int>(mesh.faces[f].size()) > max_sides && !find_pinch(mesh.faces[f])) {
+            const Vec3 normal = doubled_vector_area(mesh.points, mesh.faces[f]).normalized();
+            if (!normal.allFinite())
+                break;
+            const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
+            const Vec3 origin = mesh.points[mesh.faces[f][0]];
+            std::unordered_map<int, Vec2> plane;
+            for (int p : mesh.faces[f])
+                plane[p] = Vec2((mesh.points[p] - origin).dot(u), (mesh.points[p] - origin).dot(v));
+            auto parts = split_large([&](int p) -> const Vec2& { return plane.at(p); }, mesh.faces[f], edges);
+            if (!parts)
+                break;
+            const auto [a, b] = chord_of(mesh.faces[f], *parts);
+            edges.insert(a, b);
+            mesh.faces[f] = std::move(parts->first);
+            mesh.faces.push_back(std::move(parts->second)); // split again when the loop reaches it
+            if (regions)
+                mesh.face_region.push_back(mesh.face_region[f]);
+            ++chords;
+        }
     }
     return chords;
 }

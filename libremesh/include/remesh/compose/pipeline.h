@@ -42,6 +42,8 @@ struct ExperimentalOptions {
     double max_angle_distortion = 1.0; ///< a VSA region whose map has a larger angle distortion (RegionParam) is too far
                                        ///< from flat: it is split in two and remapped
     int max_flatness_splits = 3;      ///< rounds of such splits (0 = never split)
+    int max_face_sides = 8;           ///< a face of more sides after the defect reduction (a region too thin for its curves)
+                                      ///< is split by chords until none has more (split_large_faces; 0 = never)
     double collapse_fraction = 0.1;   ///< output edges shorter than this times the sample spacing are collapsed (anchors a mesh edge apart)
 };
 
@@ -99,6 +101,7 @@ struct RemeshResult {
     int defect_shifts = 0;      ///< T-joints moved on and dissolved by reduce_defects (one output vertex fewer each)
     int defect_dissolved = 0;   ///< vertices of two edges dissolved by reduce_defects
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
+    int large_faces_split = 0;          ///< chords added to faces of more than experimental.max_face_sides sides
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)
     int components_remeshed_apart = 0;   ///< input components smaller or thinner than the sample spacing, remeshed on

@@ -1,4 +1,4 @@
-// Splitting faces that visit a vertex twice (bridges to unreached holes, pinches at anchors) into simple polygons, in the plane and after stitching (paper Section 7).
+// Splitting faces that visit a vertex twice (bridges to unreached holes, pinches at anchors) into simple polygons, in the plane and after stitching, and faces of many sides (paper Section 7).
 #pragma once
 
 #include "remesh/core/mesh.h"
@@ -18,5 +18,12 @@ int split_bridged_faces(RegionMesh2D& mesh);
 /// anchor (its hole meets its outer loop there) gives a face that visits that vertex twice in 3D only. New parts
 /// keep the face's region label. Returns the number of chords added.
 int split_pinched_faces(PolygonMesh& mesh);
+
+/// Splits every simple face of more than `max_sides` vertices (left where a region is too thin for the curves the
+/// sample spacing allows, and far from flat there) in its best-fit plane by the chord that halves its vertices most
+/// evenly, crossing none of its sides and on no edge of the mesh, until no part has more than `max_sides` vertices
+/// or no chord fits. New parts keep the face's region label. Returns the number of chords added; throws
+/// InvalidInput for max_sides < 3.
+int split_large_faces(PolygonMesh& mesh, int max_sides);
 
 } // namespace remesh
