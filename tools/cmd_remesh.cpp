@@ -184,8 +184,13 @@ int run_remesh(const RemeshArgs& args)
                   << row["max_face_valence"] << " / " << row["max_vertex_valence"] << ", " << total << " s\n";
     if (!args.quiet && res.faces_against_input > 0)
         std::cerr << "warning: " << res.faces_against_input
-                  << " faces turn against the input's normal (their region's map to the plane folded); a smaller"
+                  << (res.faces_against_input == 1 ? " face turns" : " faces turn")
+                  << " against the input's normal (their region's map to the plane folded); a smaller"
                      " --delta or more --regions may avoid them\n";
+    if (!args.quiet && res.quad_split.non_convex_quads > 0)
+        std::cerr << "warning: " << res.quad_split.non_convex_quads
+                  << (res.quad_split.non_convex_quads == 1 ? " quad is" : " quads are")
+                  << " not convex or nearly degenerate (scaled Jacobian <= 0.001)\n";
     if (!args.stats_file.empty()) {
         add_stats(row, topology, in, res, args.input, total);
         std::ofstream(args.stats_file) << row.dump(2) << "\n";
