@@ -252,6 +252,23 @@ TEST(Repair, CleanMeshIsLeftAsItIs)
     EXPECT_EQ(both.mesh.faces, two.faces);
 }
 
+TEST(Repair, TwoFacesOnTheSameVerticesAreNoCleanComponent)
+{
+    // A cube and, apart from it, a pillow of two triangles on the same three vertices: manifold and consistently
+    // oriented, but of zero volume, so the surface repair runs and removes the duplicate.
+    PolygonMesh input = make_cube(2);
+    const int base = static_cast<int>(input.points.size());
+    for (const Vec3& p : {Vec3(5, 0, 0), Vec3(6, 0, 0), Vec3(5, 1, 0)})
+        input.points.push_back(p);
+    input.faces.push_back({base, base + 1, base + 2});
+    input.faces.push_back({base, base + 2, base + 1});
+    ASSERT_TRUE(io::validate(input).is_clean_manifold());
+    const RepairResult r = repair_mesh(input);
+    EXPECT_TRUE(r.changed_surface());
+    EXPECT_GE(r.duplicate_faces_removed + r.components_removed, 1);
+    expect_oriented_manifold_triangles(r.mesh);
+}
+
 TEST(Repair, OneInsideOutComponentAmongCleanOnesIsTurned)
 {
     PolygonMesh inverted = make_cube(2);

@@ -277,6 +277,21 @@ FacePair split_large(const Uv& uv, const std::vector<int>& face, const EdgeSet& 
     return best;
 }
 
+/// The plane coordinates of a stitched face's points in its best-fit plane (Newell's normal, two axes across it,
+/// relative to its first corner), or nothing for a face without a normal.
+std::optional<std::unordered_map<int, Vec2>> face_in_its_plane(const PolygonMesh& mesh, const std::vector<int>& face)
+{
+    const Vec3 normal = doubled_vector_area(mesh.points, face).normalized();
+    if (!normal.allFinite())
+        return std::nullopt;
+    const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
+    const Vec3 origin = mesh.points[face[0]];
+    std::unordered_map<int, Vec2> plane;
+    for (int p : face)
+        plane[p] = Vec2((mesh.points[p] - origin).dot(u), (mesh.points[p] - origin).dot(v));
+    return plane;
+}
+
 } // namespace
 
 int split_bridged_faces(RegionMesh2D& mesh)
@@ -296,17 +311,9 @@ int split_pinched_faces(PolygonMesh& mesh)
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
         if (!find_pinch(mesh.faces[f]))
             continue;
-        // The face in its best-fit plane: Newell's normal, two axes across it, coordinates relative to a corner.
-        const Vec3 normal = doubled_vector_area(mesh.points, mesh.faces[f]).normalized();
         const std::size_t before = mesh.faces.size();
-        if (normal.allFinite()) {
-            const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
-            const Vec3 origin = mesh.points[mesh.faces[f][0]];
-            std::unordered_map<int, Vec2> plane;
-            for (int p : mesh.faces[f])
-                plane[p] = Vec2((mesh.points[p] - origin).dot(u), (mesh.points[p] - origin).dot(v));
-            chords += split_face(mesh.faces, f, [&](int p) -> const Vec2& { return plane.at(p); }, &edges);
-        }
+        if (const auto plane = face_in_its_plane(mesh, mesh.faces[f]))
+            chords += split_face(mesh.faces, f, [&](int p) -> const Vec2& { return plane->at(p); }, &edges);
         // What no chord in the plane could split (a face bent too far from its plane) is split in 3D.
         for (std::size_t g = f; g < mesh.faces.size(); g = g == f ? before : g + 1) { // the face and its new parts
             while (auto parts = split_at_pinch_3d(mesh.points, mesh.faces[g], edges)) {
@@ -332,15 +339,10 @@ int split_large_faces(PolygonMesh& mesh, int max_sides)
     const bool regions = mesh.face_region.size() == mesh.faces.size();
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
         while (static_cast<int>(mesh.faces[f].size()) > max_sides && !find_pinch(mesh.faces[f])) {
-            const Vec3 normal = doubled_vector_area(mesh.points, mesh.faces[f]).normalized();
-            if (!normal.allFinite())
+            const auto plane = face_in_its_plane(mesh, mesh.faces[f]);
+            if (!plane)
                 break;
-            const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u);
-            const Vec3 origin = mesh.points[mesh.faces[f][0]];
-            std::unordered_map<int, Vec2> plane;
-            for (int p : mesh.faces[f])
-                plane[p] = Vec2((mesh.points[p] - origin).dot(u), (mesh.points[p] - origin).dot(v));
-            auto parts = split_large([&](int p) -> const Vec2& { return plane.at(p); }, mesh.faces[f], edges);
+            auto parts = split_large([&](int p) -> const Vec2& { return plane->at(p); }, mesh.faces[f], edges);
             if (!parts)
                 break;
             const auto [a, b] = chord_of(mesh.faces[f], *parts);

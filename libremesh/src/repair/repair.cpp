@@ -21,7 +21,6 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
-#include <array>
 #include <numeric>
 #include <string>
 
@@ -293,21 +292,13 @@ void check_result(const PolygonMesh& mesh)
 }
 
 /// True where the surface repair could change nothing on this triangle mesh (cleaned, fan-triangulated): a closed,
-/// consistently oriented manifold (nothing to cut, stitch or fill) without two faces on the same three vertices,
-/// whose components all have at least the least area kept and enclose a positive volume. Sets `components`.
+/// consistently oriented manifold (nothing to cut, stitch or fill) whose components all have at least the least
+/// area kept and enclose a positive volume. Sets `components`. Two faces on the same three vertices need no test of
+/// their own: in a manifold they are a component by themselves, of zero volume.
 bool needs_no_surface_repair(const PolygonMesh& mesh, const RepairOptions& options, int& components)
 {
     const io::MeshDiagnosis d = io::validate(mesh);
     if (!d.is_clean_manifold() || d.boundary_edges > 0)
-        return false;
-    std::vector<std::array<int, 3>> sorted(mesh.faces.size());
-    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-        const auto& t = mesh.faces[f];
-        sorted[f] = {t[0], t[1], t[2]};
-        std::sort(sorted[f].begin(), sorted[f].end());
-    }
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
         return false;
     const int n = static_cast<int>(mesh.points.size());
     io::detail::UnionFind sets(n);

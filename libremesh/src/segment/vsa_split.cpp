@@ -225,31 +225,40 @@ int VsaSegmenter::Impl::bisect_regions(std::span<const int> regions)
     if (regions_ == 0)
         seed();
     const int before = regions_;
+    std::vector<int> slot(regions_, -1); // index into members of each listed region
+    std::vector<std::vector<int>> members;
     for (int r : regions) {
         if (r < 0 || r >= before)
             throw InvalidInput("VsaSegmenter::bisect_regions: no region " + std::to_string(r) + " among " +
                                std::to_string(before));
+        if (slot[r] < 0) {
+            slot[r] = static_cast<int>(members.size());
+            members.emplace_back();
+        }
+    }
+    for (int f = 0; f < faces_.size(); ++f)
+        if (slot[labels_[f]] >= 0)
+            members[slot[labels_[f]]].push_back(f);
+    for (const std::vector<int>& faces : members) {
         double area = 0.0;
         Vec3 centre = Vec3::Zero();
-        for (int f = 0; f < faces_.size(); ++f)
-            if (labels_[f] == r) {
-                area += faces_.area[f];
-                centre += faces_.area[f] * faces_.centroid[f];
-            }
+        for (int f : faces) {
+            area += faces_.area[f];
+            centre += faces_.area[f] * faces_.centroid[f];
+        }
         if (!(area > 0.0))
             continue;
         centre /= area;
         Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-        for (int f = 0; f < faces_.size(); ++f)
-            if (labels_[f] == r) {
-                const Vec3 d = faces_.centroid[f] - centre;
-                scatter += faces_.area[f] * d * d.transpose();
-            }
+        for (int f : faces) {
+            const Vec3 d = faces_.centroid[f] - centre;
+            scatter += faces_.area[f] * d * d.transpose();
+        }
         const Vec3 axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
-        const int added = regions_;
+        const int r = labels_[faces.front()], added = regions_;
         bool any = false;
-        for (int f = 0; f < faces_.size(); ++f)
-            if (labels_[f] == r && (faces_.centroid[f] - centre).dot(axis) > 0.0) {
+        for (int f : faces)
+            if ((faces_.centroid[f] - centre).dot(axis) > 0.0) {
                 labels_[f] = added;
                 any = true;
             }

@@ -101,6 +101,7 @@ struct RemeshResult {
     int defect_shifts = 0;      ///< T-joints moved on and dissolved by reduce_defects (one output vertex fewer each)
     int defect_dissolved = 0;   ///< vertices of two edges dissolved by reduce_defects
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
+                                        ///< or had no usable map (bisected)
     int large_faces_split = 0;          ///< chords added to faces of more than experimental.max_face_sides sides
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)
