@@ -186,6 +186,8 @@ const OptionTable<RO>& remesh_table()
         {"defect_prefer_quads", field<RO>([](RO& o) -> auto& { return o.experimental.defect_prefer_quads; })},
         {"max_angle_distortion", field<RO>([](RO& o) -> auto& { return o.experimental.max_angle_distortion; })},
         {"max_flatness_splits", field<RO>([](RO& o) -> auto& { return o.experimental.max_flatness_splits; })},
+        {"max_refine_rounds", field<RO>([](RO& o) -> auto& { return o.experimental.max_refine_rounds; })},
+        {"max_distance_fraction", field<RO>([](RO& o) -> auto& { return o.experimental.max_distance_fraction; })},
         {"collapse_fraction", field<RO>([](RO& o) -> auto& { return o.experimental.collapse_fraction; })},
         {"segmentation", field<RO>([](RO& o) -> auto& { return o.segmentation; })},
         {"smooth_boundaries", field<RO>([](RO& o) -> auto& { return o.vsa.smooth_boundaries; })},

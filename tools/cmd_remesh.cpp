@@ -128,6 +128,8 @@ void add_stats(nlohmann::json& row, const remesh::eval::TopologyStats& topology,
     row["defect_shifts"] = res.defect_shifts;             // T-joints moved on and dissolved
     row["defect_dissolved"] = res.defect_dissolved;       // vertices of two edges dissolved
     row["regions_split_for_flatness"] = res.regions_split_for_flatness; // VSA regions too far from flat to map
+    row["regions_bisected_for_stitch"] = res.regions_bisected_for_stitch; // regions whose meshes did not stitch
+    row["regions_bisected_for_distance"] = res.regions_bisected_for_distance; // regions too far from the input
     row["large_faces_split"] = res.large_faces_split;                   // chords added to faces of too many sides
     row["faces_against_input"] = res.faces_against_input; // faces turned against their region's input normal
     if (res.quad_split.faces_split > 0) // --quads-only: the split of the mesh at twice the spacing

@@ -55,6 +55,9 @@ std::vector<CLI::Option*> RemeshSettings::add_to(CLI::App* app)
     keep(app->add_option("--defect-tolerance", defect_tolerance,
                          "every face the defect reduction makes stays within this times the sample spacing of the stitched mesh"))
         ->check(CLI::PositiveNumber)->group(experimental);
+    keep(app->add_option("--refine-distance", refine_distance,
+                         "bisect and remesh the regions where the output and the input stray farther than this times the sample spacing from one another (0 = never)"))
+        ->check(CLI::NonNegativeNumber)->group(experimental);
     keep(app->add_flag("--no-prefer-quads", no_prefer_quads,
                        "defect reduction: no move that trades two triangles or pentagons for two irregular vertices (default: such a move is made, quads count first at an equal defect count)"))
         ->group(experimental);
@@ -90,6 +93,7 @@ remesh::RemeshOptions RemeshSettings::options() const
     opt.experimental.reduce_defects = !keep_defects;
     opt.experimental.defect_prefer_quads = !no_prefer_quads;
     opt.experimental.defect_surface_tolerance = defect_tolerance;
+    opt.experimental.max_distance_fraction = refine_distance;
     opt.experimental.anneal_rounds = anneal;
     opt.vsa.smooth_boundaries = !rough_boundaries;
     opt.seed = seed;

@@ -327,6 +327,31 @@ TEST(ComputeConstraints, ShortArcsGetTheirInnerSampleAndShortLoopsTheMinimumOnTh
     }
 }
 
+TEST(ComputeConstraints, TwoShortArcsBetweenTheSameAnchorsBothGetAnInnerSample)
+{
+    // Two arcs from (1/3, 0) to (2/3, 0) of a 3 x 1 grid of the unit square, the straight edge and the path over the top (the boundary of
+    // the middle square), at a spacing far above their lengths: alone each would be one piece, and the two would be
+    // the one output edge between the anchors. The loops are left out, so no loop minimum adds the samples. A third,
+    // unrelated short arc keeps its single piece.
+    const PolygonMesh grid = test::make_grid(3, 1);
+    const auto v = [](int i, int j) { return j * 4 + i; };
+    SegmentationGraph graph;
+    graph.anchors = {v(1, 0), v(2, 0), v(0, 0)};
+    graph.arcs.push_back({{v(1, 0), v(2, 0)}, 0, 1});
+    graph.arcs.push_back({{v(2, 0), v(2, 1), v(1, 1), v(1, 0)}, 0, 1});
+    graph.arcs.push_back({{v(0, 0), v(1, 0)}, 1, -1});
+    ConstraintOptions options;
+    options.delta = 5.0; // 7.1 units: the 2.3 units of the longer arc are below half of it, no inner sample of its own
+    const Constraints c = compute_constraints(build_trimesh(grid), graph, options);
+    ASSERT_EQ(c.arcs.size(), 3u);
+    EXPECT_EQ(c.arcs[0].samples.size(), 3u);
+    EXPECT_EQ(c.arcs[1].samples.size(), 3u);
+    EXPECT_EQ(c.arcs[2].samples.size(), 2u);
+    // The two arcs' inner samples are distinct points: the anchors are joined by two paths.
+    EXPECT_NE(c.arcs[0].samples[1], c.arcs[1].samples[1]);
+    EXPECT_GT((c.points[c.arcs[0].samples[1]] - c.points[c.arcs[1].samples[1]]).norm(), 0.5);
+}
+
 TEST(ComputeConstraints, RejectsNonPositiveSpacing)
 {
     const auto grid = test::make_two_halves(2, 2);

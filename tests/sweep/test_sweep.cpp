@@ -84,14 +84,10 @@ TEST(Sweep, EveryCleanMeshAtFourSpacingsGivesAClosedManifoldWithoutInvertedQuads
 
 TEST(Sweep, EveryBrokenMeshIsRepairedAndRemeshedCloseToItsInput)
 {
-    // Known open failure of the pipeline on a repaired mesh, left out until it is fixed: bad_thingi37989_nonmanifold,
-    // repaired into 100 sheets, comes out a closed manifold but 3.1% of its diagonal from the input (thin walls and
-    // plates with holes at 5% spacing). The 202K-face dragon is measured by scripts/repair-table.
+    // The 202K-face dragon is measured by scripts/repair-table.
     std::vector<std::string> files = manifest_files({"bad-input"});
     ASSERT_GE(files.size(), 8u);
     for (const std::string& file : files) {
-        if (file.rfind("bad_thingi37989", 0) == 0)
-            continue;
         SCOPED_TRACE(file);
         const PolygonMesh input = io::read_mesh(test::data_path(file));
         const RemeshResult r = remesh::remesh(input, RemeshOptions{});
@@ -103,6 +99,21 @@ TEST(Sweep, EveryBrokenMeshIsRepairedAndRemeshedCloseToItsInput)
         d.samples = 20000;
         const eval::DistanceStats distance = eval::measure_distances(r.mesh, input, d);
         EXPECT_LT(distance.percent(distance.hausdorff), 2.5);
+    }
+}
+
+TEST(Sweep, TheRepairedThingiAtFourSpacingsGivesAClosedManifoldWithoutInvertedQuads)
+{
+    // The broken mesh of most sheets (100 after the repair, thin walls, spikes, regions pinched at a vertex): at
+    // these spacings its regions' meshes did not stitch (two short arcs between the same anchors, selections that
+    // left holes) or a bisection left a region empty, until the refinement rounds and the sampling rule for such arcs.
+    const PolygonMesh input = io::read_mesh(test::data_path("bad_thingi37989_nonmanifold.ply"));
+    for (int percent : {3, 4, 7, 9}) {
+        SCOPED_TRACE("delta " + std::to_string(percent) + "%");
+        RemeshOptions options;
+        options.delta = percent / 100.0;
+        const RemeshResult r = remesh::remesh(input, options);
+        expect_oriented_manifold(r.mesh, true);
     }
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <string>
 
 namespace remesh {
@@ -125,6 +126,7 @@ public:
             length[a] = tables.back().total();
             pieces[a] = sample_pieces(length[a], result_.delta, options_.inner_sample_on_short_arcs);
         }
+        add_pieces_to_parallel_arcs(pieces);
         add_pieces_to_short_loops(length, pieces);
 
         result_.arcs.reserve(graph_.arcs.size());
@@ -152,6 +154,24 @@ private:
         result_.points.push_back(p);
         result_.point_vertex.push_back(vertex);
         return static_cast<int>(result_.points.size()) - 1;
+    }
+
+    // Two arcs between the same two anchors, neither with an inner sample, would both be the one output edge
+    // between those anchors, which four faces would then share (seen where a small region sits in a notch
+    // of another): every such arc gets an inner sample.
+    void add_pieces_to_parallel_arcs(std::vector<int>& pieces) const
+    {
+        std::map<std::pair<int, int>, std::vector<int>> unsampled; // anchor pair -> arcs of one piece
+        for (std::size_t a = 0; a < graph_.arcs.size(); ++a) {
+            const Arc& arc = graph_.arcs[a];
+            const int u = arc.vertices.front(), v = arc.vertices.back();
+            if (pieces[a] == 1 && u != v)
+                unsampled[std::minmax(u, v)].push_back(static_cast<int>(a));
+        }
+        for (const auto& [ends, arcs] : unsampled)
+            if (arcs.size() > 1)
+                for (int a : arcs)
+                    pieces[a] = 2;
     }
 
     // A region's boundary loop with fewer than min_loop_points points (arcs shorter than delta) could only be

@@ -220,9 +220,23 @@ RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& opt
         throw InvalidInput("the input's bounding-box diagonal is 0");
     o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / diag, 1e-4, 0.5);
     RemeshResult res = remesh_once(input, o);
-    // The regions stay those of the first run, unless components were split off (the labels cover the others only).
-    if (!o.segmentation && res.components_remeshed_apart + res.components_kept_as_triangles == 0)
+    // The regions stay those of the first run, unless components were split off (the labels cover the others only)
+    // or regions were bisected for the distance or the stitch at that run's spacing (each run then refines its own).
+    const bool own_regions = !options.segmentation;
+    if (own_regions && res.components_remeshed_apart + res.components_kept_as_triangles == 0 &&
+        res.regions_bisected_for_distance + res.regions_bisected_for_stitch == 0)
         o.segmentation = res.segmentation.face_region;
+    // A run on the first run's regions that does not stitch runs again on regions of its own.
+    const auto run = [&] {
+        try {
+            return remesh_once(input, o);
+        } catch (const RegionTopologyError&) {
+            if (!own_regions || !o.segmentation)
+                throw;
+            o.segmentation.reset();
+            return remesh_once(input, o);
+        }
+    };
     double previous_delta = 0.0, previous_faces = 0.0, k = 2.0;
     int runs = 1;
     for (; runs < 7; ++runs) {
@@ -234,7 +248,7 @@ RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& opt
         previous_delta = o.delta;
         previous_faces = f;
         o.delta = std::clamp(o.delta * std::pow(std::max(f, 1.0) / target, 1.0 / k), 1e-4, 0.5);
-        res = remesh_once(input, o);
+        res = run();
     }
     res.runs = runs;
     res.times.total_s = seconds_since(t_total);

@@ -2,6 +2,7 @@
 #include "remesh/compose/pipeline.h"
 
 #include "compose/pipeline_stages.h"
+#include "remesh/compose/far_regions.h"
 #include "remesh/compose/stitch.h"
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
@@ -20,7 +21,9 @@
 #include <mutex>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <string>
+#include <unordered_map>
 
 namespace remesh {
 
@@ -61,8 +64,10 @@ void detail::check_remesh_options(const TriMesh& input, const RemeshOptions& o)
         throw InvalidInput("experimental.anneal_rounds must not be negative");
     if (!(o.experimental.defect_surface_tolerance > 0.0)) // infinity is allowed: no bound
         throw InvalidInput("experimental.defect_surface_tolerance must be positive");
-    if (!(o.experimental.max_angle_distortion > 0.0) || o.experimental.max_flatness_splits < 0)
-        throw InvalidInput("experimental.max_angle_distortion must be positive and experimental.max_flatness_splits not negative");
+    if (!(o.experimental.max_angle_distortion > 0.0) || o.experimental.max_flatness_splits < 0 || o.experimental.max_refine_rounds < 0)
+        throw InvalidInput("experimental.max_angle_distortion must be positive and experimental.max_flatness_splits and max_refine_rounds not negative");
+    if (!(o.experimental.max_distance_fraction >= 0.0) || !std::isfinite(o.experimental.max_distance_fraction))
+        throw InvalidInput("experimental.max_distance_fraction must be finite and not negative");
     if (o.experimental.max_face_sides != 0 && o.experimental.max_face_sides < 3)
         throw InvalidInput("experimental.max_face_sides must be 0 (no split) or at least 3");
     // Squared lengths and areas reach the fourth power of the size and more: outside [1e-50, 1e50] they overflow or
@@ -200,8 +205,9 @@ Segmentation detail::segment_surface(const TriMesh& input, const RemeshOptions& 
 namespace {
 
 /// A closed input gives a closed output: a boundary edge after stitching is a hole that a region's selection
-/// left unconnected, or a face lost to it. Throws TopologyError naming the regions whose selection kept a
-/// face that is not a simple polygon (energy at or above the topology penalty).
+/// left unconnected, or a face lost to it. Throws RegionTopologyError naming the regions whose selection kept a
+/// face that is not a simple polygon (energy at or above the topology penalty), and listing those and the
+/// regions at the boundary edges.
 void refuse_opened_surface(const TriMesh& input, const RemeshResult& res)
 {
     for (auto e : input.edges())
@@ -211,12 +217,19 @@ void refuse_opened_surface(const TriMesh& input, const RemeshResult& res)
     if (open == 0)
         return;
     const double penalty = SelectionOptions{}.topology_penalty; // the pipeline's selections keep the default
-    std::string regions;
+    std::string named;
+    std::vector<int> regions = regions_at_bad_edges(res.mesh, true);
     for (std::size_t r = 0; r < res.selections.size(); ++r)
-        if (!(res.selections[r].energy < penalty))
-            regions += (regions.empty() ? "" : ", ") + std::to_string(res.param.domains[r].region);
-    throw TopologyError("the input is closed but the stitched mesh has " + std::to_string(open) + " boundary edges" +
-                        (regions.empty() ? std::string() : "; the selection left a hole unconnected or a face invalid in regions " + regions));
+        if (!(res.selections[r].energy < penalty)) {
+            const int label = res.param.domains[r].region;
+            named += (named.empty() ? "" : ", ") + std::to_string(label);
+            regions.push_back(label);
+        }
+    std::sort(regions.begin(), regions.end());
+    regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
+    throw RegionTopologyError("the input is closed but the stitched mesh has " + std::to_string(open) + " boundary edges" +
+                                  (named.empty() ? std::string() : "; the selection left a hole unconnected or a face invalid in regions " + named),
+                              std::move(regions));
 }
 
 /// Section 3: the VSA segmentation (its region count chosen from the surface when options.regions is 0), or the
@@ -228,9 +241,85 @@ void segment(const TriMesh& input, const RemeshOptions& options, RemeshResult& r
     res.times.segmentation_s = seconds_since(t0);
 }
 
+/// What a round of compose_refined computed for its regions, for the next round: a region the bisections left
+/// whole keeps its map, and one whose domain is unchanged too (its boundary samples, angles and tangents) its
+/// candidates and selection, which depend on the domain alone, so that a refinement costs only the regions it
+/// touched and gives what computing everything again would.
+struct EarlierRound {
+    std::vector<RegionParam> params;
+    std::vector<RegionDomain> domains;
+    std::vector<CandidateSet> candidates;
+    std::vector<SelectionResult> selections; ///< as selected, before the lifting edited their meshes
+
+    /// Takes the maps and candidates of `res` (a round that is over); domains and selections were kept by compose_surface.
+    void keep(RemeshResult& res)
+    {
+        params = std::move(res.param.params);
+        candidates = std::move(res.candidates);
+        if (candidates.size() != domains.size() || selections.size() != domains.size()) // the round failed before its selection
+            *this = {};
+    }
+
+    /// For every domain, the index of the earlier region with the same domain, or -1.
+    std::vector<int> match(const std::vector<RegionDomain>& now) const
+    {
+        std::vector<int> earlier(now.size(), -1);
+        if (domains.empty())
+            return earlier;
+        std::unordered_multimap<std::size_t, int> by_key;
+        for (std::size_t r = 0; r < domains.size(); ++r)
+            by_key.emplace(domain_key(domains[r]), static_cast<int>(r));
+        std::vector<char> taken(domains.size(), 0);
+        for (std::size_t r = 0; r < now.size(); ++r) {
+            const auto [first, end] = by_key.equal_range(domain_key(now[r]));
+            for (auto it = first; it != end; ++it)
+                if (!taken[it->second] && same_domain(domains[it->second], now[r])) {
+                    earlier[r] = it->second;
+                    taken[it->second] = 1;
+                    break;
+                }
+        }
+        return earlier;
+    }
+
+    static std::size_t domain_key(const RegionDomain& d)
+    {
+        std::size_t key = d.loops.size();
+        const auto mix = [&](double x) { key = key * 1000003u ^ std::hash<double>{}(x); };
+        for (const DomainLoop& loop : d.loops)
+            for (const BoundaryPoint& p : loop.points) {
+                mix(p.uv.x());
+                mix(p.uv.y());
+            }
+        return key;
+    }
+
+    /// Equal in everything the candidates and the selection read: points (position, angle, tangents) and curves.
+    static bool same_domain(const RegionDomain& a, const RegionDomain& b)
+    {
+        if (a.loops.size() != b.loops.size())
+            return false;
+        for (std::size_t l = 0; l < a.loops.size(); ++l) {
+            const DomainLoop &x = a.loops[l], &y = b.loops[l];
+            if (x.points.size() != y.points.size() || x.curves.size() != y.curves.size())
+                return false;
+            for (std::size_t i = 0; i < x.points.size(); ++i)
+                if (x.points[i].uv != y.points[i].uv || x.points[i].alpha != y.points[i].alpha ||
+                    x.points[i].tangents != y.points[i].tangents)
+                    return false;
+            for (std::size_t i = 0; i < x.curves.size(); ++i)
+                if (x.curves[i].reversed != y.curves[i].reversed || x.curves[i].first_point != y.curves[i].first_point ||
+                    x.curves[i].curve.p != y.curves[i].curve.p)
+                    return false;
+        }
+        return true;
+    }
+};
+
 /// Section 4: the segmentation graph, its arc cubics and their samples, an LSCM map of every region with its 2D
 /// pre-image cubics, angles and tangents; regions too far from flat are split first.
-void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, double spacing, int threads, RemeshResult& res)
+void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, double spacing, int threads,
+                          std::span<const RegionParam> earlier_maps, RemeshResult& res)
 {
     GraphOptions gopt;
     gopt.corner_window = options.experimental.corner_window_fraction * spacing;
@@ -253,7 +342,9 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
         res.param = parametrize_regions(input, res.segmentation.face_region, res.graph, res.constraints, popt);
         res.times.parametrization_s += seconds_since(t);
     };
+    popt.reuse = earlier_maps; // regions of an earlier round left whole keep their map
     map_regions();
+    popt.reuse = {};
     // A VSA region too far from flat for a conformal map (its angle distortion is above the limit, which the
     // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
     // in 3D: it is split in two and everything from the graph on is computed again.
@@ -287,33 +378,36 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
     }
 }
 
-/// Section 5: the candidate curves of every region.
-void generate_candidates(const RemeshOptions& options, RemeshResult& res)
+/// Section 5: the candidate curves of every region; a region whose domain an earlier round had (`earlier[r]`)
+/// takes its candidates from there.
+void generate_candidates(const RemeshOptions& options, const std::vector<int>& earlier, EarlierRound& round, RemeshResult& res)
 {
     const auto t0 = Clock::now();
     const int n = static_cast<int>(res.param.domains.size());
-    res.candidates.resize(n);
+    res.candidates.assign(n, {});
     {
         StageProgress progress(options.progress, "candidates", n);
         for_each_region(n, [&](int r) {
             try {
-                res.candidates[r] = compute_candidates(res.param.domains[r]);
+                res.candidates[r] = earlier[r] >= 0 ? std::move(round.candidates[earlier[r]])
+                                                    : compute_candidates(res.param.domains[r]);
             } catch (const Error& e) {
                 throw Error(region_context(r, e));
             }
             progress.step();
         });
     }
-    res.times.candidates_s = seconds_since(t0);
+    res.times.candidates_s += seconds_since(t0);
 }
 
-/// Section 6: the curve selection of every region (phases I-III).
-void select_region_curves(const RemeshOptions& options, RemeshResult& res)
+/// Section 6: the curve selection of every region (phases I-III); a region whose domain an earlier round had
+/// (`earlier[r]`) takes its selection from there.
+void select_region_curves(const RemeshOptions& options, const std::vector<int>& earlier, EarlierRound& round, RemeshResult& res)
 {
     const auto t0 = Clock::now();
     const int n = static_cast<int>(res.param.domains.size());
     const ElementEnergyOptions& energy = options.energy; // pairing rates faces the same way
-    res.selections.resize(n);
+    res.selections.assign(n, {});
     {
         StageProgress progress(options.progress, "selection", n);
         SelectionOptions sopt;
@@ -323,14 +417,15 @@ void select_region_curves(const RemeshOptions& options, RemeshResult& res)
         sopt.anneal_rounds = options.experimental.anneal_rounds;
         for_each_region(n, [&](int r) {
             try {
-                res.selections[r] = select_curves(res.param.domains[r], res.candidates[r], sopt);
+                res.selections[r] = earlier[r] >= 0 ? std::move(round.selections[earlier[r]])
+                                                    : select_curves(res.param.domains[r], res.candidates[r], sopt);
             } catch (const Error& e) {
                 throw Error(region_context(r, e));
             }
             progress.step();
         });
     }
-    res.times.selection_s = seconds_since(t0);
+    res.times.selection_s += seconds_since(t0);
 }
 
 PairingOptions pairing_options(const RemeshOptions& options)
@@ -426,6 +521,101 @@ void reduce_irregular_elements(const TriMesh& input, const RemeshOptions& option
     }
 }
 
+/// Sections 4-7 and the steps beyond the paper on the segmentation of `res`: the mesh of every region, stitched.
+/// The regions of `round` (an earlier round's, emptied by the call) whose map or domain is unchanged take what was
+/// computed for them; `round` is then left with this round's domains and selections as selected, for the next.
+/// Throws RegionTopologyError where the regions' meshes do not stitch into a closed manifold.
+void compose_surface(const TriMesh& input, const RemeshOptions& options, double spacing, int threads, EarlierRound& round,
+                     RemeshResult& res)
+{
+    map_regions_to_plane(input, options, spacing, threads, round.params, res);
+    const std::vector<int> earlier = round.match(res.param.domains);
+    generate_candidates(options, earlier, round, res);
+    select_region_curves(options, earlier, round, res);
+    round = {};
+    round.domains = res.param.domains;
+    round.selections = res.selections; // the lifting edits the meshes of res.selections
+    const auto t0 = Clock::now();
+    const std::vector<LiftedRegion> lifted = lift_regions(input, options, res);
+    stitch_mesh(input, options, spacing, lifted, res);
+    reduce_irregular_elements(input, options, spacing, res);
+    if (options.experimental.max_face_sides > 0)
+        res.large_faces_split = split_large_faces(res.mesh, options.experimental.max_face_sides);
+    // The stitch checked its edges; the splits and edits after it must keep it a manifold, and no vertex may pinch
+    // it (a collapse that joined two fans): never hand one back that is not.
+    if (const int bad = count_non_manifold_edges(res.mesh); bad > 0)
+        throw RegionTopologyError("the remeshed surface has " + std::to_string(bad) +
+                                      " non-manifold or inconsistently oriented edges after the splits and edits that follow the stitching",
+                                  regions_at_bad_edges(res.mesh));
+    if (const std::vector<int> pinched = pinched_vertices(res.mesh); !pinched.empty())
+        throw RegionTopologyError("the remeshed surface is pinched at " + std::to_string(pinched.size()) + " vertices (the first is " +
+                                      std::to_string(pinched.front()) + ")",
+                                  regions_around(res.mesh, pinched));
+#ifdef REMESH_CHECK_INVARIANTS
+    check_feature_edges(res.mesh, "remesh");
+#endif
+    res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
+    res.times.compose_s += seconds_since(t0);
+}
+
+/// A fresh result on the segmentation of `res` with `regions` bisected, keeping the stage times and counters of
+/// the segmentation; `for_distance` says which counter the bisections add to.
+RemeshResult with_regions_bisected(const TriMesh& input, const RemeshOptions& options, const std::vector<int>& regions,
+                                   bool for_distance, const RemeshResult& res)
+{
+    const auto t = Clock::now();
+    VsaOptions vsa = options.vsa;
+    vsa.seed = options.seed;
+    RemeshResult next;
+    next.segmentation = bisect_regions(input, res.segmentation, regions, vsa);
+    next.times = res.times;
+    next.times.segmentation_s += seconds_since(t);
+    next.regions_split_for_flatness = res.regions_split_for_flatness;
+    next.regions_bisected_for_stitch = res.regions_bisected_for_stitch;
+    next.regions_bisected_for_distance = res.regions_bisected_for_distance;
+    (for_distance ? next.regions_bisected_for_distance : next.regions_bisected_for_stitch) += static_cast<int>(regions.size());
+    return next;
+}
+
+/// Sections 4-7 on the segmentation of `res`, refined where the regions' meshes do not stitch into a closed manifold
+/// or stray from the input: such regions are bisected and everything from the graph on is computed again, at most
+/// experimental.max_refine_rounds times. A refinement that does not stitch within the rounds left gives back the
+/// last mesh that did.
+void compose_refined(const TriMesh& input, const RemeshOptions& options, double spacing, int threads, RemeshResult& res)
+{
+    const bool refine = !options.segmentation; // given labels are the caller's: never changed
+    const double tolerance = options.experimental.max_distance_fraction * spacing;
+    std::optional<RemeshResult> stitched; // the last result that stitched, before a refinement for distance
+    EarlierRound earlier;
+    for (int round = 0;; ++round) {
+        const bool last = !refine || round >= options.experimental.max_refine_rounds;
+        try {
+            compose_surface(input, options, spacing, threads, earlier, res);
+        } catch (const RegionTopologyError& e) {
+            if (!last && !e.regions().empty()) {
+                earlier.keep(res);
+                res = with_regions_bisected(input, options, e.regions(), false, res);
+                continue;
+            }
+            if (!stitched)
+                throw;
+            res = std::move(*stitched);
+            return;
+        }
+        if (last || !(tolerance > 0.0))
+            return;
+        const auto t = Clock::now();
+        const std::vector<int> far = regions_far_from_input(input, res.segmentation.face_region, res.mesh, tolerance);
+        res.times.compose_s += seconds_since(t);
+        if (far.empty())
+            return;
+        RemeshResult next = with_regions_bisected(input, options, far, true, res);
+        earlier.keep(res);
+        stitched = std::move(res);
+        res = std::move(next);
+    }
+}
+
 } // namespace
 
 RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& options)
@@ -441,24 +631,7 @@ RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& o
 
     arena.execute([&] {
         segment(input, options, res);
-        map_regions_to_plane(input, options, spacing, threads, res);
-        generate_candidates(options, res);
-        select_region_curves(options, res);
-        const auto t0 = Clock::now();
-        const std::vector<LiftedRegion> lifted = lift_regions(input, options, res);
-        stitch_mesh(input, options, spacing, lifted, res);
-        reduce_irregular_elements(input, options, spacing, res);
-        if (options.experimental.max_face_sides > 0)
-            res.large_faces_split = split_large_faces(res.mesh, options.experimental.max_face_sides);
-        // The stitch checked its mesh; the splits and edits after it must keep it a manifold: never hand one back that is not.
-        if (const int bad = count_non_manifold_edges(res.mesh); bad > 0)
-            throw TopologyError("the remeshed surface has " + std::to_string(bad) +
-                                " non-manifold or inconsistently oriented edges after the splits and edits that follow the stitching");
-#ifdef REMESH_CHECK_INVARIANTS
-        check_feature_edges(res.mesh, "remesh");
-#endif
-        res.faces_against_input = faces_against_regions(input, res.segmentation, res.mesh);
-        res.times.compose_s = seconds_since(t0);
+        compose_refined(input, options, spacing, threads, res);
         // Never hand back an empty mesh as a result: say why instead (regions thinner than the sample spacing).
         if (res.mesh.faces.empty())
             throw InvalidInput("remeshing left no faces: the sample spacing (delta " + std::to_string(options.delta) +

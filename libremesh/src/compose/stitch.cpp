@@ -272,17 +272,27 @@ void compact(PolygonMesh& m)
     m.feature_edges = std::move(features);
 }
 
+/// The faces of every edge, by its directed and by its undirected key.
+struct EdgeFaces {
+    std::unordered_map<std::uint64_t, std::vector<int>> directed, undirected;
+
+    explicit EdgeFaces(const PolygonMesh& m)
+    {
+        for (std::size_t f = 0; f < m.faces.size(); ++f)
+            for (std::size_t i = 0; i < m.faces[f].size(); ++i) {
+                const int a = m.faces[f][i], b = m.faces[f][(i + 1) % m.faces[f].size()];
+                directed[directed_edge_key(a, b)].push_back(static_cast<int>(f));
+                undirected[undirected_edge_key(a, b)].push_back(static_cast<int>(f));
+            }
+    }
+};
+
 /// "regions a, b, c (directed edge u -> v)" for the first edge used twice in one direction or by 3+ faces.
 std::string first_bad_edge(const PolygonMesh& m)
 {
-    std::unordered_map<std::uint64_t, std::vector<int>> directed, undirected;
-    for (std::size_t f = 0; f < m.faces.size(); ++f)
-        for (std::size_t i = 0; i < m.faces[f].size(); ++i) {
-            const int a = m.faces[f][i], b = m.faces[f][(i + 1) % m.faces[f].size()];
-            directed[directed_edge_key(a, b)].push_back(static_cast<int>(f));
-            undirected[undirected_edge_key(a, b)].push_back(static_cast<int>(f));
-        }
-    for (const auto* map : {&directed, &undirected})
+    const EdgeFaces edges(m);
+    const auto& directed = edges.directed;
+    for (const auto* map : {&edges.directed, &edges.undirected})
         for (const auto& [key, faces] : *map)
             if (faces.size() > (map == &directed ? 1u : 2u)) {
                 std::string text = "regions";
@@ -380,6 +390,78 @@ int count_boundary_edges(const PolygonMesh& mesh)
     return static_cast<int>(std::count_if(undirected.begin(), undirected.end(), [](const auto& kv) { return kv.second == 1; }));
 }
 
+std::vector<int> regions_at_bad_edges(const PolygonMesh& mesh, bool boundary)
+{
+    const EdgeFaces edges(mesh);
+    std::vector<int> regions;
+    const auto add = [&](const std::vector<int>& faces) {
+        for (int f : faces)
+            if (static_cast<std::size_t>(f) < mesh.face_region.size())
+                regions.push_back(mesh.face_region[f]);
+    };
+    for (const auto& [key, faces] : edges.directed)
+        if (faces.size() > 1)
+            add(faces);
+    for (const auto& [key, faces] : edges.undirected)
+        if (faces.size() > 2 || (boundary && faces.size() == 1))
+            add(faces);
+    std::sort(regions.begin(), regions.end());
+    regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
+    return regions;
+}
+
+std::vector<int> pinched_vertices(const PolygonMesh& mesh)
+{
+    // Each corner of a vertex as its two neighbours along the face; corners that share a neighbour share an edge
+    // at the vertex and so lie in one fan.
+    std::vector<std::vector<std::array<int, 2>>> corners(mesh.points.size());
+    for (const auto& f : mesh.faces)
+        for (std::size_t i = 0; i < f.size(); ++i)
+            if (f[i] >= 0 && static_cast<std::size_t>(f[i]) < corners.size())
+                corners[f[i]].push_back({f[(i + f.size() - 1) % f.size()], f[(i + 1) % f.size()]});
+    std::vector<int> pinched, parent;
+    const auto root = [&](int k) {
+        while (parent[k] != k)
+            k = parent[k] = parent[parent[k]];
+        return k;
+    };
+    for (std::size_t v = 0; v < corners.size(); ++v) {
+        const auto& c = corners[v];
+        if (c.size() < 2)
+            continue;
+        parent.resize(c.size());
+        for (std::size_t k = 0; k < c.size(); ++k)
+            parent[k] = static_cast<int>(k);
+        for (std::size_t k = 0; k < c.size(); ++k)
+            for (std::size_t l = k + 1; l < c.size(); ++l)
+                if (c[k][0] == c[l][0] || c[k][0] == c[l][1] || c[k][1] == c[l][0] || c[k][1] == c[l][1])
+                    parent[root(static_cast<int>(k))] = root(static_cast<int>(l));
+        int fans = 0;
+        for (std::size_t k = 0; k < c.size(); ++k)
+            fans += root(static_cast<int>(k)) == static_cast<int>(k);
+        if (fans > 1)
+            pinched.push_back(static_cast<int>(v));
+    }
+    return pinched;
+}
+
+std::vector<int> regions_around(const PolygonMesh& mesh, const std::vector<int>& vertices)
+{
+    std::vector<char> listed(mesh.points.size(), 0);
+    for (int v : vertices)
+        listed.at(v) = 1;
+    std::vector<int> regions;
+    for (std::size_t f = 0; f < mesh.faces.size() && f < mesh.face_region.size(); ++f)
+        for (int v : mesh.faces[f])
+            if (listed[v]) {
+                regions.push_back(mesh.face_region[f]);
+                break;
+            }
+    std::sort(regions.begin(), regions.end());
+    regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
+    return regions;
+}
+
 std::vector<bool> feature_arcs(const TriMesh& mesh, const SegmentationGraph& graph, double feature_angle_deg)
 {
     const double threshold = feature_angle_deg * std::numbers::pi / 180.0;
@@ -453,8 +535,9 @@ PolygonMesh stitch_regions(const Constraints& constraints, const SegmentationGra
     collapse_short_edges(out, options.collapse_length, static_cast<int>(constraints.points.size()));
     compact(out);
     if (const int bad = count_non_manifold_edges(out); bad > 0)
-        throw TopologyError("stitched mesh has " + std::to_string(bad) +
-                            " non-manifold or inconsistently oriented edges; the first is used by " + first_bad_edge(out));
+        throw RegionTopologyError("stitched mesh has " + std::to_string(bad) +
+                                      " non-manifold or inconsistently oriented edges; the first is used by " + first_bad_edge(out),
+                                  regions_at_bad_edges(out));
 #ifdef REMESH_CHECK_INVARIANTS
     check_feature_edges(out, "stitch_regions");
 #endif

@@ -39,19 +39,39 @@ double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, cons
     return (p - (a + ab * (vb / sum) + ac * (vc / sum))).norm();
 }
 
-NearSurface::NearSurface(const TriMesh& mesh, double radius) : radius_(radius)
+namespace {
+
+std::vector<std::array<Vec3, 3>> mesh_triangles(const TriMesh& mesh)
 {
-    if (!(radius > 0.0) || !std::isfinite(radius))
-        throw InvalidInput("NearSurface: the radius must be positive and finite");
-    double edges = 0.0;
+    std::vector<std::array<Vec3, 3>> triangles;
+    triangles.reserve(mesh.n_faces());
     for (auto f : mesh.faces()) {
         std::array<Vec3, 3> t;
         int k = 0;
         for (auto v : mesh.fv_range(f))
             if (k < 3)
                 t[k++] = to_eigen(mesh.point(v));
-        if (k != 3)
-            continue;
+        if (k == 3)
+            triangles.push_back(t);
+    }
+    return triangles;
+}
+
+} // namespace
+
+NearSurface::NearSurface(const TriMesh& mesh, double radius) : NearSurface(mesh_triangles(mesh), radius) {}
+
+NearSurface::NearSurface(std::vector<std::array<Vec3, 3>> triangles, double radius) : radius_(radius)
+{
+    if (!(radius > 0.0) || !std::isfinite(radius))
+        throw InvalidInput("NearSurface: the radius must be positive and finite");
+    build(std::move(triangles));
+}
+
+void NearSurface::build(std::vector<std::array<Vec3, 3>> triangles)
+{
+    double edges = 0.0;
+    for (const auto& t : triangles) {
         const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
         if (!(n.norm() > 0.0))
             continue; // no area: no normal, and the triangles around it cover its points
@@ -62,7 +82,7 @@ NearSurface::NearSurface(const TriMesh& mesh, double radius) : radius_(radius)
     if (triangles_.empty())
         return;
     // Cells as wide as the radius, or as the mean edge where the triangles are larger.
-    cell_ = std::max(radius, edges / (3.0 * static_cast<double>(triangles_.size())));
+    cell_ = std::max(radius_, edges / (3.0 * static_cast<double>(triangles_.size())));
     origin_ = triangles_[0][0];
     for (const auto& t : triangles_)
         for (const Vec3& p : t)

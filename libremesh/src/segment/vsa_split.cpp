@@ -255,15 +255,17 @@ int VsaSegmenter::Impl::bisect_regions(std::span<const int> regions)
             scatter += faces_.area[f] * d * d.transpose();
         }
         const Vec3 axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(2);
-        const int r = labels_[faces.front()], added = regions_;
-        bool any = false;
-        for (int f : faces)
-            if ((faces_.centroid[f] - centre).dot(axis) > 0.0) {
-                labels_[f] = added;
-                any = true;
-            }
-        if (!any)
+        // Both sides keep a face (rounding can put every centroid of a sliver region on one side of its centre).
+        std::vector<char> side(faces.size());
+        for (std::size_t i = 0; i < faces.size(); ++i)
+            side[i] = (faces_.centroid[faces[i]] - centre).dot(axis) > 0.0;
+        const auto across = std::count(side.begin(), side.end(), 1);
+        if (across == 0 || across == static_cast<std::ptrdiff_t>(faces.size()))
             continue;
+        const int r = labels_[faces.front()], added = regions_;
+        for (std::size_t i = 0; i < faces.size(); ++i)
+            if (side[i])
+                labels_[faces[i]] = added;
         proxies_.push_back(proxies_[r]);
         ++regions_;
         ++regions_split_;

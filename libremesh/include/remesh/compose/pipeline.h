@@ -42,6 +42,11 @@ struct ExperimentalOptions {
     double max_angle_distortion = 1.0; ///< a VSA region whose map has a larger angle distortion (RegionParam) is too far
                                        ///< from flat: it is split in two and remapped
     int max_flatness_splits = 3;      ///< rounds of such splits (0 = never split)
+    int max_refine_rounds = 3;        ///< rounds in which the regions whose meshes do not stitch into a closed manifold,
+                                      ///< or lie farther than max_distance_fraction from the input, are bisected and the
+                                      ///< surface is remeshed (0 = never: a surface that does not stitch is refused)
+    double max_distance_fraction = 0.5; ///< a region with an output point farther than this times the sample spacing from
+                                        ///< the input, or an input point as far from the output, is refined (0 = never)
     int max_face_sides = 8;           ///< a face of more sides after the defect reduction (a region too thin for its curves)
                                       ///< is split by chords until none has more (split_large_faces; 0 = never)
     double collapse_fraction = 0.1;   ///< output edges shorter than this times the sample spacing are collapsed (anchors a mesh edge apart)
@@ -102,6 +107,10 @@ struct RemeshResult {
     int defect_dissolved = 0;   ///< vertices of two edges dissolved by reduce_defects
     int regions_split_for_flatness = 0; ///< VSA regions split because they were too far from flat (see max_angle_distortion)
                                         ///< or had no usable map (bisected)
+    int regions_bisected_for_stitch = 0; ///< regions bisected because their meshes did not stitch into a closed
+                                         ///< manifold (see max_refine_rounds)
+    int regions_bisected_for_distance = 0; ///< regions bisected because the output or the input strayed farther than
+                                           ///< max_distance_fraction of the spacing from the other there
     int large_faces_split = 0;          ///< chords added to faces of more than experimental.max_face_sides sides
     int faces_against_input = 0; ///< output faces whose normal points against their region's mean input normal
                                  ///< (folded over, or a region whose normals spread beyond 90 degrees)

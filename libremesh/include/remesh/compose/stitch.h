@@ -61,4 +61,15 @@ int count_non_manifold_edges(const PolygonMesh& mesh);
 /// Number of edges used by exactly one face.
 int count_boundary_edges(const PolygonMesh& mesh);
 
+/// The regions (mesh.face_region labels, sorted, each once) of the faces at an edge that count_non_manifold_edges
+/// counts, and with `boundary` also at an edge of one face.
+std::vector<int> regions_at_bad_edges(const PolygonMesh& mesh, bool boundary = false);
+
+/// The vertices whose faces form more than one fan (faces joined through the edges at the vertex): a surface pinched
+/// there, which no manifold has. Sorted.
+std::vector<int> pinched_vertices(const PolygonMesh& mesh);
+
+/// The regions (mesh.face_region labels, sorted, each once) of the faces at any of `vertices`.
+std::vector<int> regions_around(const PolygonMesh& mesh, const std::vector<int>& vertices);
+
 } // namespace remesh

@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace remesh {
 
@@ -22,6 +24,17 @@ public:
 class TopologyError : public Error {
 public:
     using Error::Error;
+};
+
+/// A TopologyError that the meshes of some regions made (the stitched surface is not a closed manifold there):
+/// `regions()` lists their segmentation labels, so a caller can cut them finer and try again.
+class RegionTopologyError : public TopologyError {
+public:
+    RegionTopologyError(const std::string& what, std::vector<int> regions) : TopologyError(what), regions_(std::move(regions)) {}
+    const std::vector<int>& regions() const { return regions_; }
+
+private:
+    std::vector<int> regions_;
 };
 
 /// A numerical solver failed (singular system, no convergence) where no fallback exists.

@@ -18,6 +18,8 @@ class NearSurface {
 public:
     /// Throws InvalidInput for a radius that is not positive and finite.
     NearSurface(const TriMesh& mesh, double radius);
+    /// The same for a list of triangles (a polygon mesh's faces, triangulated).
+    NearSurface(std::vector<std::array<Vec3, 3>> triangles, double radius);
 
     double radius() const { return radius_; }
     /// The unit normal of the triangle closest to p when one lies within the radius of p; nothing otherwise.
@@ -26,6 +28,8 @@ public:
     bool within(const Vec3& p) const;
 
 private:
+    /// Drops the triangles of no area and fills the grid.
+    void build(std::vector<std::array<Vec3, 3>> triangles);
     std::array<std::int64_t, 3> cell_of(const Vec3& p) const;
     static std::uint64_t key(const std::array<std::int64_t, 3>& cell);
     /// Calls visit(i) for the triangles that may lie within the radius of p, those of p's own cell first, until
