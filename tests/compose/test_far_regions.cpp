@@ -51,6 +51,15 @@ TEST(FarRegions, AQuadLeavingTheInputNamesItsRegion)
     const Square s;
     EXPECT_EQ(regions_far_from_input(s.input, s.labels, two_quads(0.3), 0.1), (std::vector<int>{1}));
     EXPECT_TRUE(regions_far_from_input(s.input, s.labels, two_quads(0.3), 0.35).empty());
+    // The counts: the raised quad alone, and at least the input faces at the corner (1, 1, 0).
+    const FarFromInput far = far_from_input(s.input, s.labels, two_quads(0.3), 0.1);
+    EXPECT_EQ(far.faces, 1);
+    int at_corner = 0;
+    for (auto f : s.input.faces())
+        for (auto v : s.input.fv_range(f))
+            at_corner += (to_eigen(s.input.point(v)) - Vec3(1, 1, 0)).norm() < 1e-12;
+    EXPECT_GE(far.input_faces, at_corner);
+    EXPECT_GT(at_corner, 0);
 }
 
 TEST(FarRegions, AnInputPartTheMeshDoesNotCoverNamesItsRegion)

@@ -70,6 +70,12 @@ bool face_near(const PolygonMesh& mesh, const std::vector<int>& face, const Near
 std::vector<int> regions_far_from_input(const TriMesh& input, const std::vector<int>& input_region, const PolygonMesh& mesh,
                                         double tolerance)
 {
+    return far_from_input(input, input_region, mesh, tolerance).regions;
+}
+
+FarFromInput far_from_input(const TriMesh& input, const std::vector<int>& input_region, const PolygonMesh& mesh,
+                            double tolerance)
+{
     if (!(tolerance > 0.0) || !std::isfinite(tolerance))
         throw InvalidInput("regions_far_from_input: the tolerance must be positive and finite");
     if (input_region.size() != input.n_faces())
@@ -92,16 +98,21 @@ std::vector<int> regions_far_from_input(const TriMesh& input, const std::vector<
                 if (far_vertex[v.idx()])
                     far_input[f.idx()] = 1;
     }
-    std::vector<int> regions;
+    FarFromInput far;
     for (std::size_t f = 0; f < far_face.size(); ++f)
-        if (far_face[f] && f < mesh.face_region.size())
-            regions.push_back(mesh.face_region[f]);
+        if (far_face[f]) {
+            ++far.faces;
+            if (f < mesh.face_region.size())
+                far.regions.push_back(mesh.face_region[f]);
+        }
     for (std::size_t f = 0; f < far_input.size(); ++f)
-        if (far_input[f])
-            regions.push_back(input_region[f]);
-    std::sort(regions.begin(), regions.end());
-    regions.erase(std::unique(regions.begin(), regions.end()), regions.end());
-    return regions;
+        if (far_input[f]) {
+            ++far.input_faces;
+            far.regions.push_back(input_region[f]);
+        }
+    std::sort(far.regions.begin(), far.regions.end());
+    far.regions.erase(std::unique(far.regions.begin(), far.regions.end()), far.regions.end());
+    return far;
 }
 
 } // namespace remesh

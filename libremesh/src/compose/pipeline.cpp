@@ -251,11 +251,12 @@ struct EarlierRound {
     std::vector<CandidateSet> candidates;
     std::vector<SelectionResult> selections; ///< as selected, before the lifting edited their meshes
 
-    /// Takes the maps and candidates of `res` (a round that is over); domains and selections were kept by compose_surface.
-    void keep(RemeshResult& res)
+    /// Copies the maps and candidates of `res` (a round that is over, which may still be the one returned); domains
+    /// and selections were kept by compose_surface.
+    void keep(const RemeshResult& res)
     {
-        params = std::move(res.param.params);
-        candidates = std::move(res.candidates);
+        params = res.param.params;
+        candidates = res.candidates;
         if (candidates.size() != domains.size() || selections.size() != domains.size()) // the round failed before its selection
             *this = {};
     }
@@ -579,13 +580,14 @@ RemeshResult with_regions_bisected(const TriMesh& input, const RemeshOptions& op
 
 /// Sections 4-7 on the segmentation of `res`, refined where the regions' meshes do not stitch into a closed manifold
 /// or stray from the input: such regions are bisected and everything from the graph on is computed again, at most
-/// experimental.max_refine_rounds times. A refinement that does not stitch within the rounds left gives back the
-/// last mesh that did.
+/// experimental.max_refine_rounds times. Of the results that stitched, the one with the fewest faces (of the output
+/// and of the input) farther than the tolerance from the other is kept.
 void compose_refined(const TriMesh& input, const RemeshOptions& options, double spacing, int threads, RemeshResult& res)
 {
     const bool refine = !options.segmentation; // given labels are the caller's: never changed
     const double tolerance = options.experimental.max_distance_fraction * spacing;
-    std::optional<RemeshResult> stitched; // the last result that stitched, before a refinement for distance
+    std::optional<RemeshResult> best; // of the results that stitched, before a refinement for distance
+    int best_far = 0;
     EarlierRound earlier;
     for (int round = 0;; ++round) {
         const bool last = !refine || round >= options.experimental.max_refine_rounds;
@@ -597,21 +599,30 @@ void compose_refined(const TriMesh& input, const RemeshOptions& options, double 
                 res = with_regions_bisected(input, options, e.regions(), false, res);
                 continue;
             }
-            if (!stitched)
+            if (!best)
                 throw;
-            res = std::move(*stitched);
+            res = std::move(*best);
             return;
         }
-        if (last || !(tolerance > 0.0))
+        if (!refine || !(tolerance > 0.0))
             return;
         const auto t = Clock::now();
-        const std::vector<int> far = regions_far_from_input(input, res.segmentation.face_region, res.mesh, tolerance);
+        const FarFromInput far = far_from_input(input, res.segmentation.face_region, res.mesh, tolerance);
         res.times.compose_s += seconds_since(t);
-        if (far.empty())
+        const int count = far.faces + far.input_faces;
+        const bool better = !best || count < best_far;
+        if (far.regions.empty() || (last && better))
             return;
-        RemeshResult next = with_regions_bisected(input, options, far, true, res);
+        if (last) {
+            res = std::move(*best);
+            return;
+        }
+        RemeshResult next = with_regions_bisected(input, options, far.regions, true, res);
         earlier.keep(res);
-        stitched = std::move(res);
+        if (better) {
+            best = std::move(res);
+            best_far = count;
+        }
         res = std::move(next);
     }
 }

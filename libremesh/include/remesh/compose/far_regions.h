@@ -17,4 +17,15 @@ namespace remesh {
 std::vector<int> regions_far_from_input(const TriMesh& input, const std::vector<int>& input_region, const PolygonMesh& mesh,
                                         double tolerance);
 
+/// What regions_far_from_input finds, with the counts of the far faces on both sides.
+struct FarFromInput {
+    std::vector<int> regions; ///< as regions_far_from_input
+    int faces = 0;            ///< faces of the mesh with a point farther than the tolerance from the input
+    int input_faces = 0;      ///< input faces with a corner farther than the tolerance from the mesh
+};
+
+/// regions_far_from_input with the counts (the same checks and errors).
+FarFromInput far_from_input(const TriMesh& input, const std::vector<int>& input_region, const PolygonMesh& mesh,
+                            double tolerance);
+
 } // namespace remesh
