@@ -116,6 +116,18 @@ TEST(NearSurface, AnswersAsABruteForceSearchDoes)
     }
 }
 
+TEST(NearSurface, ASmallerQueryRadiusAsksForLessAndALargerOneIsTheGrids)
+{
+    // One triangle list: the unit right triangle in z = 0; points 0.3 and 0.7 above its centroid.
+    const NearSurface near({{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}}, 0.5);
+    const Vec3 low(1.0 / 3, 1.0 / 3, 0.3), high(1.0 / 3, 1.0 / 3, 0.7);
+    EXPECT_TRUE(near.within(low));
+    EXPECT_TRUE(near.within(low, 0.35));
+    EXPECT_FALSE(near.within(low, 0.25));
+    EXPECT_FALSE(near.within(high));
+    EXPECT_FALSE(near.within(high, 1.0)); // at most the radius the grid was built for
+}
+
 TEST(NearSurface, RejectsABadRadiusAndAnswersNothingForAnEmptyMesh)
 {
     const TriMesh mesh = bumpy_sheet(2);

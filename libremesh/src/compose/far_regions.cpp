@@ -33,18 +33,23 @@ std::vector<std::array<Vec3, 3>> corner_fans(const PolygonMesh& mesh)
     return triangles;
 }
 
-/// Whether a grid of points on the triangle a b c lies near `surface`: n + 1 points along each edge, n chosen so that
-/// every point of the triangle lies within a quarter of the radius of one of them (the distance to the surface then
-/// exceeds the radius by at most that between them), at most 16.
+/// Whether the triangle a b c lies within the radius of `surface`, to within a quarter of it. The distance to a
+/// surface changes no faster than the point moves, so a triangle whose centroid lies within the radius less the
+/// distance to its farthest corner is near as a whole; one that is not is split into four at its edge midpoints,
+/// down to triangles whose corners lie within a quarter of the radius of their centroid, which are near if their
+/// centroid and corners are.
 bool triangle_near(const Vec3& a, const Vec3& b, const Vec3& c, const NearSurface& surface)
 {
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    const int n = std::clamp(static_cast<int>(std::ceil(4.0 * longest / surface.radius())), 1, 16);
-    for (int u = 0; u <= n; ++u)
-        for (int w = 0; u + w <= n; ++w)
-            if (!surface.within((u * a + w * b + (n - u - w) * c) / static_cast<double>(n)))
-                return false;
-    return true;
+    const double radius = surface.radius();
+    const Vec3 centre = (a + b + c) / 3.0;
+    const double reach = std::sqrt(std::max({(a - centre).squaredNorm(), (b - centre).squaredNorm(), (c - centre).squaredNorm()}));
+    if (reach < radius && surface.within(centre, radius - reach))
+        return true;
+    if (reach <= 0.25 * radius)
+        return surface.within(centre) && surface.within(a) && surface.within(b) && surface.within(c);
+    const Vec3 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+    return triangle_near(a, ab, ca, surface) && triangle_near(ab, b, bc, surface) && triangle_near(ca, bc, c, surface) &&
+           triangle_near(ab, bc, ca, surface);
 }
 
 /// Whether every triangulation of `face` that a reader may choose lies near `surface`: the fan from its centroid

@@ -164,11 +164,12 @@ std::optional<Vec3> NearSurface::normal_within(const Vec3& p) const
     return normals_[closest];
 }
 
-bool NearSurface::within(const Vec3& p) const
+bool NearSurface::within(const Vec3& p, double r) const
 {
+    r = std::min(r, radius_);
     return for_each_near(p, [&](int i) {
         const auto& t = triangles_[i];
-        return point_triangle_distance(p, t[0], t[1], t[2]) <= radius_;
+        return point_triangle_distance(p, t[0], t[1], t[2]) <= r;
     });
 }
 

@@ -10,8 +10,8 @@ namespace remesh {
 /// The regions farther than `tolerance` from one another's surface: the face_region labels of the faces of `mesh`
 /// with a point farther than it from `input`, and the `input_region` labels of the input faces with a corner farther
 /// than it from `mesh`. A face is probed on every triangulation a reader may choose (the fan from its centroid, the
-/// fan from its first corner, a quad's other diagonal), on a grid fine enough that no point of it is farther than a
-/// quarter of the tolerance from a probe; `mesh` as a surface is the fan from the first corner of each face, as the
+/// fan from its first corner, a quad's other diagonal), to within a quarter of the tolerance (split into four
+/// where its centroid does not bound its distance); `mesh` as a surface is the fan from the first corner of each face, as the
 /// evaluation measures it. Sorted, each once. Throws InvalidInput for a tolerance that is not positive and finite or
 /// an `input_region` of another size than the input's faces.
 std::vector<int> regions_far_from_input(const TriMesh& input, const std::vector<int>& input_region, const PolygonMesh& mesh,

@@ -25,7 +25,9 @@ public:
     /// The unit normal of the triangle closest to p when one lies within the radius of p; nothing otherwise.
     std::optional<Vec3> normal_within(const Vec3& p) const;
     /// Whether a triangle lies within the radius of p (faster: the first one found answers).
-    bool within(const Vec3& p) const;
+    bool within(const Vec3& p) const { return within(p, radius_); }
+    /// Whether a triangle lies within r of p, for r at most the radius.
+    bool within(const Vec3& p, double r) const;
 
 private:
     /// Drops the triangles of no area and fills the grid.
