@@ -27,6 +27,7 @@ struct RemeshSettings {
     bool keep_defects = !defaults.experimental.reduce_defects, no_prefer_quads = !defaults.experimental.defect_prefer_quads;
     double defect_tolerance = defaults.experimental.defect_surface_tolerance;
     double refine_distance = defaults.experimental.max_distance_fraction;
+    double region_tolerance = defaults.vsa.tolerance;
     bool quads_only = defaults.quads_only;
     std::uint64_t seed = defaults.seed;
     RepairArgs repair;     ///< --strict, --fill-holes
