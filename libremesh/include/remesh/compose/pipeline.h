@@ -134,6 +134,10 @@ int region_cap(const TriMesh& mesh, double delta);
 /// remeshed on its own at a spacing of half its width, or kept as its triangles if that fails; the segmentation,
 /// graph, constraints, parametrization, candidates and selections of the result then describe the other
 /// components. With a given `segmentation`, such a component is refused instead.
+/// Regions whose meshes do not stitch into a closed manifold (a closed one for a closed input, pinched nowhere), or
+/// that stray from the input by more than experimental.max_distance_fraction of the spacing, are bisected and the
+/// surface remeshed, up to experimental.max_refine_rounds times (never those of a given `segmentation`); throws
+/// RegionTopologyError if no round stitches.
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options = {});
 
 /// The one call from a mesh as read (io::read_mesh) to the result: repairs it (options.repair; with
