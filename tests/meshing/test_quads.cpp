@@ -139,6 +139,25 @@ TEST(QuadSplit, RelaxationMendsAQuadThatIsNotConvex)
         EXPECT_EQ(p.z(), 0.0);
 }
 
+TEST(QuadSplit, APointOfTwoEdgesStaysWhereDissolvingItWouldGiveAnEdgeAThirdFace)
+{
+    // Two quads a v b x and b v a y share both edges of v, which the split dissolves first: they become the
+    // triangles a b x and b a y. With a third face on a b (the triangle a b z, another sheet there), that edge
+    // would have three faces, so v stays.
+    PolygonMesh m;
+    m.points = {{0, 0, 0}, {1, 0, 0}, {0.5, 0.1, 0}, {0.5, 1, 0}, {0.5, -1, 0}, {0.5, 0, 1}}; // a b v x y z
+    m.faces = {{0, 2, 1, 3}, {1, 2, 0, 4}};
+    PolygonMesh alone = m;
+    EXPECT_EQ(split_into_quads(alone).dissolved, 1);
+    m.faces.push_back({0, 1, 5});
+    EXPECT_EQ(split_into_quads(m).dissolved, 0);
+    const EdgeCounts c = edge_counts(m);
+    for (const auto& [edge, count] : c.undirected)
+        EXPECT_LE(count, 2);
+    for (const auto& [edge, count] : c.directed)
+        EXPECT_EQ(count, 1);
+}
+
 TEST(QuadSplit, RefusesAFaceOfTwoVertices)
 {
     PolygonMesh m = test::make_grid(2, 2, 1.0, 1.0, true);

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <string>
@@ -99,6 +100,28 @@ TEST(Sweep, EveryBrokenMeshIsRepairedAndRemeshedCloseToItsInput)
         d.samples = 20000;
         const eval::DistanceStats distance = eval::measure_distances(r.mesh, input, d);
         EXPECT_LT(distance.percent(distance.hausdorff), 2.5);
+    }
+}
+
+TEST(Sweep, EveryBrokenMeshGivesAnAllQuadOrientedManifold)
+{
+    // The split into quads first dissolved points of two edges: on meshes of many sheets that gave an edge a third
+    // face (bad_broken_multicomp, bad_chair_soup, bad_thingi37989_nonmanifold). Known open: on these inputs some
+    // quads come out inverted (scaled Jacobian <= 0; 2 to 59 a mesh), which the README lists; this test checks the
+    // topology only.
+    const std::vector<std::string> files = manifest_files({"bad-input"});
+    ASSERT_GE(files.size(), 8u);
+    for (const std::string& file : files) {
+        SCOPED_TRACE(file);
+        RemeshOptions options;
+        options.quads_only = true;
+        const RemeshResult r = remesh::remesh(io::read_mesh(test::data_path(file)), options);
+        const io::MeshDiagnosis d = io::validate(r.mesh);
+        EXPECT_GT(d.faces, 0);
+        EXPECT_EQ(d.non_manifold_edges, 0);
+        EXPECT_EQ(d.non_manifold_vertices, 0);
+        EXPECT_EQ(d.inconsistent_orientation_edges, 0);
+        EXPECT_TRUE(std::all_of(r.mesh.faces.begin(), r.mesh.faces.end(), [](const auto& f) { return f.size() == 4; }));
     }
 }
 

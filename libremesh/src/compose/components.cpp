@@ -218,7 +218,9 @@ RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& opt
     const double diag = bounding_box_diagonal(input);
     if (!(diag > 0.0))
         throw InvalidInput("the input's bounding-box diagonal is 0");
-    o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / diag, 1e-4, 0.5);
+    // All quads remesh at twice the spacing, which must stay below the diagonal.
+    const double max_delta = options.quads_only ? 0.49 : 0.5;
+    o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / diag, 1e-4, max_delta);
     RemeshResult res = remesh_once(input, o);
     // The regions stay those of the first run, unless components were split off (the labels cover the others only)
     // or regions were bisected for the distance or the stitch at that run's spacing (each run then refines its own).
@@ -247,7 +249,7 @@ RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& opt
             k = std::clamp(-std::log(f / previous_faces) / std::log(o.delta / previous_delta), 0.5, 4.0);
         previous_delta = o.delta;
         previous_faces = f;
-        o.delta = std::clamp(o.delta * std::pow(std::max(f, 1.0) / target, 1.0 / k), 1e-4, 0.5);
+        o.delta = std::clamp(o.delta * std::pow(std::max(f, 1.0) / target, 1.0 / k), 1e-4, max_delta);
         res = run();
     }
     res.runs = runs;

@@ -368,6 +368,20 @@ int dissolve_two_edge_points(PolygonMesh& mesh)
         }
         if (!inside)
             continue;
+        // Both faces then join v's neighbours a and b directly: that edge must not be one already, but where one
+        // face is the triangle a v b, which goes, and its side a b, which the other face then shares with the face
+        // across it. Otherwise a third face would get the edge (seen on meshes of many sheets).
+        const std::vector<int>& face_f = mesh.faces[f];
+        const int nf = static_cast<int>(face_f.size());
+        const int kf = static_cast<int>(std::find(face_f.begin(), face_f.end(), v) - face_f.begin());
+        const int a = face_f[(kf + nf - 1) % nf], b = face_f[(kf + 1) % nf];
+        const bool triangle = mesh.faces[f].size() == 3 || mesh.faces[g].size() == 3;
+        const std::uint64_t ab = undirected_edge_key(a, b);
+        if (a == b || edge_count[ab] != (triangle ? 2 : 0))
+            continue;
+        edge_count[undirected_edge_key(v, a)] = 0;
+        edge_count[undirected_edge_key(v, b)] = 0;
+        edge_count[ab] = 2;
         for (int h : {f, g}) { // a triangle goes (its third side is the other face's side then)
             std::vector<int>& face = mesh.faces[h];
             face.erase(std::find(face.begin(), face.end(), v));
