@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -189,6 +190,10 @@ int run_remesh(const RemeshArgs& args)
                   << (res.faces_against_input == 1 ? " face turns" : " faces turn")
                   << " against the input's normal (their region's map to the plane folded); a smaller"
                      " --delta or more --regions may avoid them\n";
+    if (const int asked = args.method.faces, got = static_cast<int>(res.mesh.faces.size());
+        !args.quiet && asked > 0 && std::abs(got - asked) > asked / 10)
+        std::cerr << "warning: " << got << " faces where --faces asked for " << asked << " (not within 10% after "
+                  << res.runs << " runs at delta " << 100.0 * res.delta << "%; small or thin components keep faces of their own)\n";
     if (!args.quiet && res.quad_split.non_convex_quads > 0)
         std::cerr << "warning: " << res.quad_split.non_convex_quads
                   << (res.quad_split.non_convex_quads == 1 ? " quad is" : " quads are")
