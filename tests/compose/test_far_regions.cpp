@@ -41,7 +41,7 @@ PolygonMesh two_quads(double lift)
 TEST(FarRegions, AMeshOnItsInputHasNone)
 {
     const Square s;
-    EXPECT_TRUE(regions_far_from_input(s.input, s.labels, two_quads(0.0), 0.01).empty());
+    EXPECT_TRUE(far_from_input(s.input, s.labels, two_quads(0.0), 0.01).regions.empty());
 }
 
 TEST(FarRegions, AQuadLeavingTheInputNamesItsRegion)
@@ -49,8 +49,8 @@ TEST(FarRegions, AQuadLeavingTheInputNamesItsRegion)
     // The raised corner is 0.3 above the plane: the right quad is farther than 0.1 from the input there, and the
     // input's corner (1, 1, 0) is farther than 0.1 from the raised quad (whose nearest point is above it).
     const Square s;
-    EXPECT_EQ(regions_far_from_input(s.input, s.labels, two_quads(0.3), 0.1), (std::vector<int>{1}));
-    EXPECT_TRUE(regions_far_from_input(s.input, s.labels, two_quads(0.3), 0.35).empty());
+    EXPECT_EQ(far_from_input(s.input, s.labels, two_quads(0.3), 0.1).regions, (std::vector<int>{1}));
+    EXPECT_TRUE(far_from_input(s.input, s.labels, two_quads(0.3), 0.35).regions.empty());
     // The counts: the raised quad alone, and at least the input faces at the corner (1, 1, 0).
     const FarFromInput far = far_from_input(s.input, s.labels, two_quads(0.3), 0.1);
     EXPECT_EQ(far.faces, 1);
@@ -69,8 +69,8 @@ TEST(FarRegions, AnInputPartTheMeshDoesNotCoverNamesItsRegion)
     PolygonMesh left = two_quads(0.0);
     left.faces.pop_back();
     left.face_region.pop_back();
-    EXPECT_EQ(regions_far_from_input(s.input, s.labels, left, 0.2), (std::vector<int>{1}));
-    EXPECT_TRUE(regions_far_from_input(s.input, s.labels, left, 0.6).empty());
+    EXPECT_EQ(far_from_input(s.input, s.labels, left, 0.2).regions, (std::vector<int>{1}));
+    EXPECT_TRUE(far_from_input(s.input, s.labels, left, 0.6).regions.empty());
 }
 
 TEST(FarRegions, ProbesBetweenTheCornersOfALargeFace)
@@ -88,16 +88,16 @@ TEST(FarRegions, ProbesBetweenTheCornersOfALargeFace)
     flat.faces = {{0, 1, 2, 3}};
     flat.face_region = {7};
     const std::vector<int> labels(input.n_faces(), 3);
-    EXPECT_EQ(regions_far_from_input(input, labels, flat, 0.25), (std::vector<int>{3, 7}));
-    EXPECT_EQ(regions_far_from_input(input, labels, flat, 0.35), (std::vector<int>{3}));
-    EXPECT_TRUE(regions_far_from_input(input, labels, flat, 0.45).empty());
+    EXPECT_EQ(far_from_input(input, labels, flat, 0.25).regions, (std::vector<int>{3, 7}));
+    EXPECT_EQ(far_from_input(input, labels, flat, 0.35).regions, (std::vector<int>{3}));
+    EXPECT_TRUE(far_from_input(input, labels, flat, 0.45).regions.empty());
 }
 
 TEST(FarRegions, RejectsABadToleranceOrLabelCount)
 {
     const Square s;
-    EXPECT_THROW(regions_far_from_input(s.input, s.labels, two_quads(0.0), 0.0), InvalidInput);
-    EXPECT_THROW(regions_far_from_input(s.input, {0, 1}, two_quads(0.0), 0.1), InvalidInput);
+    EXPECT_THROW(far_from_input(s.input, s.labels, two_quads(0.0), 0.0), InvalidInput);
+    EXPECT_THROW(far_from_input(s.input, {0, 1}, two_quads(0.0), 0.1), InvalidInput);
 }
 
 TEST(RegionsAtBadEdges, NamesTheRegionsOfAnEdgeOfThreeFacesAndOfATurnedFace)

@@ -54,12 +54,7 @@ RemeshResult remesh_all_quads(const TriMesh& input, const RemeshOptions& options
     }
     RemeshResult res = remesh_components(input, coarse);
     split_into_quads_on_input(input, options, res);
-    // The split keeps a manifold a manifold: never hand back one that is not.
-    if (const int bad = count_non_manifold_edges(res.mesh); bad > 0)
-        throw TopologyError("the all-quad mesh has " + std::to_string(bad) + " non-manifold or inconsistently oriented edges");
-    if (const std::vector<int> pinched = pinched_vertices(res.mesh); !pinched.empty())
-        throw TopologyError("the all-quad mesh is pinched at " + std::to_string(pinched.size()) + " vertices (the first is " +
-                            std::to_string(pinched.front()) + ")");
+    refuse_non_manifold(res.mesh, "the all-quad mesh"); // the split keeps a manifold one: never hand back one that is not
     res.delta = options.delta;
     res.times.total_s = seconds_since(t0);
     return res;

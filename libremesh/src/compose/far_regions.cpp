@@ -72,19 +72,13 @@ bool face_near(const PolygonMesh& mesh, const std::vector<int>& face, const Near
 
 } // namespace
 
-std::vector<int> regions_far_from_input(const TriMesh& input, const std::vector<int>& input_region, const PolygonMesh& mesh,
-                                        double tolerance)
-{
-    return far_from_input(input, input_region, mesh, tolerance).regions;
-}
-
 FarFromInput far_from_input(const TriMesh& input, const std::vector<int>& input_region, const PolygonMesh& mesh,
                             double tolerance)
 {
     if (!(tolerance > 0.0) || !std::isfinite(tolerance))
-        throw InvalidInput("regions_far_from_input: the tolerance must be positive and finite");
+        throw InvalidInput("far_from_input: the tolerance must be positive and finite");
     if (input_region.size() != input.n_faces())
-        throw InvalidInput("regions_far_from_input: one region label per input face is needed");
+        throw InvalidInput("far_from_input: one region label per input face is needed");
     std::vector<char> far_face(mesh.faces.size(), 0), far_input(input.n_faces(), 0);
     {
         const NearSurface near_input(input, tolerance);

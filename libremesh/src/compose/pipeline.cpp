@@ -1,6 +1,7 @@
 // The method on a surface whose components all fit the sample spacing: segmentation (Sec. 3), constraints and parametrization (Sec. 4), candidates (Sec. 5), selection (Sec. 6), relaxation, lifting and stitching (Sec. 7).
 #include "remesh/compose/pipeline.h"
 
+#include "compose/earlier_round.h"
 #include "compose/pipeline_stages.h"
 #include "remesh/compose/far_regions.h"
 #include "remesh/compose/stitch.h"
@@ -23,13 +24,13 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <unordered_map>
 
 namespace remesh {
 
 namespace {
 
 using detail::Clock;
+using detail::EarlierRound;
 using detail::seconds_since;
 using detail::StageProgress;
 
@@ -240,82 +241,6 @@ void segment(const TriMesh& input, const RemeshOptions& options, RemeshResult& r
     res.segmentation = detail::segment_surface(input, options);
     res.times.segmentation_s = seconds_since(t0);
 }
-
-/// What a round of compose_refined computed for its regions, for the next round: a region the bisections left
-/// whole keeps its map, and one whose domain is unchanged too (its boundary samples, angles and tangents) its
-/// candidates and selection, which depend on the domain alone, so that a refinement costs only the regions it
-/// touched and gives what computing everything again would.
-struct EarlierRound {
-    std::vector<RegionParam> params;
-    std::vector<RegionDomain> domains;
-    std::vector<CandidateSet> candidates;
-    std::vector<SelectionResult> selections; ///< as selected, before the lifting edited their meshes
-
-    /// Copies the maps and candidates of `res` (a round that is over, which may still be the one returned); domains
-    /// and selections were kept by compose_surface.
-    void keep(const RemeshResult& res)
-    {
-        params = res.param.params;
-        candidates = res.candidates;
-        if (candidates.size() != domains.size() || selections.size() != domains.size()) // the round failed before its selection
-            *this = {};
-    }
-
-    /// For every domain, the index of the earlier region with the same domain, or -1.
-    std::vector<int> match(const std::vector<RegionDomain>& now) const
-    {
-        std::vector<int> earlier(now.size(), -1);
-        if (domains.empty())
-            return earlier;
-        std::unordered_multimap<std::size_t, int> by_key;
-        for (std::size_t r = 0; r < domains.size(); ++r)
-            by_key.emplace(domain_key(domains[r]), static_cast<int>(r));
-        std::vector<char> taken(domains.size(), 0);
-        for (std::size_t r = 0; r < now.size(); ++r) {
-            const auto [first, end] = by_key.equal_range(domain_key(now[r]));
-            for (auto it = first; it != end; ++it)
-                if (!taken[it->second] && same_domain(domains[it->second], now[r])) {
-                    earlier[r] = it->second;
-                    taken[it->second] = 1;
-                    break;
-                }
-        }
-        return earlier;
-    }
-
-    static std::size_t domain_key(const RegionDomain& d)
-    {
-        std::size_t key = d.loops.size();
-        const auto mix = [&](double x) { key = key * 1000003u ^ std::hash<double>{}(x); };
-        for (const DomainLoop& loop : d.loops)
-            for (const BoundaryPoint& p : loop.points) {
-                mix(p.uv.x());
-                mix(p.uv.y());
-            }
-        return key;
-    }
-
-    /// Equal in everything the candidates and the selection read: points (position, angle, tangents) and curves.
-    static bool same_domain(const RegionDomain& a, const RegionDomain& b)
-    {
-        if (a.loops.size() != b.loops.size())
-            return false;
-        for (std::size_t l = 0; l < a.loops.size(); ++l) {
-            const DomainLoop &x = a.loops[l], &y = b.loops[l];
-            if (x.points.size() != y.points.size() || x.curves.size() != y.curves.size())
-                return false;
-            for (std::size_t i = 0; i < x.points.size(); ++i)
-                if (x.points[i].uv != y.points[i].uv || x.points[i].alpha != y.points[i].alpha ||
-                    x.points[i].tangents != y.points[i].tangents)
-                    return false;
-            for (std::size_t i = 0; i < x.curves.size(); ++i)
-                if (x.curves[i].reversed != y.curves[i].reversed || x.curves[i].first_point != y.curves[i].first_point ||
-                    x.curves[i].curve.p != y.curves[i].curve.p)
-                    return false;
-        }
-        return true;
-    }
-};
 
 /// Section 4: the segmentation graph, its arc cubics and their samples, an LSCM map of every region with its 2D
 /// pre-image cubics, angles and tangents; regions too far from flat are split first.
@@ -544,14 +469,7 @@ void compose_surface(const TriMesh& input, const RemeshOptions& options, double 
         res.large_faces_split = split_large_faces(res.mesh, options.experimental.max_face_sides);
     // The stitch checked its edges; the splits and edits after it must keep it a manifold, and no vertex may pinch
     // it (a collapse that joined two fans): never hand one back that is not.
-    if (const int bad = count_non_manifold_edges(res.mesh); bad > 0)
-        throw RegionTopologyError("the remeshed surface has " + std::to_string(bad) +
-                                      " non-manifold or inconsistently oriented edges after the splits and edits that follow the stitching",
-                                  regions_at_bad_edges(res.mesh));
-    if (const std::vector<int> pinched = pinched_vertices(res.mesh); !pinched.empty())
-        throw RegionTopologyError("the remeshed surface is pinched at " + std::to_string(pinched.size()) + " vertices (the first is " +
-                                      std::to_string(pinched.front()) + ")",
-                                  regions_around(res.mesh, pinched));
+    refuse_non_manifold(res.mesh, "the remeshed surface after the splits and edits that follow the stitching");
 #ifdef REMESH_CHECK_INVARIANTS
     check_feature_edges(res.mesh, "remesh");
 #endif

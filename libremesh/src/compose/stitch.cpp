@@ -462,6 +462,17 @@ std::vector<int> regions_around(const PolygonMesh& mesh, const std::vector<int>&
     return regions;
 }
 
+void refuse_non_manifold(const PolygonMesh& mesh, const std::string& what)
+{
+    if (const int bad = count_non_manifold_edges(mesh); bad > 0)
+        throw RegionTopologyError(what + " has " + std::to_string(bad) + " non-manifold or inconsistently oriented edges",
+                                  regions_at_bad_edges(mesh));
+    if (const std::vector<int> pinched = pinched_vertices(mesh); !pinched.empty())
+        throw RegionTopologyError(what + " is pinched at " + std::to_string(pinched.size()) + " vertices (the first is " +
+                                      std::to_string(pinched.front()) + ")",
+                                  regions_around(mesh, pinched));
+}
+
 std::vector<bool> feature_arcs(const TriMesh& mesh, const SegmentationGraph& graph, double feature_angle_deg)
 {
     const double threshold = feature_angle_deg * std::numbers::pi / 180.0;

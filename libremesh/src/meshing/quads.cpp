@@ -375,7 +375,7 @@ int dissolve_two_edge_points(PolygonMesh& mesh)
         const int nf = static_cast<int>(face_f.size());
         const int kf = static_cast<int>(std::find(face_f.begin(), face_f.end(), v) - face_f.begin());
         const int a = face_f[(kf + nf - 1) % nf], b = face_f[(kf + 1) % nf];
-        const bool triangle = mesh.faces[f].size() == 3 || mesh.faces[g].size() == 3;
+        const bool triangle = nf == 3 || mesh.faces[g].size() == 3;
         const std::uint64_t ab = undirected_edge_key(a, b);
         if (a == b || edge_count[ab] != (triangle ? 2 : 0))
             continue;

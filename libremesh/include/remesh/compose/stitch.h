@@ -7,6 +7,7 @@
 #include "remesh/selection/selection.h"
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace remesh {
@@ -71,5 +72,9 @@ std::vector<int> pinched_vertices(const PolygonMesh& mesh);
 
 /// The regions (mesh.face_region labels, sorted, each once) of the faces at any of `vertices`.
 std::vector<int> regions_around(const PolygonMesh& mesh, const std::vector<int>& vertices);
+
+/// Throws RegionTopologyError, naming `what` (the mesh as the message calls it) and the regions at the defects, if
+/// `mesh` has an edge that count_non_manifold_edges counts or a pinched vertex.
+void refuse_non_manifold(const PolygonMesh& mesh, const std::string& what);
 
 } // namespace remesh
