@@ -190,6 +190,7 @@ const OptionTable<RO>& remesh_table()
         {"max_distance_fraction", field<RO>([](RO& o) -> auto& { return o.experimental.max_distance_fraction; })},
         {"collapse_fraction", field<RO>([](RO& o) -> auto& { return o.experimental.collapse_fraction; })},
         {"segmentation", field<RO>([](RO& o) -> auto& { return o.segmentation; })},
+        {"refine_segmentation", field<RO>([](RO& o) -> auto& { return o.refine_segmentation; })},
         {"smooth_boundaries", field<RO>([](RO& o) -> auto& { return o.vsa.smooth_boundaries; })},
         {"strict", field<RO>([](RO& o) -> auto& { return o.repair.strict; })},
         {"fill_holes", field<RO>([](RO& o) -> auto& { return o.repair.fill_holes; })},

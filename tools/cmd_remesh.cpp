@@ -28,6 +28,7 @@ namespace {
 
 struct RemeshArgs {
     std::string input, output, segmentation_file, stats_file;
+    bool refine_segmentation = false;
     RemeshSettings method;       ///< the options of the method (shared with quadmesh batch)
     bool quiet = false;
     int subdiv = 0;              ///< --subdiv K: write the level-K limit surface of the result instead of the result
@@ -167,6 +168,9 @@ int run_remesh(const RemeshArgs& args)
     opt.progress = bar.callback();
     if (!args.segmentation_file.empty())
         opt.segmentation = read_labels(args.segmentation_file);
+    else if (args.refine_segmentation)
+        throw remesh::InvalidInput("--refine-segmentation needs --segmentation");
+    opt.refine_segmentation = args.refine_segmentation;
 
     const auto t0 = std::chrono::steady_clock::now();
     remesh::RemeshResult res = remesh::remesh(in.mesh, opt);
@@ -223,6 +227,10 @@ Command register_remesh(CLI::App& parent)
                   "at its T-joint so that no element is a sliver (.inp always does)");
     args->method.add_to(app);
     app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
+    app->add_flag("--refine-segmentation", args->refine_segmentation,
+                  "with --segmentation: split and bisect its regions where they are too far from flat, do not stitch "
+                  "or stray from the input, as the regions of VSA are (default: keep them as given)")
+        ->group(experimental_group());
     app->add_option("--stats", args->stats_file, "write the Table 1 row and stage times as JSON");
     app->add_option("--subdiv", args->subdiv,
                     "K: write the level-K Catmull-Clark limit surface of the result (with limit normals) to OUTPUT "

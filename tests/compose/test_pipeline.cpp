@@ -41,6 +41,75 @@ TEST(Pipeline, TargetFacesReachesTheCountWithinTenPercent)
     }
 }
 
+TEST(Pipeline, TargetFacesOnACubeGivesTheSquaresItsSamplesPredict)
+{
+    // A cube whose six faces are the regions: k samples along every edge give k x k squares on every face, so the
+    // count 6 k^2 exists for every k, and the samples' prediction, scaled by the first run, must reach it by the
+    // second run at the latest.
+    const TriMesh cube = build_trimesh(test::make_cube(12));
+    for (int k : {4, 5, 6, 7}) {
+        SCOPED_TRACE(k);
+        RemeshOptions o;
+        o.target_faces = 6 * k * k;
+        const RemeshResult r = remesh::remesh(cube, o);
+        EXPECT_EQ(r.mesh.faces.size(), static_cast<std::size_t>(6 * k * k));
+        EXPECT_LE(r.runs, 2);
+        for (const auto& f : r.mesh.faces)
+            EXPECT_EQ(f.size(), 4u);
+    }
+}
+
+/// The distance from p to the surface of the cube [0, 1]^3.
+double distance_to_unit_cube(const Vec3& p)
+{
+    const Vec3 outside = (p - Vec3::Ones()).cwiseMax(-p).cwiseMax(0.0);
+    if (outside.norm() > 0.0)
+        return outside.norm();
+    return std::min({p.x(), p.y(), p.z(), 1 - p.x(), 1 - p.y(), 1 - p.z()});
+}
+
+/// The largest distance to the surface of the cube [0, 1]^3 of the points of `mesh`: a barycentric grid of step 1/8
+/// on every triangle of each face's fan from its first corner.
+double farthest_from_unit_cube(const PolygonMesh& mesh)
+{
+    double farthest = 0.0;
+    for (const auto& face : mesh.faces)
+        for (std::size_t k = 1; k + 1 < face.size(); ++k) {
+            const Vec3 &a = mesh.points[face[0]], &b = mesh.points[face[k]], &c = mesh.points[face[k + 1]];
+            for (int i = 0; i <= 8; ++i)
+                for (int j = 0; i + j <= 8; ++j)
+                    farthest = std::max(farthest, distance_to_unit_cube(a + (b - a) * (i / 8.0) + (c - a) * (j / 8.0)));
+        }
+    return farthest;
+}
+
+TEST(Pipeline, AGivenSegmentationIsRefinedOnlyWhenAskedTo)
+{
+    // Two regions of three cube faces each: a region around a corner folds its mesh into the cube, away from the
+    // surface, and refining it bisects such regions until the faces follow the surface.
+    const TriMesh cube = build_trimesh(test::make_cube(12));
+    std::vector<int> labels;
+    for (int face = 0; face < 6; ++face)
+        labels.insert(labels.end(), 2 * 12 * 12, face % 2 == 0 ? 0 : 1);
+    RemeshOptions o;
+    o.delta = 0.1;
+    o.segmentation = labels;
+    const RemeshResult kept = remesh::remesh(cube, o);
+    o.refine_segmentation = true;
+    const RemeshResult refined = remesh::remesh(cube, o);
+
+    EXPECT_EQ(kept.segmentation.num_regions, 2);
+    EXPECT_EQ(kept.regions_bisected_for_distance + kept.regions_bisected_for_stitch + kept.regions_split_for_flatness, 0);
+    EXPECT_EQ(kept.unrefined_face_region, labels);
+    EXPECT_EQ(refined.unrefined_face_region, labels);
+    EXPECT_GT(refined.segmentation.num_regions, 2);
+    EXPECT_GT(refined.regions_bisected_for_distance + refined.regions_bisected_for_stitch + refined.regions_split_for_flatness, 0);
+    const double spacing = o.delta * std::sqrt(3.0);
+    EXPECT_GT(farthest_from_unit_cube(kept.mesh), 0.5 * spacing);
+    EXPECT_LE(farthest_from_unit_cube(refined.mesh), 0.5 * spacing);
+    EXPECT_EQ(io::validate(refined.mesh).boundary_edges, 0);
+}
+
 /// The distance from p to the nearest triangle of `mesh` (every triangle tried).
 double distance_to(const TriMesh& mesh, const Vec3& p)
 {

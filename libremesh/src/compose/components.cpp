@@ -131,6 +131,13 @@ int append_mesh(PolygonMesh& mesh, const PolygonMesh& part, int regions)
 
 } // namespace
 
+bool detail::components_fit(const TriMesh& input, double delta)
+{
+    const double spacing = delta * bounding_box_diagonal(input);
+    const std::vector<InputComponent> components = input_components(input);
+    return std::all_of(components.begin(), components.end(), [&](const InputComponent& c) { return c.fits(spacing); });
+}
+
 RemeshResult detail::remesh_components(const TriMesh& input, const RemeshOptions& options)
 {
     detail::check_remesh_options(input, options);
@@ -196,74 +203,16 @@ RemeshResult detail::remesh_components(const TriMesh& input, const RemeshOptions
     return res;
 }
 
-namespace {
-
-/// The components, quad-dominant or (quads_only) all quads.
-RemeshResult remesh_once(const TriMesh& input, const RemeshOptions& options)
+RemeshResult detail::remesh_once(const TriMesh& input, const RemeshOptions& options)
 {
     return options.quads_only ? detail::remesh_all_quads(input, options) : detail::remesh_components(input, options);
 }
-
-/// An output face covers about delta^2 / 2 of the surface (measured on the paper's models: the corners and short arcs
-/// of the boundaries add samples): the first run starts from there and keeps its regions while delta is corrected.
-/// Output size goes as delta^-k: k = 2 for faces of size delta, less where short arcs keep a minimum of samples.
-/// delta is corrected with k = 2 first, then with k measured from the last two runs (a secant in log-log), until
-/// the face count is within 10%.
-RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& options)
-{
-    const auto t_total = Clock::now();
-    RemeshOptions o = options;
-    o.target_faces = 0;
-    const double target = options.target_faces;
-    const double diag = bounding_box_diagonal(input);
-    if (!(diag > 0.0))
-        throw InvalidInput("the input's bounding-box diagonal is 0");
-    // All quads remesh at twice the spacing, which must stay below the diagonal.
-    const double max_delta = options.quads_only ? 0.49 : 0.5;
-    o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / diag, 1e-4, max_delta);
-    RemeshResult res = remesh_once(input, o);
-    // The regions stay those of the first run, unless components were split off (the labels cover the others only)
-    // or regions were bisected for the distance or the stitch at that run's spacing (each run then refines its own).
-    const bool own_regions = !options.segmentation;
-    if (own_regions && res.components_remeshed_apart + res.components_kept_as_triangles == 0 &&
-        res.regions_bisected_for_distance + res.regions_bisected_for_stitch == 0)
-        o.segmentation = res.segmentation.face_region;
-    // A run on the first run's regions that does not stitch runs again on regions of its own.
-    const auto run = [&] {
-        try {
-            return remesh_once(input, o);
-        } catch (const RegionTopologyError&) {
-            if (!own_regions || !o.segmentation)
-                throw;
-            o.segmentation.reset();
-            return remesh_once(input, o);
-        }
-    };
-    double previous_delta = 0.0, previous_faces = 0.0, k = 2.0;
-    int runs = 1;
-    for (; runs < 7; ++runs) {
-        const double f = static_cast<double>(res.mesh.faces.size());
-        if (std::abs(f - target) <= 0.1 * target)
-            break;
-        if (previous_delta > 0.0 && previous_delta != o.delta && previous_faces > 0.0 && f > 0.0 && f != previous_faces)
-            k = std::clamp(-std::log(f / previous_faces) / std::log(o.delta / previous_delta), 0.5, 4.0);
-        previous_delta = o.delta;
-        previous_faces = f;
-        o.delta = std::clamp(o.delta * std::pow(std::max(f, 1.0) / target, 1.0 / k), 1e-4, max_delta);
-        res = run();
-    }
-    res.runs = runs;
-    res.times.total_s = seconds_since(t_total);
-    return res;
-}
-
-} // namespace
 
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options)
 {
     if (options.target_faces < 0)
         throw InvalidInput("target_faces must not be negative (0: use delta)");
-    return options.target_faces > 0 ? remesh_to_face_count(input, options) : remesh_once(input, options);
+    return options.target_faces > 0 ? detail::remesh_to_face_count(input, options) : detail::remesh_once(input, options);
 }
 
 RemeshResult remesh(const PolygonMesh& input, const RemeshOptions& options)

@@ -170,6 +170,23 @@ int region_cap(const TriMesh& mesh, double delta)
     return std::max(1, static_cast<int>(std::lround(expected_faces / kFacesPerRegion)));
 }
 
+GraphOptions detail::graph_options(const RemeshOptions& options, double spacing)
+{
+    GraphOptions gopt;
+    gopt.corner_window = options.experimental.corner_window_fraction * spacing;
+    gopt.min_corner_window = options.experimental.min_corner_window_fraction * spacing;
+    gopt.fit_tolerance = options.experimental.arc_fit_fraction * spacing;
+    return gopt;
+}
+
+ConstraintOptions detail::constraint_options(const RemeshOptions& options)
+{
+    ConstraintOptions copt;
+    copt.delta = options.delta;
+    copt.inner_sample_on_short_arcs = !options.experimental.paper_spacing;
+    return copt;
+}
+
 Segmentation detail::segment_surface(const TriMesh& input, const RemeshOptions& options)
 {
     Segmentation seg;
@@ -247,13 +264,8 @@ void segment(const TriMesh& input, const RemeshOptions& options, RemeshResult& r
 void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, double spacing, int threads,
                           std::span<const RegionParam> earlier_maps, RemeshResult& res)
 {
-    GraphOptions gopt;
-    gopt.corner_window = options.experimental.corner_window_fraction * spacing;
-    gopt.min_corner_window = options.experimental.min_corner_window_fraction * spacing;
-    gopt.fit_tolerance = options.experimental.arc_fit_fraction * spacing;
-    ConstraintOptions copt;
-    copt.delta = options.delta;
-    copt.inner_sample_on_short_arcs = !options.experimental.paper_spacing;
+    const GraphOptions gopt = detail::graph_options(options, spacing);
+    ConstraintOptions copt = detail::constraint_options(options);
     copt.progress = options.progress;
     ParamOptions popt;
     popt.domain.psi = options.psi_deg * std::numbers::pi / 180.0;
@@ -274,7 +286,8 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
     // A VSA region too far from flat for a conformal map (its angle distortion is above the limit, which the
     // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
     // in 3D: it is split in two and everything from the graph on is computed again.
-    for (int round = 0; !options.segmentation && round < options.experimental.max_flatness_splits; ++round) {
+    for (int round = 0; (!options.segmentation || options.refine_segmentation) &&
+                         round < options.experimental.max_flatness_splits; ++round) {
         // A region without a one-to-one map, or one whose LSCM map failed and whose mean-value replacement is
         // too distorted, is halved whatever its normals say (split by them, such regions, a plate with walls
         // around holes, lost a few faces a round); one too far from flat otherwise is split by its normals.
@@ -487,6 +500,7 @@ RemeshResult with_regions_bisected(const TriMesh& input, const RemeshOptions& op
     vsa.seed = options.seed;
     RemeshResult next;
     next.segmentation = bisect_regions(input, res.segmentation, regions, vsa);
+    next.unrefined_face_region = res.unrefined_face_region;
     next.times = res.times;
     next.times.segmentation_s += seconds_since(t);
     next.regions_split_for_flatness = res.regions_split_for_flatness;
@@ -502,7 +516,7 @@ RemeshResult with_regions_bisected(const TriMesh& input, const RemeshOptions& op
 /// and of the input) farther than the tolerance from the other is kept.
 void compose_refined(const TriMesh& input, const RemeshOptions& options, double spacing, int threads, RemeshResult& res)
 {
-    const bool refine = !options.segmentation; // given labels are the caller's: never changed
+    const bool refine = !options.segmentation || options.refine_segmentation; // given labels: the caller's to refine
     const double tolerance = options.experimental.max_distance_fraction * spacing;
     std::optional<RemeshResult> best; // of the results that stitched, before a refinement for distance
     int best_far = 0;
@@ -560,6 +574,7 @@ RemeshResult detail::remesh_fitting(const TriMesh& input, const RemeshOptions& o
 
     arena.execute([&] {
         segment(input, options, res);
+        res.unrefined_face_region = res.segmentation.face_region;
         compose_refined(input, options, spacing, threads, res);
         // Never hand back an empty mesh as a result: say why instead (regions thinner than the sample spacing).
         if (res.mesh.faces.empty())

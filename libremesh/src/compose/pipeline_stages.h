@@ -28,6 +28,22 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options);
 /// (components.cpp).
 RemeshResult remesh_components(const TriMesh& input, const RemeshOptions& options);
 
+/// Whether every component of `input` fits boundary samples delta (a fraction of the diagonal) apart, so that
+/// remesh_components remeshes them all together (components.cpp).
+bool components_fit(const TriMesh& input, double delta);
+
+/// One run at options.delta: remesh_components, or (quads_only) remesh_all_quads (components.cpp).
+RemeshResult remesh_once(const TriMesh& input, const RemeshOptions& options);
+
+/// target_faces: runs at the delta the boundary samples predict for that count (face_count.cpp).
+RemeshResult remesh_to_face_count(const TriMesh& input, const RemeshOptions& options);
+
+/// The segmentation graph's options at `spacing` (mesh units): its corner windows and arc fit tolerance.
+GraphOptions graph_options(const RemeshOptions& options, double spacing);
+
+/// The constraints' options of options.delta and experimental.paper_spacing (progress not set).
+ConstraintOptions constraint_options(const RemeshOptions& options);
+
 /// quads_only: the mesh of remesh_components at twice the spacing, split into quads on the input (all_quads.cpp).
 RemeshResult remesh_all_quads(const TriMesh& input, const RemeshOptions& options);
 

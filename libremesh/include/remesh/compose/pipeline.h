@@ -70,6 +70,8 @@ struct RemeshOptions {
                                       ///< relaxed on it; delta and target_faces stay those of the output
     ExperimentalOptions experimental; ///< the steps beyond the paper and the knobs of the ablations (docs/experiments.md)
     std::optional<std::vector<int>> segmentation; ///< use this face labeling instead of running VSA
+    bool refine_segmentation = false; ///< with a given `segmentation`: split and bisect its regions as VSA's own (too far
+                                      ///< from flat, not stitching, straying from the input); false: keep them as given
     VsaOptions vsa;                   ///< further segmentation options (regions and seed are taken from above)
     RepairOptions repair;             ///< how remesh(const PolygonMesh&, ...) repairs its input (strict: refuse instead)
     ProgressCallback progress;        ///< stage name and fraction
@@ -85,6 +87,8 @@ struct RemeshResult {
     double delta = 0.0;               ///< the delta used (RemeshOptions::delta, or the one target_faces chose)
     int runs = 1;                     ///< runs of the method: more than one when target_faces corrected delta
     Segmentation segmentation;
+    std::vector<int> unrefined_face_region; ///< the labels the method started from (VSA's or the given ones), before
+                                            ///< any region was split or bisected
     SegmentationGraph graph;
     Constraints constraints;
     ParamResult param;
@@ -136,7 +140,8 @@ int region_cap(const TriMesh& mesh, double delta);
 /// components. With a given `segmentation`, such a component is refused instead.
 /// Regions whose meshes do not stitch into a closed manifold (a closed one for a closed input, pinched nowhere), or
 /// that stray from the input by more than experimental.max_distance_fraction of the spacing, are bisected and the
-/// surface remeshed, up to experimental.max_refine_rounds times (never those of a given `segmentation`); throws
+/// surface remeshed, up to experimental.max_refine_rounds times (those of a given `segmentation` only with
+/// refine_segmentation); throws
 /// RegionTopologyError if no round stitches.
 RemeshResult remesh(const TriMesh& input, const RemeshOptions& options = {});
 
