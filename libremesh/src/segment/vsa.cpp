@@ -119,10 +119,12 @@ void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
         proxy[r] = {float(proxies_[r].x()), float(proxies_[r].y()), float(proxies_[r].z())};
     // area * |n - N|^2 = area * (2 - 2 n.N) for unit normals; a face is queued again only at a lower cost
     // than its best queued one (a higher entry would be stale when popped).
+    // A face labeled here is marked pending -1, below every cost, so its label need not be read again; a face
+    // labeled elsewhere may be queued, and is skipped when popped.
     auto push_neighbours = [&](int f, int r) {
         const auto& n = proxy[r];
         for (int g : flood_[f].adjacent) {
-            if (g < 0 || labels_[g] >= 0)
+            if (g < 0)
                 continue;
             FloodFace& face = flood_[g];
             const float dot = face.normal[0] * n[0] + face.normal[1] * n[1] + face.normal[2] * n[2];
@@ -135,8 +137,10 @@ void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
             }
         }
     };
-    for (const auto& [f, r] : seeds)
+    for (const auto& [f, r] : seeds) {
         labels_[f] = r;
+        flood_[f].pending = -1.0f;
+    }
     for (const auto& [f, r] : seeds)
         push_neighbours(f, r);
     while (!queue_.empty()) {
@@ -144,6 +148,7 @@ void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
         if (labels_[top.face] >= 0)
             continue;
         labels_[top.face] = top.region;
+        flood_[top.face].pending = -1.0f;
         push_neighbours(top.face, top.region);
     }
 }
