@@ -5,6 +5,8 @@
 #include "remesh/io/io.h"
 #include "remesh/io/validate.h"
 
+#include <algorithm>
+
 namespace quadmesh {
 
 /// "0.05" or "5%" -> 0.05.
@@ -47,25 +49,46 @@ remesh::RepairOptions RepairArgs::options() const
     return o;
 }
 
+namespace {
+
+/// Throws InvalidInput, naming `path`, for a mesh with no face, a non-finite coordinate or an index out of range.
+void require_repairable(int faces, int non_finite_coordinates, int out_of_range_indices, const std::string& path)
+{
+    if (faces == 0)
+        throw remesh::InvalidInput(path + ": the mesh has no faces");
+    if (non_finite_coordinates > 0)
+        throw remesh::InvalidInput(path + ": " + std::to_string(non_finite_coordinates) +
+                                   " vertices have NaN or infinite coordinates");
+    if (out_of_range_indices > 0)
+        throw remesh::InvalidInput(path + ": " + std::to_string(out_of_range_indices) + " face indices are out of range");
+}
+
+} // namespace
+
 void require_repairable(const remesh::io::MeshDiagnosis& diag, const std::string& path)
 {
-    if (diag.faces == 0)
-        throw remesh::InvalidInput(path + ": the mesh has no faces");
-    if (diag.non_finite_coordinates > 0)
-        throw remesh::InvalidInput(path + ": " + std::to_string(diag.non_finite_coordinates) +
-                                   " vertices have NaN or infinite coordinates");
-    if (diag.out_of_range_indices > 0)
-        throw remesh::InvalidInput(path + ": " + std::to_string(diag.out_of_range_indices) + " face indices are out of range");
+    require_repairable(diag.faces, diag.non_finite_coordinates, diag.out_of_range_indices, path);
 }
 
 LoadedInput load_input(const std::string& path, const remesh::RepairOptions& repair)
 {
     LoadedInput in;
     const remesh::PolygonMesh read = remesh::io::read_mesh(path);
-    const remesh::io::MeshDiagnosis diagnosis = remesh::io::validate(read);
-    require_repairable(diagnosis, path);
-    in.read_faces = static_cast<std::size_t>(diagnosis.faces);
-    in.read_vertices = static_cast<std::size_t>(diagnosis.vertices - diagnosis.unreferenced_vertices);
+    // What repair cannot mend, and the size as read, in one pass (the repair builds the topology itself).
+    int non_finite = 0, out_of_range = 0;
+    std::vector<char> used(read.points.size(), 0);
+    for (const remesh::Vec3& p : read.points)
+        non_finite += p.allFinite() ? 0 : 1;
+    for (const auto& face : read.faces)
+        for (int v : face) {
+            if (v < 0 || v >= static_cast<int>(used.size()))
+                ++out_of_range;
+            else
+                used[v] = 1;
+        }
+    require_repairable(static_cast<int>(read.faces.size()), non_finite, out_of_range, path);
+    in.read_faces = read.faces.size();
+    in.read_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
     try {
         in.repair = remesh::repair_mesh(read, repair);
     } catch (const remesh::TopologyError& e) {

@@ -81,42 +81,56 @@ int find_root(std::vector<int>& parent, int x)
     return x;
 }
 
-/// Throws TopologyError for the first triangle OpenMesh's add_face would refuse (so it never logs): a
-/// repeated vertex, a directed edge used twice (a non-manifold edge or inconsistent orientation), or a
-/// vertex whose triangles form more than one fan.
+/// Throws TopologyError for a triangle OpenMesh's add_face would refuse (so it never logs): a repeated vertex, a
+/// directed edge used twice (a non-manifold edge or inconsistent orientation), or a vertex whose triangles form more
+/// than one fan.
 void check_manifold(const PolygonMesh& in, const std::vector<Triangle>& triangles)
 {
-    const auto key = [](int a, int b) { return std::uint64_t(std::uint32_t(a)) << 32 | std::uint32_t(b); };
-    std::vector<std::pair<std::uint64_t, int>> halfedges; // (directed edge, corner at its start)
-    halfedges.reserve(3 * triangles.size());
+    // Every corner's edge to the next corner, keyed by its two vertices in either order, with the corner and the
+    // direction (bit 0: from the larger vertex): after sorting, the uses of one edge are adjacent.
+    const auto key = [](int a, int b) {
+        return std::uint64_t(std::uint32_t(std::min(a, b))) << 32 | std::uint32_t(std::max(a, b));
+    };
+    std::vector<std::pair<std::uint64_t, std::int64_t>> uses;
+    uses.reserve(3 * triangles.size());
     for (std::size_t t = 0; t < triangles.size(); ++t) {
         const auto& v = triangles[t].v;
         if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
             throw TopologyError(face_text(in, triangles[t].face) + " repeats a vertex (degenerate face)");
-        for (int k = 0; k < 3; ++k)
-            halfedges.emplace_back(key(v[k], v[(k + 1) % 3]), static_cast<int>(3 * t + k));
-    }
-    std::sort(halfedges.begin(), halfedges.end());
-    for (std::size_t i = 1; i < halfedges.size(); ++i)
-        if (halfedges[i].first == halfedges[i - 1].first) {
-            const int a = static_cast<int>(halfedges[i].first >> 32), b = static_cast<int>(halfedges[i].first);
-            throw TopologyError(face_text(in, triangles[halfedges[i].second / 3].face) + " uses edge (" +
-                                std::to_string(a) + ", " + std::to_string(b) + ") in the same direction as " +
-                                face_text(in, triangles[halfedges[i - 1].second / 3].face) +
-                                ": non-manifold edge or inconsistent orientation");
+        for (int k = 0; k < 3; ++k) {
+            const int a = v[k], b = v[(k + 1) % 3];
+            uses.emplace_back(key(a, b), std::int64_t(3 * t + k) << 1 | (a > b ? 1 : 0));
         }
-    // Join the corners of two triangles across each interior edge, at both of its ends.
+    }
+    std::sort(uses.begin(), uses.end());
+    const auto corner = [](std::int64_t use) { return static_cast<int>(use >> 1); };
     std::vector<int> parent(3 * triangles.size());
     std::iota(parent.begin(), parent.end(), 0);
-    const auto corner_of = [&](int corner, int k) { return 3 * (corner / 3) + (corner % 3 + k) % 3; };
-    for (const auto& [edge, corner] : halfedges) {
-        const auto twin = std::lower_bound(halfedges.begin(), halfedges.end(),
-                                           std::pair{key(static_cast<int>(edge), static_cast<int>(edge >> 32)), 0});
-        if (twin == halfedges.end() || twin->first != key(static_cast<int>(edge), static_cast<int>(edge >> 32)))
-            continue;
-        // corner starts a -> b; twin starts b -> a: a is corner and twin's next; b is corner's next and twin.
-        parent[find_root(parent, corner)] = find_root(parent, corner_of(twin->second, 1));
-        parent[find_root(parent, corner_of(corner, 1))] = find_root(parent, twin->second);
+    const auto corner_of = [&](int c, int k) { return 3 * (c / 3) + (c % 3 + k) % 3; };
+    for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i + 1;
+        while (j < uses.size() && uses[j].first == uses[i].first)
+            ++j;
+        // Two uses in the same direction: a non-manifold edge (three or more uses always have such a pair) or
+        // inconsistent orientation.
+        for (std::size_t p = i; p < j; ++p)
+            for (std::size_t q = p + 1; q < j; ++q)
+                if ((uses[p].second & 1) == (uses[q].second & 1)) {
+                    const auto& edge = triangles[corner(uses[q].second) / 3].v;
+                    const int a = edge[corner(uses[q].second) % 3], b = edge[(corner(uses[q].second) + 1) % 3];
+                    throw TopologyError(face_text(in, triangles[corner(uses[q].second) / 3].face) + " uses edge (" +
+                                        std::to_string(a) + ", " + std::to_string(b) + ") in the same direction as " +
+                                        face_text(in, triangles[corner(uses[p].second) / 3].face) +
+                                        ": non-manifold edge or inconsistent orientation");
+                }
+        if (j - i == 2) {
+            // Join the corners of the two triangles at both ends of the edge: one corner starts a -> b, the other
+            // b -> a; a is the first's corner and the second's next, b the first's next and the second's corner.
+            const int c = corner(uses[i].second), twin = corner(uses[i + 1].second);
+            parent[find_root(parent, c)] = find_root(parent, corner_of(twin, 1));
+            parent[find_root(parent, corner_of(c, 1))] = find_root(parent, twin);
+        }
+        i = j;
     }
     std::vector<int> fan(in.points.size(), -1);
     for (std::size_t c = 0; c < parent.size(); ++c) {
