@@ -168,8 +168,6 @@ int run_remesh(const RemeshArgs& args)
     opt.progress = bar.callback();
     if (!args.segmentation_file.empty())
         opt.segmentation = read_labels(args.segmentation_file);
-    else if (args.refine_segmentation)
-        throw remesh::InvalidInput("--refine-segmentation needs --segmentation");
     opt.refine_segmentation = args.refine_segmentation;
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -226,10 +224,12 @@ Command register_remesh(CLI::App& parent)
                   ".msh and .vtk: write finite elements, triangles and quads only, each pentagon or larger face split "
                   "at its T-joint so that no element is a sliver (.inp always does)");
     args->method.add_to(app);
-    app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
+    CLI::Option* segmentation =
+        app->add_option("--segmentation", args->segmentation_file, "use this segmentation (one region label per face and line)");
     app->add_flag("--refine-segmentation", args->refine_segmentation,
                   "with --segmentation: split and bisect its regions where they are too far from flat, do not stitch "
                   "or stray from the input, as the regions of VSA are (default: keep them as given)")
+        ->needs(segmentation)
         ->group(experimental_group());
     app->add_option("--stats", args->stats_file, "write the Table 1 row and stage times as JSON");
     app->add_option("--subdiv", args->subdiv,

@@ -432,6 +432,34 @@ TEST(Tool, RepairWritesAnOrientedManifoldAndListsWhatItDid)
     std::filesystem::remove(json);
 }
 
+TEST(Tool, RefineSegmentationRefinesTheGivenRegionsAndNeedsThem)
+{
+    // Two regions of three cube faces each: their meshes fold into the cube, and refining bisects them.
+    const auto cube = temp_path("cube.obj"), labels = temp_path("cube-labels.txt"), out = temp_path("cube-out.obj"),
+               stats = temp_path("cube.json");
+    io::write_mesh(test::make_cube(12), cube.string());
+    {
+        std::ofstream file(labels);
+        for (int face = 0; face < 6; ++face)
+            for (int t = 0; t < 2 * 12 * 12; ++t)
+                file << face % 2 << "\n";
+    }
+    const auto regions = [&](const std::string& flags) {
+        const std::string cmd = std::string(REMESH_QUADMESH_EXE) + " remesh " + cube.string() + " -o " + out.string() +
+                                " --delta 10% --quiet --segmentation " + labels.string() + flags + " --stats " + stats.string();
+        EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        return nlohmann::json::parse(read_file(stats.string()))["regions"].get<int>();
+    };
+    EXPECT_EQ(regions(""), 2);
+    EXPECT_GT(regions(" --refine-segmentation"), 2);
+    const std::string alone = std::string(REMESH_QUADMESH_EXE) + " remesh " + cube.string() + " -o " + out.string() +
+                              " --refine-segmentation 2>/dev/null";
+    const int status = std::system(alone.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status;
+    for (const auto& p : {cube, labels, out, stats})
+        std::filesystem::remove(p);
+}
+
 TEST(Tool, RemeshWritesStatsJson)
 {
     const auto out = temp_path("chassis.obj"), stats = temp_path("chassis.json");

@@ -31,7 +31,7 @@ struct FloodFace {
     float normal[3];
     float area;
     std::array<int, 3> adjacent;
-    float pending; ///< lowest cost at which the face is queued in the current flood
+    float pending; ///< lowest cost at which the face is queued in the current flood; -1 once the flood labeled it
 };
 
 /// Areas are packed relative to the mean face area, rounded to a power of two: the flood only compares costs, an
