@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -213,4 +214,41 @@ TEST(SplitLargeFaces, AFaceOfTwelveSidesBecomesFacesOfAtMostEight)
 }
 
 } // namespace
+/// The smallest scaled Jacobian of a quad, by VERDICT's definition: each corner's two sides, crossed and normalized,
+/// along the normal of the quad's two principal axes.
+double min_scaled_jacobian(const PolygonMesh& m, const std::vector<int>& q)
+{
+    const Vec3 &p0 = m.points[q[0]], &p1 = m.points[q[1]], &p2 = m.points[q[2]], &p3 = m.points[q[3]];
+    const Vec3 centre_normal = ((p1 - p0) + (p2 - p3)).cross((p2 - p1) + (p3 - p0)).normalized();
+    double smallest = 1.0;
+    for (int k = 0; k < 4; ++k) {
+        const Vec3 a = m.points[q[(k + 1) % 4]] - m.points[q[k]], b = m.points[q[(k + 3) % 4]] - m.points[q[k]];
+        smallest = std::min(smallest, a.cross(b).dot(centre_normal) / (a.norm() * b.norm()));
+    }
+    return smallest;
+}
+
+TEST(SplitLargeFaces, NeverCutsOffAQuadThatIsNotConvex)
+{
+    // A heptagon dented at corner 1. The chords from corner 1 and the chord 3-6 are sides of other faces, so the
+    // balanced chords left are 0-3 and 6-2, which cut off a quad around the dent, and 2-5 and 4-0, which do not.
+    PolygonMesh m;
+    m.points = {{0, 0, 0}, {1, 0.2, 0}, {2, 0, 0}, {2.2, 1.5, 0}, {1.5, 2.5, 0}, {0.5, 2.5, 0}, {-0.2, 1.5, 0},
+                {1, 1, 5}, {1, 1, -5}, {1, 3, 5}};
+    m.faces = {{0, 1, 2, 3, 4, 5, 6}, {4, 1, 7}, {1, 5, 8}, {6, 3, 9}};
+    const int chords = split_large_faces(m, 6);
+    EXPECT_EQ(chords, 1);
+    int quads = 0;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (f == 1 || f == 2 || f == 3)
+            continue;
+        EXPECT_LE(m.faces[f].size(), 6u);
+        if (m.faces[f].size() == 4) {
+            ++quads;
+            EXPECT_GT(min_scaled_jacobian(m, m.faces[f]), 0.0);
+        }
+    }
+    EXPECT_EQ(quads, 1);
+}
+
 } // namespace remesh

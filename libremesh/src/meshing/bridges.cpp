@@ -245,11 +245,28 @@ FacePair split_at_pinch_3d(const std::vector<Vec3>& points, const std::vector<in
     return best;
 }
 
+/// Whether a part of a split is no quad, or a quad convex in 3D: at each corner the two sides turn the way of the
+/// quad's own normal (what a positive scaled Jacobian asks).
+bool convex_if_quad(const std::vector<Vec3>& points, const std::vector<int>& part)
+{
+    if (part.size() != 4)
+        return true;
+    const Vec3 normal = doubled_vector_area(points, part);
+    for (int k = 0; k < 4; ++k) {
+        const Vec3& a = points[part[k]];
+        const Vec3& b = points[part[(k + 1) % 4]];
+        const Vec3& c = points[part[(k + 2) % 4]];
+        if (!((b - a).cross(c - b).dot(normal) > 0.0))
+            return false;
+    }
+    return true;
+}
+
 /// Splits a simple face of more than max_sides vertices in two by the chord that halves its vertices most evenly
-/// (then the shortest), crossing none of its sides, leaving both parts counter-clockwise in the plane, and not on an
-/// edge of `edges`; nothing where no chord fits.
+/// (then the shortest), crossing none of its sides, leaving both parts counter-clockwise in the plane and a quad
+/// among them convex in 3D (`points`), and not on an edge of `edges`; nothing where no chord fits.
 template <typename Uv>
-FacePair split_large(const Uv& uv, const std::vector<int>& face, const EdgeSet& edges)
+FacePair split_large(const Uv& uv, const std::vector<Vec3>& points, const std::vector<int>& face, const EdgeSet& edges)
 {
     const int n = static_cast<int>(face.size());
     FacePair best;
@@ -268,7 +285,8 @@ FacePair split_large(const Uv& uv, const std::vector<int>& face, const EdgeSet& 
                 continue;
             std::vector<int> first(face.begin() + i, face.begin() + j + 1), second(face.begin() + j, face.end());
             second.insert(second.end(), face.begin(), face.begin() + i + 1);
-            if (!(doubled_area_2d(uv, first) > 0.0) || !(doubled_area_2d(uv, second) > 0.0))
+            if (!(doubled_area_2d(uv, first) > 0.0) || !(doubled_area_2d(uv, second) > 0.0) ||
+                !convex_if_quad(points, first) || !convex_if_quad(points, second))
                 continue;
             best_imbalance = imbalance;
             best_length = length;
@@ -342,7 +360,7 @@ int split_large_faces(PolygonMesh& mesh, int max_sides)
             const auto plane = face_in_its_plane(mesh, mesh.faces[f]);
             if (!plane)
                 break;
-            auto parts = split_large([&](int p) -> const Vec2& { return plane->at(p); }, mesh.faces[f], edges);
+            auto parts = split_large([&](int p) -> const Vec2& { return plane->at(p); }, mesh.points, mesh.faces[f], edges);
             if (!parts)
                 break;
             const auto [a, b] = chord_of(mesh.faces[f], *parts);

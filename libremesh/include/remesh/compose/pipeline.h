@@ -47,7 +47,7 @@ struct ExperimentalOptions {
                                       ///< surface is remeshed (0 = never: a surface that does not stitch is refused)
     double max_distance_fraction = 0.5; ///< a region with an output point farther than this times the sample spacing from
                                         ///< the input, or an input point as far from the output, is refined (0 = never)
-    int max_face_sides = 8;           ///< a face of more sides after the defect reduction (a region too thin for its curves)
+    int max_face_sides = 6;           ///< a face of more sides after the defect reduction (a region too thin for its curves)
                                       ///< is split by chords until none has more (split_large_faces; 0 = never)
     double collapse_fraction = 0.1;   ///< output edges shorter than this times the sample spacing are collapsed (anchors a mesh edge apart)
 };

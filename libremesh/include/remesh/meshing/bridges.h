@@ -21,8 +21,8 @@ int split_pinched_faces(PolygonMesh& mesh);
 
 /// Splits every simple face of more than `max_sides` vertices (left where a region is too thin for the curves the
 /// sample spacing allows, and far from flat there) in its best-fit plane by the chord that halves its vertices most
-/// evenly, crossing none of its sides and on no edge of the mesh, until no part has more than `max_sides` vertices
-/// or no chord fits. New parts keep the face's region label. Returns the number of chords added; throws
+/// evenly, crossing none of its sides, on no edge of the mesh and cutting off no quad that is not convex in 3D,
+/// until no part has more than `max_sides` vertices or no chord fits. New parts keep the face's region label. Returns the number of chords added; throws
 /// InvalidInput for max_sides < 3.
 int split_large_faces(PolygonMesh& mesh, int max_sides);
 
