@@ -1,4 +1,4 @@
-// The one call around the method: components too small for the spacing remeshed on their own, the face-count search of target_faces, and the repair of a mesh as read (before paper Section 3).
+// The one call around the method: components too small for the spacing remeshed on their own, one run or the face-count search (face_count.cpp), and the repair of a mesh as read (before paper Section 3).
 #include "compose/pipeline_stages.h"
 
 #include "remesh/core/errors.h"
