@@ -198,6 +198,23 @@ TEST(Pipeline, OneCallRepairsAnUnweldedSoupAndSaysSo)
     EXPECT_NO_THROW(remesh::remesh(soup, o));
 }
 
+TEST(Pipeline, TargetFacesStopsWhereComponentsOfTheirOwnHoldTheCount)
+{
+    // A cube of side 1 and 40 cubes of side 0.02 beside it: each small one is remeshed at a spacing of its own into
+    // faces of its own whatever delta is, about 760 in all, so no delta reaches 380 faces. The search must see that
+    // the count stopped moving instead of running to its limit, and keep the closest result.
+    PolygonMesh mesh = test::make_cube(8);
+    for (int k = 0; k < 40; ++k)
+        mesh = test::make_union(mesh, test::make_cube(2, 0.02), Vec3(1.5 + 0.05 * (k % 10), 0.1 * (k / 10), 0));
+    RemeshOptions o;
+    o.target_faces = 380;
+    const RemeshResult r = remesh::remesh(build_trimesh(mesh), o);
+    EXPECT_GT(r.components_remeshed_apart + r.components_kept_as_triangles, 0);
+    EXPECT_GT(r.mesh.faces.size(), 418u); // out of reach
+    EXPECT_LE(r.runs, 4); // delta would otherwise grow run by run to its largest, 0.5
+    EXPECT_EQ(io::validate(r.mesh).boundary_edges, 0);
+}
+
 TEST(Pipeline, ComponentsTooSmallForTheSpacingAreRemeshedApart)
 {
     // A cube of side 1 and one of side 0.05 far away: at delta 5% of a diagonal of about 17, the small cube is 20

@@ -177,13 +177,24 @@ RemeshResult detail::remesh_to_face_count(const TriMesh& input, const RemeshOpti
     double fine = 0.0, coarse = kInf;
     std::optional<RemeshResult> best;
     int runs = 1;
+    double previous_delta = 0.0, previous_faces = 0.0;
     for (;; ++runs) {
-        if (static_cast<double>(last.mesh.faces.size()) > target)
+        const double faces = static_cast<double>(last.mesh.faces.size());
+        if (faces > target)
             fine = std::max(fine, o.delta);
         else
             coarse = std::min(coarse, o.delta);
         if (miss(last) <= 0.1 * target || runs == kMaxFaceCountRuns || coarse <= 1.01 * fine)
             break;
+        // A count that moved far less than delta^-2 when delta moved by a fifth or more (as delta^-0.25 or less) is
+        // held by parts that keep their faces whatever delta is (components remeshed at a spacing of their own):
+        // more runs would hardly move it.
+        const double delta_step = std::abs(std::log(o.delta / std::max(previous_delta, 1e-300)));
+        if (previous_delta > 0.0 && delta_step >= std::log(1.2) && faces > 0.0 && previous_faces > 0.0 &&
+            std::abs(std::log(faces / previous_faces)) <= 0.25 * delta_step)
+            break;
+        previous_delta = o.delta;
+        previous_faces = faces;
         double next = corrected_delta(input, last, o, o.delta, target, max_delta);
         if (!(next > fine && next < coarse) && fine > 0.0 && coarse < kInf)
             next = std::sqrt(fine * coarse);
