@@ -131,11 +131,12 @@ int append_mesh(PolygonMesh& mesh, const PolygonMesh& part, int regions)
 
 } // namespace
 
-bool detail::components_fit(const TriMesh& input, double delta)
+double detail::widest_spacing_all_components_fit(const TriMesh& input)
 {
-    const double spacing = delta * bounding_box_diagonal(input);
-    const std::vector<InputComponent> components = input_components(input);
-    return std::all_of(components.begin(), components.end(), [&](const InputComponent& c) { return c.fits(spacing); });
+    double widest = kInf;
+    for (const InputComponent& c : input_components(input))
+        widest = std::min({widest, c.diagonal, c.width});
+    return widest;
 }
 
 RemeshResult detail::remesh_components(const TriMesh& input, const RemeshOptions& options)

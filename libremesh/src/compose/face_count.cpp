@@ -118,17 +118,19 @@ double corrected_delta(const TriMesh& input, const RemeshResult& res, const Reme
 /// their own), all-quad runs (which sample at twice the spacing) and given segmentations keep the first delta.
 double predict_first_delta(const TriMesh& input, double target, double max_delta, RemeshOptions& o)
 {
-    o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / bounding_box_diagonal(input), 1e-4, max_delta);
-    if (o.segmentation || o.quads_only || !detail::components_fit(input, o.delta))
+    const double diag = bounding_box_diagonal(input);
+    o.delta = std::clamp(std::sqrt(2.0 * surface_area(input) / target) / diag, 1e-4, max_delta);
+    const double widest = detail::widest_spacing_all_components_fit(input);
+    if (o.segmentation || o.quads_only || o.delta * diag > widest)
         return 0.0;
     const auto t = Clock::now();
     Segmentation seg = detail::segment_surface(input, o);
     const double seconds = seconds_since(t);
     const SegmentationGraph graph = build_segmentation_graph(
-        input, seg.face_region, seg.num_regions, detail::graph_options(o, o.delta * bounding_box_diagonal(input)));
+        input, seg.face_region, seg.num_regions, detail::graph_options(o, o.delta * diag));
     const FaceCountModel model(input, seg.face_region, graph, o);
     const double delta = model.solve(o.delta, target, max_delta);
-    if (!detail::components_fit(input, delta))
+    if (delta * diag > widest)
         return seconds; // the regions stay unused: the run at the first delta segments on its own
     o.delta = delta;
     o.segmentation = std::move(seg.face_region);
@@ -189,10 +191,11 @@ RemeshResult detail::remesh_to_face_count(const TriMesh& input, const RemeshOpti
         // A count that moved far less than delta^-2 when delta moved by a fifth or more (as delta^-0.25 or less) is
         // held by parts that keep their faces whatever delta is (components remeshed at a spacing of their own):
         // more runs would hardly move it.
-        const double delta_step = std::abs(std::log(o.delta / std::max(previous_delta, 1e-300)));
-        if (previous_delta > 0.0 && delta_step >= std::log(1.2) && faces > 0.0 && previous_faces > 0.0 &&
-            std::abs(std::log(faces / previous_faces)) <= 0.25 * delta_step)
-            break;
+        if (previous_delta > 0.0 && faces > 0.0 && previous_faces > 0.0) {
+            const double delta_step = std::abs(std::log(o.delta / previous_delta));
+            if (delta_step >= std::log(1.2) && std::abs(std::log(faces / previous_faces)) <= 0.25 * delta_step)
+                break;
+        }
         previous_delta = o.delta;
         previous_faces = faces;
         double next = corrected_delta(input, last, o, o.delta, target, max_delta);

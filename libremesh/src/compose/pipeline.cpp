@@ -151,6 +151,9 @@ void for_each_region(int n, const Body& body)
 
 std::string region_context(int r, const std::exception& e) { return "region " + std::to_string(r) + ": " + e.what(); }
 
+/// Whether the method may split and bisect the regions: VSA's always, given labels only with refine_segmentation.
+bool refines_regions(const RemeshOptions& options) { return !options.segmentation || options.refine_segmentation; }
+
 } // namespace
 
 double surface_area(const TriMesh& mesh)
@@ -286,8 +289,7 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
     // A VSA region too far from flat for a conformal map (its angle distortion is above the limit, which the
     // mean-value embedding that replaces a folded LSCM map reaches on such regions) gives faces folded over
     // in 3D: it is split in two and everything from the graph on is computed again.
-    for (int round = 0; (!options.segmentation || options.refine_segmentation) &&
-                         round < options.experimental.max_flatness_splits; ++round) {
+    for (int round = 0; refines_regions(options) && round < options.experimental.max_flatness_splits; ++round) {
         // A region without a one-to-one map, or one whose LSCM map failed and whose mean-value replacement is
         // too distorted, is halved whatever its normals say (split by them, such regions, a plate with walls
         // around holes, lost a few faces a round); one too far from flat otherwise is split by its normals.
@@ -516,7 +518,7 @@ RemeshResult with_regions_bisected(const TriMesh& input, const RemeshOptions& op
 /// and of the input) farther than the tolerance from the other is kept.
 void compose_refined(const TriMesh& input, const RemeshOptions& options, double spacing, int threads, RemeshResult& res)
 {
-    const bool refine = !options.segmentation || options.refine_segmentation; // given labels: the caller's to refine
+    const bool refine = refines_regions(options);
     const double tolerance = options.experimental.max_distance_fraction * spacing;
     std::optional<RemeshResult> best; // of the results that stitched, before a refinement for distance
     int best_far = 0;

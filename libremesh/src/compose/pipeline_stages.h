@@ -28,9 +28,9 @@ RemeshResult remesh_fitting(const TriMesh& input, const RemeshOptions& options);
 /// (components.cpp).
 RemeshResult remesh_components(const TriMesh& input, const RemeshOptions& options);
 
-/// Whether every component of `input` fits boundary samples delta (a fraction of the diagonal) apart, so that
-/// remesh_components remeshes them all together (components.cpp).
-bool components_fit(const TriMesh& input, double delta);
+/// The largest sample spacing (mesh units) that every component of `input` fits, so that remesh_components remeshes
+/// them all together: the smallest bounding-box diagonal or width of a component (components.cpp).
+double widest_spacing_all_components_fit(const TriMesh& input);
 
 /// One run at options.delta: remesh_components, or (quads_only) remesh_all_quads (components.cpp).
 RemeshResult remesh_once(const TriMesh& input, const RemeshOptions& options);

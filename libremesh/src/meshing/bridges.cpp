@@ -3,6 +3,7 @@
 
 #include "remesh/core/errors.h"
 #include "remesh/core/math.h"
+#include "remesh/meshing/quads.h"
 
 #include <cstdint>
 #include <cstdlib>
@@ -245,21 +246,11 @@ FacePair split_at_pinch_3d(const std::vector<Vec3>& points, const std::vector<in
     return best;
 }
 
-/// Whether a part of a split is no quad, or a quad convex in 3D: at each corner the two sides turn the way of the
-/// quad's own normal (what a positive scaled Jacobian asks).
+/// Whether a part of a split is no quad, or a quad of positive scaled Jacobian (convex, not inverted) in 3D.
 bool convex_if_quad(const std::vector<Vec3>& points, const std::vector<int>& part)
 {
-    if (part.size() != 4)
-        return true;
-    const Vec3 normal = doubled_vector_area(points, part);
-    for (int k = 0; k < 4; ++k) {
-        const Vec3& a = points[part[k]];
-        const Vec3& b = points[part[(k + 1) % 4]];
-        const Vec3& c = points[part[(k + 2) % 4]];
-        if (!((b - a).cross(c - b).dot(normal) > 0.0))
-            return false;
-    }
-    return true;
+    return part.size() != 4 ||
+           quad_scaled_jacobian(points[part[0]], points[part[1]], points[part[2]], points[part[3]]) > 0.0;
 }
 
 /// Splits a simple face of more than max_sides vertices in two by the chord that halves its vertices most evenly
