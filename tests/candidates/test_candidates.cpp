@@ -158,9 +158,9 @@ bool in_polygon(const DomainLoop& loop, const Vec2& q)
     return in;
 }
 
-TEST(Candidates, IrregularStarShapedDomainKeepsOnlyInteriorCurves)
+/// A wobbly star-shaped loop: radius 1 + 0.35 sin(5 phi) with a seeded jitter; concave and convex parts.
+RegionDomain star_domain()
 {
-    // A wobbly star-shaped loop: radius 1 + 0.35 sin(5 phi) with a seeded jitter; concave and convex parts.
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> jitter(-0.02, 0.02);
     RegionDomain d;
@@ -174,6 +174,12 @@ TEST(Candidates, IrregularStarShapedDomainKeepsOnlyInteriorCurves)
         d.loops[0].points.push_back(p);
     }
     test::set_tangents(d);
+    return d;
+}
+
+TEST(Candidates, IrregularStarShapedDomainKeepsOnlyInteriorCurves)
+{
+    const RegionDomain d = star_domain();
     const CandidateSet set = compute_candidates(d);
     EXPECT_GT(set.discarded_crossing, 0);
     ASSERT_GT(set.curves.size(), 100u);
@@ -195,6 +201,30 @@ TEST(Candidates, PointsWithoutTangentsGiveNoCurves)
 TEST(Candidates, RejectsEmptyDomain)
 {
     EXPECT_THROW(compute_candidates(RegionDomain{}), InvalidInput);
+}
+
+TEST(Candidates, EachCurveIsTheMinimumBendingCubicOfItsPorts)
+{
+    // Candidate generation tests a curve against the boundary before computing its energy; each candidate kept
+    // must still be exactly what min_bending_cubic gives for its two ports, energy included, and every pair is
+    // either kept or counted as discarded.
+    const RegionDomain d = star_domain();
+    const CandidateSet set = compute_candidates(d);
+    ASSERT_FALSE(set.curves.empty());
+    EXPECT_GT(set.discarded_crossing, 0);
+    EXPECT_EQ(static_cast<int>(set.curves.size()) + set.discarded_crossing + set.discarded_failed, pair_count(set));
+    for (const CandidateCurve& c : set.curves) {
+        const Port& pa = set.ports[c.port_a];
+        const Port& pb = set.ports[c.port_b];
+        CandidateCurve alone;
+        ASSERT_TRUE(min_bending_cubic(point_of(d, pa).uv, point_of(d, pa).tangents[pa.tangent], point_of(d, pb).uv,
+                                      point_of(d, pb).tangents[pb.tangent], alone));
+        EXPECT_EQ(c.bending_energy, alone.bending_energy);
+        EXPECT_EQ(c.lambda, alone.lambda);
+        EXPECT_EQ(c.mu, alone.mu);
+        for (int k = 0; k < 4; ++k)
+            EXPECT_EQ(c.bezier.p[k], alone.bezier.p[k]);
+    }
 }
 
 } // namespace

@@ -327,5 +327,24 @@ TEST(Selection, AnnealingKeepsTheBestAndItsEnergyIsExact)
     EXPECT_EQ(select_curves(d, c, o).selected, annealed.selected);
 }
 
+TEST(Selection, MovesEvaluatedOnSeveralWorkersGiveTheSameSelection)
+{
+    // The moves of phases II and III evaluated by the free workers, each with caches of its own, must give the
+    // selection, energy and mesh of the evaluation one move after another.
+    const RegionDomain d = disk_domain(40, 3.0);
+    const CandidateSet c = compute_candidates(d);
+    SelectionOptions o;
+    const SelectionResult serial = select_curves(d, c, o);
+    o.parallel_moves = true;
+    const SelectionResult parallel = select_curves(d, c, o);
+    ASSERT_GT(serial.stats.moves_evaluated, 1000); // enough moves for batches worth sharing
+    EXPECT_EQ(parallel.selected, serial.selected);
+    EXPECT_EQ(parallel.energy, serial.energy);
+    EXPECT_EQ(parallel.mesh.faces, serial.mesh.faces);
+    EXPECT_EQ(parallel.stats.moves_evaluated, serial.stats.moves_evaluated);
+    EXPECT_EQ(parallel.stats.moves_accepted, serial.stats.moves_accepted);
+    EXPECT_NEAR(mesh_energy(parallel.mesh), parallel.energy, 1e-9 * std::max(1.0, parallel.energy));
+}
+
 } // namespace
 } // namespace remesh

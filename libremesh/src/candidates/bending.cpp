@@ -1,4 +1,5 @@
 // Bending energy of planar cubics and the minimum bending energy cubic between two clamped end points (paper Section 5).
+#include "bending.h"
 #include "plane_geometry.h"
 #include "remesh/candidates/candidates.h"
 #include "remesh/core/errors.h"
@@ -291,8 +292,8 @@ double bending_energy(const Bezier2& curve)
     return refined;
 }
 
-bool min_bending_cubic(const Vec2& c_a, const Vec2& q_a, const Vec2& c_b, const Vec2& q_b, CandidateCurve& out,
-                       const CandidateOptions& options)
+bool candidates_detail::minimize_bending(const Vec2& c_a, const Vec2& q_a, const Vec2& c_b, const Vec2& q_b,
+                                         BendingMinimum& out, const CandidateOptions& options)
 {
     if (!c_a.allFinite() || !c_b.allFinite() || !q_a.allFinite() || !q_b.allFinite() || q_a.norm() == 0 || q_b.norm() == 0)
         throw InvalidInput("min_bending_cubic: non-finite point or zero tangent");
@@ -314,14 +315,34 @@ bool min_bending_cubic(const Vec2& c_a, const Vec2& q_a, const Vec2& c_b, const 
             x = y;
     }
 
-    const Bezier2 unit = problem.bezier(x);
-    if (self_intersects(unit) || total_turning(unit) > options.max_turning)
+    out.unit = problem.bezier(x);
+    CandidateCurve& curve = out.curve;
+    curve.lambda = x[0] * dist;
+    curve.mu = x[1] * dist;
+    curve.bezier = Bezier2{{c_a, c_a + curve.lambda * q_a.normalized(), c_b + curve.mu * q_b.normalized(), c_b}};
+    return true;
+}
+
+bool candidates_detail::accept_bending(BendingMinimum& minimum, const CandidateOptions& options)
+{
+    if (self_intersects(minimum.unit) || total_turning(minimum.unit) > options.max_turning)
         return false;
-    out.lambda = x[0] * dist;
-    out.mu = x[1] * dist;
-    out.bezier = Bezier2{{c_a, c_a + out.lambda * q_a.normalized(), c_b + out.mu * q_b.normalized(), c_b}};
-    out.bending_energy = bending_energy(out.bezier);
-    return std::isfinite(out.bending_energy);
+    minimum.curve.bending_energy = bending_energy(minimum.curve.bezier);
+    return std::isfinite(minimum.curve.bending_energy);
+}
+
+bool min_bending_cubic(const Vec2& c_a, const Vec2& q_a, const Vec2& c_b, const Vec2& q_b, CandidateCurve& out,
+                       const CandidateOptions& options)
+{
+    candidates_detail::BendingMinimum minimum;
+    if (!candidates_detail::minimize_bending(c_a, q_a, c_b, q_b, minimum, options) ||
+        !candidates_detail::accept_bending(minimum, options))
+        return false;
+    out.lambda = minimum.curve.lambda;
+    out.mu = minimum.curve.mu;
+    out.bezier = minimum.curve.bezier;
+    out.bending_energy = minimum.curve.bending_energy;
+    return true;
 }
 
 } // namespace remesh

@@ -1,4 +1,5 @@
 // All candidate curves of a region: minimum bending energy cubics between ports, minus those crossing or leaving the domain (paper Section 5).
+#include "bending.h"
 #include "plane_geometry.h"
 #include "remesh/candidates/candidates.h"
 #include "remesh/core/errors.h"
@@ -183,17 +184,25 @@ CandidateSet compute_candidates(const RegionDomain& domain, const CandidateOptio
             if (pa.loop == pb.loop && pa.point == pb.point)
                 continue;
             const BoundaryPoint& b = point_of(pb);
-            CandidateCurve curve;
-            if (!min_bending_cubic(a.uv, a.tangents[pa.tangent], b.uv, b.tangents[pb.tangent], curve, options)) {
+            // The boundary test comes before the energy, the dearest of the acceptance tests: most curves of a
+            // region cross its boundary.
+            candidates_detail::BendingMinimum minimum;
+            if (!candidates_detail::minimize_bending(a.uv, a.tangents[pa.tangent], b.uv, b.tangents[pb.tangent], minimum,
+                                                     options)) {
                 ++set.discarded_failed;
                 continue;
             }
-            const auto line = flatten(curve.bezier);
+            const auto line = flatten(minimum.curve.bezier);
             if (boundary.crosses(line, {a.uv, pa.loop, pa.point}, {b.uv, pb.loop, pb.point}) ||
                 !boundary.inside(line[kFlatSegments / 2])) {
                 ++set.discarded_crossing;
                 continue;
             }
+            if (!candidates_detail::accept_bending(minimum, options)) {
+                ++set.discarded_failed;
+                continue;
+            }
+            CandidateCurve& curve = minimum.curve;
             curve.port_a = i;
             curve.port_b = j;
             set.curves.push_back(curve);

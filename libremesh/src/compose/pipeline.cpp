@@ -39,52 +39,7 @@ using detail::StageProgress;
 // a Hausdorff distance of 5.3% of the diagonal, with 8 46 regions and 2.0% (and a selection twice as fast).
 constexpr double kFacesPerRegion = 8.0;
 
-constexpr double kMinDiagonal = 1e-50, kMaxDiagonal = 1e50;
-
 } // namespace
-
-void detail::check_remesh_options(const TriMesh& input, const RemeshOptions& o)
-{
-    if (input.n_faces() == 0)
-        throw InvalidInput("the input mesh has no faces");
-    if (!(o.delta > 0.0) || !(o.delta < 1.0))
-        throw InvalidInput("delta must be in (0, 1) as a fraction of the bounding-box diagonal, got " + std::to_string(o.delta));
-    if (o.regions < 0)
-        throw InvalidInput("the region count must be positive (or 0 to choose it automatically)");
-    if (!(o.psi_deg > 0.0) || !(o.psi_deg < 180.0))
-        throw InvalidInput("psi must be in (0, 180) degrees, got " + std::to_string(o.psi_deg));
-    if (o.energy.w_tri < 0 || o.energy.w_pent < 0 || o.energy.w_t < 0)
-        throw InvalidInput("the weights energy.w_tri, energy.w_pent and energy.w_t must not be negative");
-    if (!(o.energy.odd_face_offset >= 0 && o.energy.odd_face_offset <= 10))
-        throw InvalidInput("energy.odd_face_offset must lie in [0, 10] radians");
-    if (!(o.experimental.corner_window_fraction >= 0.0) || !(o.experimental.arc_fit_fraction >= 0.0) || !(o.experimental.collapse_fraction >= 0.0) || !(o.experimental.collapse_fraction < 0.5))
-        throw InvalidInput("experimental.corner_window_fraction and arc_fit_fraction must not be negative and experimental.collapse_fraction must be in [0, 0.5)");
-    if (!(o.experimental.min_corner_window_fraction >= 0.0))
-        throw InvalidInput("experimental.min_corner_window_fraction must not be negative");
-    if (o.experimental.anneal_rounds < 0)
-        throw InvalidInput("experimental.anneal_rounds must not be negative");
-    if (!(o.experimental.defect_surface_tolerance > 0.0)) // infinity is allowed: no bound
-        throw InvalidInput("experimental.defect_surface_tolerance must be positive");
-    if (!(o.experimental.max_angle_distortion > 0.0) || o.experimental.max_flatness_splits < 0 || o.experimental.max_refine_rounds < 0)
-        throw InvalidInput("experimental.max_angle_distortion must be positive and experimental.max_flatness_splits and max_refine_rounds not negative");
-    if (!(o.experimental.max_distance_fraction >= 0.0) || !std::isfinite(o.experimental.max_distance_fraction))
-        throw InvalidInput("experimental.max_distance_fraction must be finite and not negative");
-    if (o.experimental.max_face_sides != 0 && o.experimental.max_face_sides < 3)
-        throw InvalidInput("experimental.max_face_sides must be 0 (no split) or at least 3");
-    // Squared lengths and areas reach the fourth power of the size and more: outside [1e-50, 1e50] they overflow or
-    // lose all precision (a coordinate of 1e308 made every face's area infinite and left faces unlabelled).
-    const double diagonal = bounding_box_diagonal(input);
-    if (!(diagonal >= kMinDiagonal && diagonal <= kMaxDiagonal)) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%.3g", diagonal);
-        throw InvalidInput(std::string("the input's bounding-box diagonal is ") + text +
-                           ": sizes outside [1e-50, 1e50] overflow the squared lengths and areas the method computes;"
-                           " scale the mesh");
-    }
-    if (o.segmentation && o.segmentation->size() != input.n_faces())
-        throw InvalidInput("the given segmentation has " + std::to_string(o.segmentation->size()) + " labels for " +
-                           std::to_string(input.n_faces()) + " faces");
-}
 
 namespace {
 
@@ -341,9 +296,29 @@ void generate_candidates(const RemeshOptions& options, const std::vector<int>& e
     res.times.candidates_s += seconds_since(t0);
 }
 
+/// The regions whose selection is likely to take more than one worker's share of the stage (its cost taken to grow
+/// with the square of its candidate count): their moves are evaluated on several workers, so that the stage does not
+/// wait for one region on one worker while the others are idle.
+std::vector<char> dominant_regions(const std::vector<int>& earlier, const std::vector<CandidateSet>& candidates, int threads)
+{
+    const int n = static_cast<int>(candidates.size());
+    std::vector<double> cost(n, 0.0);
+    double total = 0.0;
+    for (int r = 0; r < n; ++r) {
+        const double c = earlier[r] >= 0 ? 0.0 : static_cast<double>(candidates[r].curves.size());
+        cost[r] = c * c;
+        total += cost[r];
+    }
+    std::vector<char> dominant(n, 0);
+    for (int r = 0; r < n && threads > 1; ++r)
+        dominant[r] = cost[r] * threads > total;
+    return dominant;
+}
+
 /// Section 6: the curve selection of every region (phases I-III); a region whose domain an earlier round had
 /// (`earlier[r]`) takes its selection from there.
-void select_region_curves(const RemeshOptions& options, const std::vector<int>& earlier, EarlierRound& round, RemeshResult& res)
+void select_region_curves(const RemeshOptions& options, int threads, const std::vector<int>& earlier, EarlierRound& round,
+                          RemeshResult& res)
 {
     const auto t0 = Clock::now();
     const int n = static_cast<int>(res.param.domains.size());
@@ -356,10 +331,13 @@ void select_region_curves(const RemeshOptions& options, const std::vector<int>& 
         sopt.seed = options.seed;
         sopt.time_budget_s = options.selection_time_budget_s;
         sopt.anneal_rounds = options.experimental.anneal_rounds;
+        const std::vector<char> dominant = dominant_regions(earlier, res.candidates, threads);
         for_each_region(n, [&](int r) {
             try {
+                SelectionOptions region_options = sopt;
+                region_options.parallel_moves = dominant[r] != 0;
                 res.selections[r] = earlier[r] >= 0 ? std::move(round.selections[earlier[r]])
-                                                    : select_curves(res.param.domains[r], res.candidates[r], sopt);
+                                                    : select_curves(res.param.domains[r], res.candidates[r], region_options);
             } catch (const Error& e) {
                 throw Error(region_context(r, e));
             }
@@ -472,7 +450,7 @@ void compose_surface(const TriMesh& input, const RemeshOptions& options, double 
     map_regions_to_plane(input, options, spacing, threads, round.params, res);
     const std::vector<int> earlier = round.match(res.param.domains);
     generate_candidates(options, earlier, round, res);
-    select_region_curves(options, earlier, round, res);
+    select_region_curves(options, threads, earlier, round, res);
     round = {};
     round.domains = res.param.domains;
     round.selections = res.selections; // the lifting edits the meshes of res.selections

@@ -204,13 +204,25 @@ Vec2 CurveGeometry::backward_direction(int c, double s) const
     return pts[k] - pts[k + 1];
 }
 
-const std::vector<Hit>& CurveGeometry::hits(int lo, int hi)
+const std::vector<Hit>& CurveGeometry::hits(int lo, int hi, HitScratch* scratch)
 {
     const std::uint64_t key = static_cast<std::uint64_t>(lo) * static_cast<std::uint64_t>(curve_count()) + hi;
     auto it = hit_cache_.find(key);
-    if (it == hit_cache_.end())
-        it = hit_cache_.emplace(key, compute_hits(lo, hi)).first;
-    return it->second;
+    if (it != hit_cache_.end())
+        return it->second;
+    if (!scratch)
+        return hit_cache_.emplace(key, compute_hits(lo, hi)).first->second;
+    auto [mine, fresh] = scratch->computed.try_emplace(key);
+    if (fresh)
+        mine->second = compute_hits(lo, hi);
+    return mine->second;
+}
+
+void CurveGeometry::absorb(HitScratch& scratch)
+{
+    for (auto& [key, hits] : scratch.computed) // two workers may have computed one pair: the values are equal
+        hit_cache_.try_emplace(key, std::move(hits));
+    scratch.computed.clear();
 }
 
 std::vector<Hit> CurveGeometry::compute_hits(int a, int b) const
@@ -292,7 +304,10 @@ namespace {
 /// Builds vertices, edges, the angular order around vertices and the face cycles.
 class ArrangementBuilder {
 public:
-    ArrangementBuilder(CurveGeometry& geometry, Arrangement& out) : g_(geometry), a_(out), local_(geometry.boundary_count(), -1) {}
+    ArrangementBuilder(CurveGeometry& geometry, Arrangement& out, HitScratch* scratch)
+        : g_(geometry), a_(out), scratch_(scratch), local_(geometry.boundary_count(), -1)
+    {
+    }
 
     void run(std::span<const int> curves, std::span<const int> boundary_edges)
     {
@@ -346,7 +361,7 @@ private:
                     continue;
                 const bool ordered = curves[i] < curves[j];
                 const int lo = ordered ? curves[i] : curves[j], hi = ordered ? curves[j] : curves[i];
-                const auto& hits = g_.hits(lo, hi);
+                const auto& hits = g_.hits(lo, hi, scratch_);
                 for (std::size_t k = 0; k < hits.size(); ++k) {
                     const int v = static_cast<int>(a_.vertices.size());
                     const std::uint64_t key = (1ULL << 63) | ((static_cast<std::uint64_t>(lo) * nc + hi) << 10) | k;
@@ -481,15 +496,17 @@ private:
 
     CurveGeometry& g_;
     Arrangement& a_;
+    HitScratch* scratch_;
     std::vector<int> local_; ///< boundary point -> its vertex, or -1
 };
 
 } // namespace
 
-Arrangement build_arrangement(CurveGeometry& geometry, std::span<const int> curves, std::span<const int> boundary_edges)
+Arrangement build_arrangement(CurveGeometry& geometry, std::span<const int> curves, std::span<const int> boundary_edges,
+                              HitScratch* scratch)
 {
     Arrangement out;
-    ArrangementBuilder(geometry, out).run(curves, boundary_edges);
+    ArrangementBuilder(geometry, out, scratch).run(curves, boundary_edges);
     return out;
 }
 

@@ -21,6 +21,12 @@ struct Hit {
     Vec2 p = Vec2::Zero();
 };
 
+/// The crossings one worker computed while others read the shared cache of a CurveGeometry (see
+/// CurveGeometry::hits); CurveGeometry::absorb moves them into the shared cache.
+struct HitScratch {
+    std::unordered_map<std::uint64_t, std::vector<Hit>> computed;
+};
+
 /// The fixed geometry of a region: boundary points and edges, the flattened candidate curves, and the
 /// lazily computed, cached intersections of candidate pairs. Boundary point b is the b-th point when the
 /// loops are listed in order; boundary edge b runs from point b to the next point of its loop.
@@ -55,7 +61,11 @@ public:
     Vec2 backward_direction(int curve, double s) const;
 
     /// Interior crossings of curves lo < hi (sa on lo, sb on hi), sorted by sa; shared end points are not crossings.
-    const std::vector<Hit>& hits(int lo, int hi);
+    /// A pair computed for the first time enters the shared cache, or with a `scratch` that scratch: calls with
+    /// distinct scratches only read the shared cache and may run concurrently (with no call without one).
+    const std::vector<Hit>& hits(int lo, int hi, HitScratch* scratch = nullptr);
+    /// Moves the crossings of `scratch` into the shared cache (not concurrently with hits()).
+    void absorb(HitScratch& scratch);
 
     /// Whether a point lies inside the domain (outer loop minus holes).
     bool inside_domain(const Vec2& p) const;
@@ -113,8 +123,10 @@ struct Arrangement {
     std::vector<int> face_vertices(int f) const;
 };
 
-/// Builds the arrangement of `curves` (usable candidates, no two on one port) and `boundary_edges`.
-Arrangement build_arrangement(CurveGeometry& geometry, std::span<const int> curves, std::span<const int> boundary_edges);
+/// Builds the arrangement of `curves` (usable candidates, no two on one port) and `boundary_edges`; crossings
+/// are looked up as CurveGeometry::hits does with `scratch`.
+Arrangement build_arrangement(CurveGeometry& geometry, std::span<const int> curves, std::span<const int> boundary_edges,
+                              HitScratch* scratch = nullptr);
 
 /// The acute angle in [0, pi/2] between two curves at their crossing.
 double crossing_angle(const CurveGeometry& geometry, int a, int b, const Hit& hit);

@@ -99,8 +99,8 @@ void Configuration::rebuild()
         face_index_[face_hashes_[f]] = f;
         face_energies_[f] = face_energy(arrangement_, f);
     }
-    stamp_.assign(nf, 0);
-    stamp_value_ = 0;
+    serial_.stamp.assign(nf, 0);
+    serial_.stamp_value = 0;
 
     vertex_faces_.assign(geometry_.boundary_count(), {});
     neighbours_.assign(selected_.size(), {});
@@ -125,7 +125,7 @@ void Configuration::rebuild()
         std::sort(list.begin(), list.end());
 }
 
-double Configuration::face_energy(const Arrangement& arrangement, int f)
+double Configuration::face_energy(const Arrangement& arrangement, int f, EvaluationScratch* worker)
 {
     if (arrangement.kinds[f] == FaceKind::Outline)
         return options_.topology_penalty;
@@ -133,6 +133,11 @@ double Configuration::face_energy(const Arrangement& arrangement, int f)
     auto it = energy_cache_.find(hash);
     if (it != energy_cache_.end())
         return it->second;
+    if (worker) {
+        auto mine = worker->energies.find(hash);
+        if (mine != worker->energies.end())
+            return mine->second;
+    }
     const std::vector<int> ids = arrangement.face_vertices(f);
     std::vector<Vec2> pts;
     pts.reserve(ids.size());
@@ -145,7 +150,7 @@ double Configuration::face_energy(const Arrangement& arrangement, int f)
     for (std::size_t i = 0; i < pts.size() && !degenerate; ++i)
         degenerate = (pts[(i + 1) % pts.size()] - pts[i]).norm() <= min_side;
     const double e = degenerate ? kInf : rate_face(ids, pts, options_);
-    energy_cache_.emplace(hash, e);
+    (worker ? worker->energies : energy_cache_).emplace(hash, e);
     return e;
 }
 
@@ -188,12 +193,15 @@ int Configuration::old_face_of_piece(int curve, double s0, double s1, bool backw
     return arrangement_.face_of[2 * lo + (backwards ? 1 : 0)];
 }
 
-void Configuration::collect_touched(std::span<const int> removed, std::span<const int> added, std::vector<int>& touched)
+void Configuration::collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& marks,
+                                    EvaluationScratch* worker, std::vector<int>& touched)
 {
-    ++stamp_value_;
+    if (marks.stamp.size() < arrangement_.faces.size()) // a worker's marks outlive arrangements: every call
+        marks.stamp.resize(arrangement_.faces.size(), 0); // takes a new value, so old marks never match
+    const int mark = ++marks.stamp_value;
     auto add = [&](int f) {
-        if (f >= 0 && arrangement_.kinds[f] != FaceKind::Exterior && stamp_[f] != stamp_value_) {
-            stamp_[f] = stamp_value_;
+        if (f >= 0 && arrangement_.kinds[f] != FaceKind::Exterior && marks.stamp[f] != mark) {
+            marks.stamp[f] = mark;
             touched.push_back(f);
         }
     };
@@ -211,7 +219,7 @@ void Configuration::collect_touched(std::span<const int> removed, std::span<cons
         for (int d : selected_) {
             if (contains(removed, d) || !geometry_.box(a).intersects(geometry_.box(d)))
                 continue;
-            const auto& hits = geometry_.hits(std::min(a, d), std::max(a, d));
+            const auto& hits = geometry_.hits(std::min(a, d), std::max(a, d), worker ? &worker->hits : nullptr);
             for (const Hit& hit : hits) {
                 const double s = d < a ? hit.sa : hit.sb;
                 add(old_face_of_piece(d, s, s, false));
@@ -221,15 +229,16 @@ void Configuration::collect_touched(std::span<const int> removed, std::span<cons
     }
 }
 
-MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<const int> added)
+MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<const int> added, EvaluationScratch* worker)
 {
     MoveEvaluation result;
     if (!valid_move(removed, added)) {
         result.delta = kInf;
         return result;
     }
+    EvaluationScratch& marks = worker ? *worker : serial_;
     std::vector<int> touched;
-    collect_touched(removed, added, touched);
+    collect_touched(removed, added, marks, worker, touched);
 
     std::vector<int> curves(added.begin(), added.end()), bedges;
     double old_sum = 0.0;
@@ -249,7 +258,7 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
     std::sort(bedges.begin(), bedges.end());
     bedges.erase(std::unique(bedges.begin(), bedges.end()), bedges.end());
 
-    const Arrangement local = build_arrangement(geometry_, curves, bedges);
+    const Arrangement local = build_arrangement(geometry_, curves, bedges, worker ? &worker->hits : nullptr);
     double new_sum = 0.0;
     for (int f = 0; f < static_cast<int>(local.faces.size()) && new_sum < kInf; ++f) {
         if (local.kinds[f] == FaceKind::Exterior)
@@ -263,10 +272,10 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
             inside = true;
         else {
             const int old = old_face_of_piece(e.curve, e.s0, e.s1, (h & 1) != 0);
-            inside = old >= 0 && stamp_[old] == stamp_value_;
+            inside = old >= 0 && marks.stamp[old] == marks.stamp_value;
         }
         if (inside)
-            new_sum += face_energy(local, f);
+            new_sum += face_energy(local, f, worker);
     }
     if (!(new_sum < kInf))
         result.delta = kInf;
@@ -275,6 +284,14 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
     else
         result.delta = new_sum - old_sum;
     return result;
+}
+
+void Configuration::absorb(EvaluationScratch& worker)
+{
+    for (const auto& [hash, e] : worker.energies) // two workers may have rated one face: the values are equal
+        energy_cache_.try_emplace(hash, e);
+    worker.energies.clear();
+    geometry_.absorb(worker.hits);
 }
 
 double Configuration::apply(std::span<const int> removed, std::span<const int> added)

@@ -18,6 +18,15 @@ struct MoveEvaluation {
     std::vector<std::uint64_t> faces;
 };
 
+/// What one worker needs to evaluate moves while others do (Configuration::evaluate with a scratch): the
+/// crossings and face energies it computed, which Configuration::absorb makes shared, and marks over faces.
+struct EvaluationScratch {
+    HitScratch hits;
+    std::unordered_map<std::uint64_t, double> energies; ///< E(f) by face hash
+    std::vector<int> stamp;                             ///< marks per face of the arrangement
+    int stamp_value = 0;
+};
+
 /// The current selection L: its full arrangement (rebuilt when a move is applied), the energy E(L) kept as
 /// a running sum of move deltas, and the local evaluation of a move that rebuilds only the faces it touches.
 class Configuration {
@@ -41,7 +50,11 @@ public:
     const std::vector<int>& neighbours(int curve) const { return neighbours_[slot_.at(curve)]; }
 
     /// The energy change of removing `removed` (selected) and adding `added`, from the faces it touches only.
-    MoveEvaluation evaluate(std::span<const int> removed, std::span<const int> added);
+    /// With a `worker` scratch the shared caches are only read, so calls with distinct scratches may run
+    /// concurrently (with no call without one); the result is the same with or without one.
+    MoveEvaluation evaluate(std::span<const int> removed, std::span<const int> added, EvaluationScratch* worker = nullptr);
+    /// Makes what `worker` computed shared (not concurrently with evaluate()).
+    void absorb(EvaluationScratch& worker);
     /// Applies a move: rebuilds the arrangement and returns the change of E(L) it made, which the delta of
     /// evaluate() predicts.
     double apply(std::span<const int> removed, std::span<const int> added);
@@ -57,9 +70,10 @@ private:
     int nearest_cycle(const std::vector<std::vector<int>>& cycles, const Vec2& p) const;
 
     bool valid_move(std::span<const int> removed, std::span<const int> added) const;
-    double face_energy(const Arrangement& arrangement, int face);
+    double face_energy(const Arrangement& arrangement, int face, EvaluationScratch* worker = nullptr);
     int old_face_of_piece(int curve, double s0, double s1, bool backwards) const;
-    void collect_touched(std::span<const int> removed, std::span<const int> added, std::vector<int>& touched);
+    void collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& marks,
+                         EvaluationScratch* worker, std::vector<int>& touched);
     void rebuild();
 
     CurveGeometry& geometry_;
@@ -75,8 +89,7 @@ private:
     std::vector<std::vector<int>> vertex_faces_;   ///< per boundary point: the faces around it
     std::vector<std::vector<int>> neighbours_;     ///< per slot
     std::unordered_map<std::uint64_t, double> energy_cache_; ///< E(f) by face hash
-    std::vector<int> stamp_;                       ///< scratch marks per face of arrangement_
-    int stamp_value_ = 0;
+    EvaluationScratch serial_;                     ///< the marks of evaluations without a worker scratch
     double energy_ = 0.0;
 };
 

@@ -13,6 +13,11 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 namespace remesh {
 
 using namespace selection_detail;
@@ -20,6 +25,8 @@ using namespace selection_detail;
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+constexpr std::size_t kParallelBatch = 32; // fewer moves to evaluate are not worth handing to other workers
 
 /// A move of phase II: the selected curves it removes and the candidates it adds (sorted).
 struct Move {
@@ -76,19 +83,47 @@ public:
     double delta(const Move& m)
     {
         const std::uint64_t key = move_key(m);
-        auto it = cache_.find(key);
-        if (it != cache_.end() && it->second.move.removed == m.removed && it->second.move.added == m.added &&
-            std::all_of(it->second.eval.faces.begin(), it->second.eval.faces.end(),
-                        [&](std::uint64_t f) { return config_.face_alive(f); })) {
+        if (const CachedMove* c = cached(m, key)) {
             ++stats_.moves_cached;
-            return it->second.eval.delta;
+            return c->eval.delta;
         }
-        ++stats_.moves_evaluated;
-        MoveEvaluation eval = config_.evaluate(m.removed, m.added);
-        const double d = eval.delta;
-        if (!eval.faces.empty()) // an invalid move (port conflict) depends on more than faces: not cached
-            cache_[key] = {m, std::move(eval)};
-        return d;
+        return record(m, key, config_.evaluate(m.removed, m.added));
+    }
+
+    /// delta() of every move, in their order: the moves not cached are evaluated in parallel, each worker with
+    /// a scratch of its own, so the values (and the choices made from them) do not depend on the threads.
+    std::vector<double> deltas(const std::vector<Move>& moves)
+    {
+        std::vector<double> out(moves.size());
+        std::vector<std::uint64_t> keys(moves.size());
+        std::vector<std::size_t> todo;
+        for (std::size_t i = 0; i < moves.size(); ++i) {
+            keys[i] = move_key(moves[i]);
+            if (const CachedMove* c = cached(moves[i], keys[i])) {
+                ++stats_.moves_cached;
+                out[i] = c->eval.delta;
+            } else {
+                todo.push_back(i);
+            }
+        }
+        std::vector<MoveEvaluation> evals(todo.size());
+        if (options_.parallel_moves && todo.size() >= kParallelBatch) {
+            tbb::this_task_arena::isolate([&] { // a waiting worker takes no other region's work meanwhile
+                tbb::parallel_for(tbb::blocked_range<std::size_t>(0, todo.size()), [&](const auto& range) {
+                    EvaluationScratch& scratch = scratch_.local();
+                    for (std::size_t k = range.begin(); k != range.end(); ++k)
+                        evals[k] = config_.evaluate(moves[todo[k]].removed, moves[todo[k]].added, &scratch);
+                });
+            });
+            for (EvaluationScratch& scratch : scratch_)
+                config_.absorb(scratch);
+        } else {
+            for (std::size_t k = 0; k < todo.size(); ++k)
+                evals[k] = config_.evaluate(moves[todo[k]].removed, moves[todo[k]].added);
+        }
+        for (std::size_t k = 0; k < todo.size(); ++k)
+            out[todo[k]] = record(moves[todo[k]], keys[todo[k]], std::move(evals[k]));
+        return out;
     }
 
     bool apply(const Move& m)
@@ -140,21 +175,17 @@ public:
         const auto t0 = Clock::now();
         refuted_.clear();
         while (stats_.moves_accepted < options_.max_moves && !out_of_time()) {
-            Move best;
-            const double limit = -1e-10 * std::max(1.0, std::abs(energy()));
-            double best_delta = limit;
+            std::vector<Move> moves;
             for_each_move([&](Move&& m) {
-                if (!refuted_.empty() && refuted_.count(move_key(m)) != 0)
-                    return;
-                const double d = delta(m);
-                if (d < best_delta) {
-                    best_delta = d;
-                    best = std::move(m);
-                }
+                if (refuted_.empty() || refuted_.count(move_key(m)) == 0)
+                    moves.push_back(std::move(m));
             });
-            if (best.removed.empty() && best.added.empty())
+            const double limit = -1e-10 * std::max(1.0, std::abs(energy()));
+            const std::vector<double> d = deltas(moves);
+            const auto best = std::min_element(d.begin(), d.end()); // the first of the least
+            if (best == d.end() || !(*best < limit))
                 break;
-            descend(best, limit);
+            descend(moves[best - d.begin()], limit);
         }
         stats_.phase2_s += seconds_since(t0);
         stats_.energy_phase2 = energy();
@@ -262,6 +293,33 @@ private:
         std::sort(m.added.begin(), m.added.end());
         return m;
     }
+    struct CachedMove {
+        Move move;
+        MoveEvaluation eval;
+    };
+
+    /// The cached evaluation of m, while every face it depends on still exists; else null.
+    const CachedMove* cached(const Move& m, std::uint64_t key) const
+    {
+        auto it = cache_.find(key);
+        if (it == cache_.end() || it->second.move.removed != m.removed || it->second.move.added != m.added)
+            return nullptr;
+        for (std::uint64_t f : it->second.eval.faces)
+            if (!config_.face_alive(f))
+                return nullptr;
+        return &it->second;
+    }
+
+    /// Counts and caches a fresh evaluation of m; returns its delta.
+    double record(const Move& m, std::uint64_t key, MoveEvaluation eval)
+    {
+        ++stats_.moves_evaluated;
+        const double d = eval.delta;
+        if (!eval.faces.empty()) // an invalid move (port conflict) depends on more than faces: not cached
+            cache_[key] = {m, std::move(eval)};
+        return d;
+    }
+
     int curve_between(int p, int q) const
     {
         const auto it = by_ports_.find(pair_key(p, q));
@@ -373,23 +431,19 @@ private:
     /// Adds the curve between two free ports that gives the least energy; false when none is valid.
     bool add_least_energy_curve()
     {
-        int best = -1;
-        double best_delta = kInf;
+        std::vector<Move> moves;
         for (int p = 0; p < geometry_.port_count(); ++p) {
             if (!free(p))
                 continue;
             for (int x : port_curves_[p]) {
                 const int q = other_port(x, p);
-                if (q <= p || !free(q))
-                    continue;
-                const double d = delta({{}, {x}});
-                if (d < best_delta) {
-                    best_delta = d;
-                    best = x;
-                }
+                if (q > p && free(q))
+                    moves.push_back({{}, {x}});
             }
         }
-        return best >= 0 && apply({{}, {best}});
+        const std::vector<double> d = deltas(moves);
+        const auto best = std::min_element(d.begin(), d.end()); // the first of the least
+        return best != d.end() && *best < kInf && apply(moves[best - d.begin()]);
     }
 
     SelectionOptions options_;
@@ -400,11 +454,8 @@ private:
     std::vector<int> loop_sizes_;
     std::vector<std::vector<int>> port_curves_;     ///< usable candidates at each port
     std::unordered_map<std::uint64_t, int> by_ports_; ///< port pair -> candidate of least bending energy
-    struct CachedMove {
-        Move move;
-        MoveEvaluation eval;
-    };
     std::unordered_map<std::uint64_t, CachedMove> cache_;
+    tbb::enumerable_thread_specific<EvaluationScratch> scratch_; ///< per worker of deltas()
     std::unordered_set<std::uint64_t> refuted_; ///< moves of this descent whose predicted decrease did not hold
 };
 

@@ -43,6 +43,8 @@ struct SelectionOptions {
                                       ///< with phase II, accept a worse minimum with probability exp(-dE / T); the best is kept
     int anneal_kick_moves = 3;        ///< random moves per kick
     double anneal_temperature = 0.05; ///< starting temperature T as a fraction of E(L) per selected curve; falls linearly to 0
+    bool parallel_moves = false;      ///< evaluate the moves of phases II and III on the free workers too (the same result); pays
+                                      ///< off for a region that takes most of the selection's time, costs a little for others
     ProgressCallback progress;        ///< called with stage "selection"
 };
 
