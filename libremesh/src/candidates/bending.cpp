@@ -65,15 +65,14 @@ double adaptive_gauss(const Bezier2& b, double a, double c, double whole, double
 
 /// Composite 4-point Gauss-Legendre nodes on breakpoints graded towards both ends (where small lambda or mu
 /// concentrate the curvature). Smooth in (lambda, mu), unlike an adaptive rule, so its gradient is exact.
+/// Per node, as one array per quantity (so that the terms of all nodes are computed side by side): the weight,
+/// the Bernstein factors of b' and b'' on the control legs, and the derivatives of b' and b'' with respect to
+/// lambda (along q_a) and mu (along q_b).
 struct GradedRule {
     static constexpr int kSegments = 12;
     static constexpr int kNodes = 4 * kSegments;
-    /// Per node: weight, the Bernstein factors of b' and b'' on the control legs, and the derivatives of
-    /// b' and b'' with respect to lambda (along q_a) and mu (along q_b).
-    struct Node {
-        double w, a1, a2, a3, b1, b2, d1l, d2l, d1m, d2m;
-    };
-    std::array<Node, kNodes> nodes{};
+    using Column = std::array<double, kNodes>;
+    Column w{}, a1{}, a2{}, a3{}, b1{}, b2{}, d1l{}, d2l{}, d1m{}, d2m{};
     GradedRule()
     {
         static constexpr double breaks[kSegments + 1] = {0.0, 0.01, 0.03, 0.07, 0.15, 0.3, 0.5, 0.7, 0.85, 0.93, 0.97, 0.99, 1.0};
@@ -83,8 +82,17 @@ struct GradedRule {
             const double h = 0.5 * (breaks[s + 1] - breaks[s]), m = 0.5 * (breaks[s + 1] + breaks[s]);
             for (int k = 0; k < 4; ++k) {
                 const double u = m + h * x[k], v = 1.0 - u;
-                nodes[4 * s + k] = {h * wx[k], 3 * v * v, 6 * u * v, 3 * u * u, 6 * v, 6 * u,
-                                    3 * v * (1 - 3 * u), 6 * (3 * u - 2), 3 * u * (2 - 3 * u), 6 * (1 - 3 * u)};
+                const int i = 4 * s + k;
+                w[i] = h * wx[k];
+                a1[i] = 3 * v * v;
+                a2[i] = 6 * u * v;
+                a3[i] = 3 * u * u;
+                b1[i] = 6 * v;
+                b2[i] = 6 * u;
+                d1l[i] = 3 * v * (1 - 3 * u);
+                d2l[i] = 6 * (3 * u - 2);
+                d1m[i] = 3 * u * (2 - 3 * u);
+                d2m[i] = 6 * (1 - 3 * u);
             }
         }
     }
@@ -121,24 +129,44 @@ public:
     /// Energy and its analytic gradient with respect to (lambda, mu).
     EnergyGrad evaluate(const Vec2& x, bool with_gradient = true) const
     {
-        // Control legs: b' = a1 l1 + a2 l2 + a3 l3, b'' = b1 (l2 - l1) + b2 (l3 - l2).
+        // Control legs: b' = a1 l1 + a2 l2 + a3 l3, b'' = b1 (l2 - l1) + b2 (l3 - l2). The terms of every node are
+        // computed first, in loops without dependences between nodes, then summed in node order.
+        constexpr int n = GradedRule::kNodes;
+        const GradedRule& r = graded_rule();
         const Vec2 l1 = x[0] * qa_, l3 = -x[1] * qb_, l2 = cb_ - l3 - l1;
         const Vec2 e1 = l2 - l1, e2 = l3 - l2;
+        GradedRule::Column d1x, d1y, d2x, d2y, c, s2, inv;
+        bool degenerate = false;
+        for (int k = 0; k < n; ++k) {
+            d1x[k] = r.a1[k] * l1.x() + r.a2[k] * l2.x() + r.a3[k] * l3.x();
+            d1y[k] = r.a1[k] * l1.y() + r.a2[k] * l2.y() + r.a3[k] * l3.y();
+            d2x[k] = r.b1[k] * e1.x() + r.b2[k] * e2.x();
+            d2y[k] = r.b1[k] * e1.y() + r.b2[k] * e2.y();
+            c[k] = d1x[k] * d2y[k] - d1y[k] * d2x[k];
+            s2[k] = d1x[k] * d1x[k] + d1y[k] * d1y[k];
+            inv[k] = 1.0 / (s2[k] * s2[k] * std::sqrt(s2[k]));
+            degenerate |= s2[k] <= 1e-300;
+        }
+        if (degenerate)
+            return {};
         EnergyGrad out{0.0, Vec2::Zero()};
-        for (const GradedRule::Node& n : graded_rule().nodes) {
-            const Vec2 d1 = n.a1 * l1 + n.a2 * l2 + n.a3 * l3, d2 = n.b1 * e1 + n.b2 * e2;
-            const double c = cross2(d1, d2), s2 = d1.squaredNorm();
-            if (s2 <= 1e-300)
-                return {};
-            const double inv = 1.0 / (s2 * s2 * std::sqrt(s2));
-            out.e += n.w * c * c * inv;
-            if (!with_gradient)
-                continue;
-            const double cl = n.d1l * cross2(qa_, d2) + n.d2l * cross2(d1, qa_);
-            const double cm = n.d1m * cross2(qb_, d2) + n.d2m * cross2(d1, qb_);
-            const double k5 = 5.0 * c * c * inv / s2;
-            out.g[0] += n.w * (2 * c * cl * inv - k5 * n.d1l * d1.dot(qa_));
-            out.g[1] += n.w * (2 * c * cm * inv - k5 * n.d1m * d1.dot(qb_));
+        for (int k = 0; k < n; ++k)
+            out.e += r.w[k] * c[k] * c[k] * inv[k];
+        if (!with_gradient)
+            return out;
+        GradedRule::Column g0, g1;
+        for (int k = 0; k < n; ++k) {
+            const double cross_qa_d2 = qa_.x() * d2y[k] - qa_.y() * d2x[k], cross_d1_qa = d1x[k] * qa_.y() - d1y[k] * qa_.x();
+            const double cross_qb_d2 = qb_.x() * d2y[k] - qb_.y() * d2x[k], cross_d1_qb = d1x[k] * qb_.y() - d1y[k] * qb_.x();
+            const double cl = r.d1l[k] * cross_qa_d2 + r.d2l[k] * cross_d1_qa;
+            const double cm = r.d1m[k] * cross_qb_d2 + r.d2m[k] * cross_d1_qb;
+            const double k5 = 5.0 * c[k] * c[k] * inv[k] / s2[k];
+            g0[k] = r.w[k] * (2 * c[k] * cl * inv[k] - k5 * r.d1l[k] * (d1x[k] * qa_.x() + d1y[k] * qa_.y()));
+            g1[k] = r.w[k] * (2 * c[k] * cm * inv[k] - k5 * r.d1m[k] * (d1x[k] * qb_.x() + d1y[k] * qb_.y()));
+        }
+        for (int k = 0; k < n; ++k) {
+            out.g[0] += g0[k];
+            out.g[1] += g1[k];
         }
         return out;
     }
