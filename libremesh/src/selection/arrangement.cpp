@@ -256,7 +256,7 @@ std::vector<Hit> CurveGeometry::compute_hits(int a, int b) const
 
 std::uint64_t Arrangement::face_hash(int f) const
 {
-    const auto& cycle = faces[f];
+    const std::span<const int> cycle = face(f);
     const int n = static_cast<int>(cycle.size());
     // Each half-edge's (vertex key, source), looked up once: the rotation search compares them many times.
     using Item = std::pair<std::uint64_t, int>;
@@ -293,8 +293,8 @@ std::uint64_t Arrangement::face_hash(int f) const
 std::vector<int> Arrangement::face_vertices(int f) const
 {
     std::vector<int> out;
-    out.reserve(faces[f].size());
-    for (int h : faces[f])
+    out.reserve(face(f).size());
+    for (int h : face(f))
         out.push_back(origin(h));
     return out;
 }
@@ -439,24 +439,23 @@ private:
     {
         const int nh = static_cast<int>(a_.next.size());
         a_.face_of.assign(nh, -1);
-        std::vector<int> cycle; // traced here, then copied at its size: one allocation per face
+        a_.face_edges.reserve(nh);
         for (int start = 0; start < nh; ++start) {
             if (a_.face_of[start] >= 0)
                 continue;
-            const int f = static_cast<int>(a_.faces.size());
-            cycle.clear();
+            const int f = a_.face_count();
             for (int h = start; a_.face_of[h] < 0; h = a_.next[h]) {
                 a_.face_of[h] = f;
-                cycle.push_back(h);
+                a_.face_edges.push_back(h);
             }
-            a_.faces.emplace_back(cycle.begin(), cycle.end());
+            a_.face_start.push_back(static_cast<int>(a_.face_edges.size()));
             a_.kinds.push_back(classify(f));
         }
     }
 
     FaceKind classify(int f) const
     {
-        const auto& cycle = a_.faces[f];
+        const std::span<const int> cycle = a_.face(f);
         double chord_area = 0.0;
         for (int h : cycle) {
             if ((h & 1) && a_.edges[h >> 1].bedge >= 0)
@@ -469,7 +468,7 @@ private:
     }
 
     /// Twice the signed area enclosed by the true (polyline) sides of a face.
-    double polyline_area(const std::vector<int>& cycle) const
+    double polyline_area(std::span<const int> cycle) const
     {
         double area = 0.0;
         for (int h : cycle) {

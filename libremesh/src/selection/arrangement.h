@@ -111,9 +111,16 @@ struct Arrangement {
     std::vector<Edge> edges;
     std::vector<int> next;    ///< per half-edge: the next half-edge of its face
     std::vector<int> face_of; ///< per half-edge: its face
-    std::vector<std::vector<int>> faces; ///< half-edge cycles
+    std::vector<int> face_start{0}; ///< per face: where its cycle begins in face_edges; then face_edges.size()
+    std::vector<int> face_edges;    ///< the faces' half-edge cycles, one after another
     std::vector<FaceKind> kinds;
 
+    int face_count() const { return static_cast<int>(face_start.size()) - 1; }
+    /// The half-edge cycle of face f.
+    std::span<const int> face(int f) const
+    {
+        return {face_edges.data() + face_start[f], static_cast<std::size_t>(face_start[f + 1] - face_start[f])};
+    }
     int origin(int h) const { return (h & 1) ? edges[h >> 1].v : edges[h >> 1].u; }
     int target(int h) const { return (h & 1) ? edges[h >> 1].u : edges[h >> 1].v; }
     /// Curve of the edge (>= 0) or -(boundary edge + 1).

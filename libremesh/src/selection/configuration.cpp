@@ -88,7 +88,7 @@ void Configuration::rebuild()
         e = last;
     }
 
-    const int nf = static_cast<int>(arrangement_.faces.size());
+    const int nf = arrangement_.face_count();
     face_energies_.assign(nf, 0.0);
     face_hashes_.assign(nf, 0);
     face_index_.clear();
@@ -108,7 +108,7 @@ void Configuration::rebuild()
         if (arrangement_.kinds[f] == FaceKind::Exterior)
             continue;
         std::vector<int> curves;
-        for (int h : arrangement_.faces[f]) {
+        for (int h : arrangement_.face(f)) {
             const int b = arrangement_.vertices[arrangement_.origin(h)].boundary;
             if (b >= 0 && !contains(vertex_faces_[b], f))
                 vertex_faces_[b].push_back(f);
@@ -196,8 +196,8 @@ int Configuration::old_face_of_piece(int curve, double s0, double s1, bool backw
 void Configuration::collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& marks,
                                     EvaluationScratch* worker, std::vector<int>& touched)
 {
-    if (marks.stamp.size() < arrangement_.faces.size()) // a worker's marks outlive arrangements: every call
-        marks.stamp.resize(arrangement_.faces.size(), 0); // takes a new value, so old marks never match
+    if (marks.stamp.size() < static_cast<std::size_t>(arrangement_.face_count())) // a worker's marks outlive arrangements: every call
+        marks.stamp.resize(arrangement_.face_count(), 0); // takes a new value, so old marks never match
     const int mark = ++marks.stamp_value;
     auto add = [&](int f) {
         if (f >= 0 && arrangement_.kinds[f] != FaceKind::Exterior && marks.stamp[f] != mark) {
@@ -245,7 +245,7 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
     for (int f : touched) {
         old_sum += face_energies_[f];
         result.faces.push_back(face_hashes_[f]);
-        for (int h : arrangement_.faces[f]) {
+        for (int h : arrangement_.face(f)) {
             const Arrangement::Edge& e = arrangement_.edges[h >> 1];
             if (e.bedge >= 0)
                 bedges.push_back(e.bedge);
@@ -260,10 +260,10 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
 
     const Arrangement local = build_arrangement(geometry_, curves, bedges, worker ? &worker->hits : nullptr);
     double new_sum = 0.0;
-    for (int f = 0; f < static_cast<int>(local.faces.size()) && new_sum < kInf; ++f) {
+    for (int f = 0; f < local.face_count() && new_sum < kInf; ++f) {
         if (local.kinds[f] == FaceKind::Exterior)
             continue;
-        const int h = local.faces[f].front();
+        const int h = local.face(f).front();
         const Arrangement::Edge& e = local.edges[h >> 1];
         bool inside = false;
         if (e.curve < 0)
@@ -348,7 +348,7 @@ std::vector<std::vector<int>> Configuration::face_cycles() const
             pts.push_back(arrangement_.vertices[v].p);
         return pts;
     };
-    const int nf = static_cast<int>(arrangement_.faces.size());
+    const int nf = arrangement_.face_count();
     for (int f = 0; f < nf; ++f)
         if (arrangement_.kinds[f] == FaceKind::Regular)
             cycles.push_back(arrangement_.face_vertices(f));
