@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "input.h"
 
+#include "remesh/core/errors.h"
 #include "remesh/io/io.h"
 #include "remesh/io/validate.h"
 #include "remesh/repair/repair.h"

@@ -1,11 +1,13 @@
 // The acceptance tests of the defect reducer: corner angles, folds, bends, distance to the surface and valences of the faces a move makes (beyond the paper, Section 7).
 #include "meshing/defect_reducer.h"
 
+#include "remesh/core/element_energy.h"
 #include "remesh/core/errors.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 
 namespace remesh::defect_detail {
 

@@ -207,21 +207,25 @@ Vec2 CurveGeometry::backward_direction(int c, double s) const
 const std::vector<Hit>& CurveGeometry::hits(int lo, int hi, HitScratch* scratch)
 {
     const std::uint64_t key = static_cast<std::uint64_t>(lo) * static_cast<std::uint64_t>(curve_count()) + hi;
-    auto it = hit_cache_.find(key);
-    if (it != hit_cache_.end())
-        return it->second;
-    if (!scratch)
-        return hit_cache_.emplace(key, compute_hits(lo, hi)).first->second;
-    auto [mine, fresh] = scratch->computed.try_emplace(key);
-    if (fresh)
-        mine->second = compute_hits(lo, hi);
-    return mine->second;
+    if (const std::uint32_t* known = hit_index_.find(key))
+        return hit_cache_[*known];
+    KeyMap<std::uint32_t>& index = scratch ? scratch->index : hit_index_;
+    std::deque<std::vector<Hit>>& cache = scratch ? scratch->computed : hit_cache_;
+    if (scratch)
+        if (const std::uint32_t* mine = index.find(key))
+            return cache[*mine];
+    index.insert(key, static_cast<std::uint32_t>(cache.size()));
+    return cache.emplace_back(compute_hits(lo, hi));
 }
 
 void CurveGeometry::absorb(HitScratch& scratch)
 {
-    for (auto& [key, hits] : scratch.computed) // two workers may have computed one pair: the values are equal
-        hit_cache_.try_emplace(key, std::move(hits));
+    // Two workers may have computed one pair: the values are equal, the first is kept.
+    scratch.index.for_each([&](std::uint64_t key, std::uint32_t at) {
+        if (hit_index_.insert(key, static_cast<std::uint32_t>(hit_cache_.size())))
+            hit_cache_.push_back(std::move(scratch.computed[at]));
+    });
+    scratch.index.clear();
     scratch.computed.clear();
 }
 

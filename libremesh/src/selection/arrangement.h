@@ -2,13 +2,14 @@
 #pragma once
 
 #include "remesh/candidates/candidates.h"
+#include "key_map.h"
 #include "remesh/param/domain.h"
 
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <deque>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 namespace remesh::selection_detail {
@@ -24,7 +25,8 @@ struct Hit {
 /// The crossings one worker computed while others read the shared cache of a CurveGeometry (see
 /// CurveGeometry::hits); CurveGeometry::absorb moves them into the shared cache.
 struct HitScratch {
-    std::unordered_map<std::uint64_t, std::vector<Hit>> computed;
+    KeyMap<std::uint32_t> index;          ///< pair key -> position in computed
+    std::deque<std::vector<Hit>> computed; ///< (a deque: what hits() returned stays where it is)
 };
 
 /// The fixed geometry of a region: boundary points and edges, the flattened candidate curves, and the
@@ -84,7 +86,8 @@ private:
     std::vector<std::vector<Vec2>> polylines_;
     std::vector<Box2> boxes_;
     std::vector<char> usable_;
-    std::unordered_map<std::uint64_t, std::vector<Hit>> hit_cache_;
+    KeyMap<std::uint32_t> hit_index_;       ///< pair key -> position in hit_cache_
+    std::deque<std::vector<Hit>> hit_cache_; ///< (a deque: what hits() returned stays where it is)
 };
 
 enum class FaceKind : std::uint8_t {

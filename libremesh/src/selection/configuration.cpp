@@ -69,7 +69,7 @@ double Configuration::full_energy() const
 
 void Configuration::rebuild()
 {
-    slot_.clear();
+    slot_.assign(geometry_.curve_count(), -1);
     for (std::size_t i = 0; i < selected_.size(); ++i)
         slot_[selected_[i]] = static_cast<int>(i);
     std::vector<int> all_edges(geometry_.boundary_count());
@@ -96,7 +96,7 @@ void Configuration::rebuild()
         if (arrangement_.kinds[f] == FaceKind::Exterior)
             continue;
         face_hashes_[f] = arrangement_.face_hash(f);
-        face_index_[face_hashes_[f]] = f;
+        face_index_.insert(face_hashes_[f], f);
         face_energies_[f] = face_energy(arrangement_, f);
     }
     serial_.stamp.assign(nf, 0);
@@ -118,8 +118,8 @@ void Configuration::rebuild()
         }
         for (int a : curves)
             for (int b : curves)
-                if (a != b && !contains(neighbours_[slot_[a]], b))
-                    neighbours_[slot_[a]].push_back(b);
+                if (a != b && !contains(neighbours_[slot_of(a)], b))
+                    neighbours_[slot_of(a)].push_back(b);
     }
     for (auto& list : neighbours_)
         std::sort(list.begin(), list.end());
@@ -130,14 +130,11 @@ double Configuration::face_energy(const Arrangement& arrangement, int f, Evaluat
     if (arrangement.kinds[f] == FaceKind::Outline)
         return options_.topology_penalty;
     const std::uint64_t hash = arrangement.face_hash(f);
-    auto it = energy_cache_.find(hash);
-    if (it != energy_cache_.end())
-        return it->second;
-    if (worker) {
-        auto mine = worker->energies.find(hash);
-        if (mine != worker->energies.end())
-            return mine->second;
-    }
+    if (const double* known = energy_cache_.find(hash))
+        return *known;
+    if (worker)
+        if (const double* mine = worker->energies.find(hash))
+            return *mine;
     const std::vector<int> ids = arrangement.face_vertices(f);
     std::vector<Vec2> pts;
     pts.reserve(ids.size());
@@ -150,8 +147,15 @@ double Configuration::face_energy(const Arrangement& arrangement, int f, Evaluat
     for (std::size_t i = 0; i < pts.size() && !degenerate; ++i)
         degenerate = (pts[(i + 1) % pts.size()] - pts[i]).norm() <= min_side;
     const double e = degenerate ? kInf : rate_face(ids, pts, options_);
-    (worker ? worker->energies : energy_cache_).emplace(hash, e);
+    (worker ? worker->energies : energy_cache_).insert(hash, e);
     return e;
+}
+
+int Configuration::slot_of(int curve) const
+{
+    if (!is_selected(curve))
+        throw InvalidInput("selection: curve " + std::to_string(curve) + " is not selected");
+    return slot_[curve];
 }
 
 bool Configuration::valid_move(std::span<const int> removed, std::span<const int> added) const
@@ -180,7 +184,7 @@ bool Configuration::valid_move(std::span<const int> removed, std::span<const int
 
 int Configuration::old_face_of_piece(int curve, double s0, double s1, bool backwards) const
 {
-    const auto [first, last] = curve_edges_[slot_.at(curve)];
+    const auto [first, last] = curve_edges_[slot_of(curve)];
     const double mid = 0.5 * (s0 + s1);
     int lo = first, hi = last - 1;
     while (lo < hi) { // the first piece ending after mid
@@ -206,7 +210,7 @@ void Configuration::collect_touched(std::span<const int> removed, std::span<cons
         }
     };
     for (int r : removed) {
-        const auto [first, last] = curve_edges_[slot_.at(r)];
+        const auto [first, last] = curve_edges_[slot_of(r)];
         for (int e = first; e < last; ++e) {
             add(arrangement_.face_of[2 * e]);
             add(arrangement_.face_of[2 * e + 1]);
@@ -288,8 +292,8 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
 
 void Configuration::absorb(EvaluationScratch& worker)
 {
-    for (const auto& [hash, e] : worker.energies) // two workers may have rated one face: the values are equal
-        energy_cache_.try_emplace(hash, e);
+    // Two workers may have rated one face: the values are equal.
+    worker.energies.for_each([&](std::uint64_t hash, double e) { energy_cache_.insert(hash, e); });
     worker.energies.clear();
     geometry_.absorb(worker.hits);
 }

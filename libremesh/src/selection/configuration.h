@@ -2,11 +2,11 @@
 #pragma once
 
 #include "arrangement.h"
+#include "key_map.h"
 #include "remesh/selection/selection.h"
 
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 namespace remesh::selection_detail {
@@ -22,7 +22,7 @@ struct MoveEvaluation {
 /// crossings and face energies it computed, which Configuration::absorb makes shared, and marks over faces.
 struct EvaluationScratch {
     HitScratch hits;
-    std::unordered_map<std::uint64_t, double> energies; ///< E(f) by face hash
+    KeyMap<double> energies;                            ///< E(f) by face hash
     std::vector<int> stamp;                             ///< marks per face of the arrangement
     int stamp_value = 0;
 };
@@ -42,12 +42,12 @@ public:
     /// full_energy(), or infinity while an unusable curve is selected.
     double current_energy() const;
     const std::vector<int>& selected() const { return selected_; }
-    bool is_selected(int curve) const { return slot_.count(curve) != 0; }
+    bool is_selected(int curve) const { return curve >= 0 && curve < static_cast<int>(slot_.size()) && slot_[curve] >= 0; }
     int port_owner(int port) const { return port_owner_[port]; }
     const Arrangement& arrangement() const { return arrangement_; }
-    bool face_alive(std::uint64_t hash) const { return face_index_.count(hash) != 0; }
+    bool face_alive(std::uint64_t hash) const { return face_index_.find(hash) != nullptr; }
     /// Selected curves that bound a common face with `curve` (which must be selected).
-    const std::vector<int>& neighbours(int curve) const { return neighbours_[slot_.at(curve)]; }
+    const std::vector<int>& neighbours(int curve) const { return neighbours_[slot_of(curve)]; }
 
     /// The energy change of removing `removed` (selected) and adding `added`, from the faces it touches only.
     /// With a `worker` scratch the shared caches are only read, so calls with distinct scratches may run
@@ -69,6 +69,8 @@ private:
     /// The cycle with a side nearest to p.
     int nearest_cycle(const std::vector<std::vector<int>>& cycles, const Vec2& p) const;
 
+    /// The position of a selected curve in selected_.
+    int slot_of(int curve) const;
     bool valid_move(std::span<const int> removed, std::span<const int> added) const;
     double face_energy(const Arrangement& arrangement, int face, EvaluationScratch* worker = nullptr);
     int old_face_of_piece(int curve, double s0, double s1, bool backwards) const;
@@ -79,16 +81,16 @@ private:
     CurveGeometry& geometry_;
     const SelectionOptions& options_;
     std::vector<int> selected_;                    ///< ascending
-    std::unordered_map<int, int> slot_;            ///< curve -> position in selected_
+    std::vector<int> slot_;                        ///< per curve: its position in selected_, or -1
     std::vector<int> port_owner_;
     Arrangement arrangement_;
     std::vector<std::pair<int, int>> curve_edges_; ///< per slot: its edges [first, last) in arrangement_
     std::vector<double> face_energies_;            ///< per face of arrangement_ (0 for exterior faces)
     std::vector<std::uint64_t> face_hashes_;
-    std::unordered_map<std::uint64_t, int> face_index_;
+    KeyMap<int> face_index_;                       ///< the hashes of the regular and outline faces
     std::vector<std::vector<int>> vertex_faces_;   ///< per boundary point: the faces around it
     std::vector<std::vector<int>> neighbours_;     ///< per slot
-    std::unordered_map<std::uint64_t, double> energy_cache_; ///< E(f) by face hash
+    KeyMap<double> energy_cache_;                  ///< E(f) by face hash
     EvaluationScratch serial_;                     ///< the marks of evaluations without a worker scratch
     double energy_ = 0.0;
 };

@@ -301,13 +301,16 @@ private:
     /// The cached evaluation of m, while every face it depends on still exists; else null.
     const CachedMove* cached(const Move& m, std::uint64_t key) const
     {
-        auto it = cache_.find(key);
-        if (it == cache_.end() || it->second.move.removed != m.removed || it->second.move.added != m.added)
+        const std::uint32_t* at = cache_index_.find(key);
+        if (!at)
             return nullptr;
-        for (std::uint64_t f : it->second.eval.faces)
+        const CachedMove& c = cache_[*at];
+        if (c.move.removed != m.removed || c.move.added != m.added)
+            return nullptr;
+        for (std::uint64_t f : c.eval.faces)
             if (!config_.face_alive(f))
                 return nullptr;
-        return &it->second;
+        return &c;
     }
 
     /// Counts and caches a fresh evaluation of m; returns its delta.
@@ -315,8 +318,14 @@ private:
     {
         ++stats_.moves_evaluated;
         const double d = eval.delta;
-        if (!eval.faces.empty()) // an invalid move (port conflict) depends on more than faces: not cached
-            cache_[key] = {m, std::move(eval)};
+        if (eval.faces.empty()) // an invalid move (port conflict) depends on more than faces: not cached
+            return d;
+        if (const std::uint32_t* at = cache_index_.find(key)) {
+            cache_[*at] = {m, std::move(eval)};
+        } else {
+            cache_index_.insert(key, static_cast<std::uint32_t>(cache_.size()));
+            cache_.push_back({m, std::move(eval)});
+        }
         return d;
     }
 
@@ -454,7 +463,8 @@ private:
     std::vector<int> loop_sizes_;
     std::vector<std::vector<int>> port_curves_;     ///< usable candidates at each port
     std::unordered_map<std::uint64_t, int> by_ports_; ///< port pair -> candidate of least bending energy
-    std::unordered_map<std::uint64_t, CachedMove> cache_;
+    KeyMap<std::uint32_t> cache_index_; ///< move key -> position in cache_
+    std::vector<CachedMove> cache_;
     tbb::enumerable_thread_specific<EvaluationScratch> scratch_; ///< per worker of deltas()
     std::unordered_set<std::uint64_t> refuted_; ///< moves of this descent whose predicted decrease did not hold
 };
