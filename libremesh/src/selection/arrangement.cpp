@@ -308,9 +308,28 @@ namespace {
 /// Builds vertices, edges, the angular order around vertices and the face cycles.
 class ArrangementBuilder {
 public:
-    ArrangementBuilder(CurveGeometry& geometry, Arrangement& out, HitScratch* scratch)
-        : g_(geometry), a_(out), scratch_(scratch), local_(geometry.boundary_count(), -1)
+    using Stop = ArrangementBuffers::Stop;
+    using Out = ArrangementBuffers::Out;
+
+    ArrangementBuilder(CurveGeometry& geometry, Arrangement& out, ArrangementBuffers& buffers, HitScratch* scratch)
+        : g_(geometry), a_(out), b_(buffers), scratch_(scratch)
     {
+        if (b_.local.size() != static_cast<std::size_t>(g_.boundary_count()))
+            b_.local.assign(g_.boundary_count(), -1);
+        a_.vertices.clear();
+        a_.edges.clear();
+        a_.next.clear();
+        a_.face_of.clear();
+        a_.face_start.assign(1, 0);
+        a_.face_edges.clear();
+        a_.kinds.clear();
+    }
+
+    ~ArrangementBuilder()
+    {
+        for (const Arrangement::Vertex& v : a_.vertices) // leave the map all -1 for the next build
+            if (v.boundary >= 0)
+                b_.local[v.boundary] = -1;
     }
 
     void run(std::span<const int> curves, std::span<const int> boundary_edges)
@@ -332,28 +351,19 @@ public:
 private:
     int boundary_vertex(int b)
     {
-        if (local_[b] < 0) {
-            local_[b] = static_cast<int>(a_.vertices.size());
+        if (b_.local[b] < 0) {
+            b_.local[b] = static_cast<int>(a_.vertices.size());
             a_.vertices.push_back({g_.boundary_uv(b), static_cast<std::uint64_t>(b), b});
         }
-        return local_[b];
+        return b_.local[b];
     }
 
     void split_curves(std::span<const int> curves)
     {
         const int n = static_cast<int>(curves.size());
         const double end = g_.segments();
-        struct Stop {
-            int curve; ///< index into `curves`
-            double s;
-            int vertex;
-            bool operator<(const Stop& o) const
-            {
-                return curve != o.curve ? curve < o.curve : (s != o.s ? s < o.s : vertex < o.vertex);
-            }
-        };
-        std::vector<Stop> stops; // every curve's end points and crossings, in one array
-        stops.reserve(4 * static_cast<std::size_t>(n));
+        std::vector<Stop>& stops = b_.stops; // every curve's end points and crossings
+        stops.clear();
         for (int i = 0; i < n; ++i) {
             stops.push_back({i, 0.0, boundary_vertex(g_.curve_vertex(curves[i], 0))});
             stops.push_back({i, end, boundary_vertex(g_.curve_vertex(curves[i], 1))});
@@ -374,17 +384,33 @@ private:
                     stops.push_back({j, ordered ? hits[k].sb : hits[k].sa, v});
                 }
             }
-        std::sort(stops.begin(), stops.end());
-        a_.edges.reserve(a_.edges.size() + stops.size());
-        for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
-            if (stops[k].curve != stops[k + 1].curve)
+        // The stops of each curve along it: bucketed by curve, then each curve's few ordered by (s, vertex).
+        std::vector<int>& count = b_.count;
+        count.assign(n + 1, 0);
+        for (const Stop& stop : stops)
+            ++count[stop.curve + 1];
+        std::partial_sum(count.begin(), count.end(), count.begin());
+        std::vector<Stop>& sorted = b_.sorted;
+        sorted.resize(stops.size());
+        {
+            std::vector<int>& fill = b_.fill;
+            fill.assign(count.begin(), count.end() - 1);
+            for (const Stop& stop : stops)
+                sorted[fill[stop.curve]++] = stop;
+        }
+        for (int i = 0; i < n; ++i)
+            std::sort(sorted.begin() + count[i], sorted.begin() + count[i + 1],
+                      [](const Stop& x, const Stop& y) { return x.s != y.s ? x.s < y.s : x.vertex < y.vertex; });
+        a_.edges.reserve(a_.edges.size() + sorted.size());
+        for (std::size_t k = 0; k + 1 < sorted.size(); ++k) {
+            if (sorted[k].curve != sorted[k + 1].curve)
                 continue; // the last stop of one curve and the first of the next
             Arrangement::Edge e;
-            e.u = stops[k].vertex;
-            e.v = stops[k + 1].vertex;
-            e.curve = curves[stops[k].curve];
-            e.s0 = stops[k].s;
-            e.s1 = stops[k + 1].s;
+            e.u = sorted[k].vertex;
+            e.v = sorted[k + 1].vertex;
+            e.curve = curves[sorted[k].curve];
+            e.s0 = sorted[k].s;
+            e.s1 = sorted[k + 1].s;
             a_.edges.push_back(e);
         }
     }
@@ -404,19 +430,17 @@ private:
     void link_half_edges()
     {
         const int nh = 2 * static_cast<int>(a_.edges.size());
-        struct Out {
-            int vertex;
-            double angle;
-            int h;
-        };
         // Bucket the outgoing half-edges by origin (counting sort), then order each vertex's few by angle.
-        std::vector<int> first(a_.vertices.size() + 1, 0);
+        std::vector<int>& first = b_.first;
+        first.assign(a_.vertices.size() + 1, 0);
         for (int h = 0; h < nh; ++h)
             ++first[a_.origin(h) + 1];
         std::partial_sum(first.begin(), first.end(), first.begin());
-        std::vector<Out> outs(nh);
+        std::vector<Out>& outs = b_.outs;
+        outs.resize(nh);
         {
-            std::vector<int> fill(first.begin(), first.end() - 1);
+            std::vector<int>& fill = b_.fill;
+            fill.assign(first.begin(), first.end() - 1);
             for (int h = 0; h < nh; ++h) {
                 const int v = a_.origin(h);
                 outs[fill[v]++] = {v, pseudo_angle(direction(h)), h};
@@ -426,7 +450,8 @@ private:
             std::sort(outs.begin() + first[v], outs.begin() + first[v + 1], [](const Out& x, const Out& y) {
                 return x.angle != y.angle ? x.angle < y.angle : x.h < y.h;
             });
-        std::vector<int> position(nh);
+        std::vector<int>& position = b_.position;
+        position.resize(nh);
         for (int k = 0; k < nh; ++k)
             position[outs[k].h] = k;
         a_.next.assign(nh, -1);
@@ -499,18 +524,16 @@ private:
 
     CurveGeometry& g_;
     Arrangement& a_;
+    ArrangementBuffers& b_;
     HitScratch* scratch_;
-    std::vector<int> local_; ///< boundary point -> its vertex, or -1
 };
 
 } // namespace
 
-Arrangement build_arrangement(CurveGeometry& geometry, std::span<const int> curves, std::span<const int> boundary_edges,
-                              HitScratch* scratch)
+void build_arrangement(CurveGeometry& geometry, std::span<const int> curves, std::span<const int> boundary_edges,
+                       Arrangement& out, ArrangementBuffers& buffers, HitScratch* scratch)
 {
-    Arrangement out;
-    ArrangementBuilder(geometry, out, scratch).run(curves, boundary_edges);
-    return out;
+    ArrangementBuilder(geometry, out, buffers, scratch).run(curves, boundary_edges);
 }
 
 double crossing_angle(const CurveGeometry& geometry, int a, int b, const Hit& hit)

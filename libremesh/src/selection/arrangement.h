@@ -133,10 +133,28 @@ struct Arrangement {
     std::vector<int> face_vertices(int f) const;
 };
 
-/// Builds the arrangement of `curves` (usable candidates, no two on one port) and `boundary_edges`; crossings
-/// are looked up as CurveGeometry::hits does with `scratch`.
-Arrangement build_arrangement(CurveGeometry& geometry, std::span<const int> curves, std::span<const int> boundary_edges,
-                              HitScratch* scratch = nullptr);
+/// The working arrays of build_arrangement, kept between builds so that a build allocates little once they grew.
+struct ArrangementBuffers {
+    struct Stop {
+        int curve; ///< index into the curves built
+        double s;
+        int vertex;
+    };
+    struct Out {
+        int vertex;
+        double angle;
+        int h;
+    };
+    std::vector<int> local; ///< boundary point -> its vertex during a build; all -1 between builds
+    std::vector<Stop> stops, sorted;
+    std::vector<int> count, first, fill, position;
+    std::vector<Out> outs;
+};
+
+/// Builds into `out` (its arrays reused) the arrangement of `curves` (usable candidates, no two on one port) and
+/// `boundary_edges`; crossings are looked up as CurveGeometry::hits does with `scratch`.
+void build_arrangement(CurveGeometry& geometry, std::span<const int> curves, std::span<const int> boundary_edges,
+                       Arrangement& out, ArrangementBuffers& buffers, HitScratch* scratch = nullptr);
 
 /// The acute angle in [0, pi/2] between two curves at their crossing.
 double crossing_angle(const CurveGeometry& geometry, int a, int b, const Hit& hit);

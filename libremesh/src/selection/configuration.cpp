@@ -75,7 +75,7 @@ void Configuration::rebuild()
     std::vector<int> all_edges(geometry_.boundary_count());
     for (int b = 0; b < geometry_.boundary_count(); ++b)
         all_edges[b] = b;
-    arrangement_ = build_arrangement(geometry_, selected_, all_edges);
+    build_arrangement(geometry_, selected_, all_edges, arrangement_, serial_.buffers);
 
     // Curve pieces follow the boundary edges, curve after curve in the order of selected_.
     curve_edges_.assign(selected_.size(), {0, 0});
@@ -197,15 +197,15 @@ int Configuration::old_face_of_piece(int curve, double s0, double s1, bool backw
     return arrangement_.face_of[2 * lo + (backwards ? 1 : 0)];
 }
 
-void Configuration::collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& marks,
+void Configuration::collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& scratch,
                                     EvaluationScratch* worker, std::vector<int>& touched)
 {
-    if (marks.stamp.size() < static_cast<std::size_t>(arrangement_.face_count())) // a worker's marks outlive arrangements: every call
-        marks.stamp.resize(arrangement_.face_count(), 0); // takes a new value, so old marks never match
-    const int mark = ++marks.stamp_value;
+    if (scratch.stamp.size() < static_cast<std::size_t>(arrangement_.face_count())) // a worker's scratch outlive arrangements: every call
+        scratch.stamp.resize(arrangement_.face_count(), 0); // takes a new value, so old scratch never match
+    const int mark = ++scratch.stamp_value;
     auto add = [&](int f) {
-        if (f >= 0 && arrangement_.kinds[f] != FaceKind::Exterior && marks.stamp[f] != mark) {
-            marks.stamp[f] = mark;
+        if (f >= 0 && arrangement_.kinds[f] != FaceKind::Exterior && scratch.stamp[f] != mark) {
+            scratch.stamp[f] = mark;
             touched.push_back(f);
         }
     };
@@ -240,9 +240,9 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
         result.delta = kInf;
         return result;
     }
-    EvaluationScratch& marks = worker ? *worker : serial_;
+    EvaluationScratch& scratch = worker ? *worker : serial_;
     std::vector<int> touched;
-    collect_touched(removed, added, marks, worker, touched);
+    collect_touched(removed, added, scratch, worker, touched);
 
     std::vector<int> curves(added.begin(), added.end()), bedges;
     double old_sum = 0.0;
@@ -262,7 +262,8 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
     std::sort(bedges.begin(), bedges.end());
     bedges.erase(std::unique(bedges.begin(), bedges.end()), bedges.end());
 
-    const Arrangement local = build_arrangement(geometry_, curves, bedges, worker ? &worker->hits : nullptr);
+    Arrangement& local = scratch.local;
+    build_arrangement(geometry_, curves, bedges, local, scratch.buffers, worker ? &worker->hits : nullptr);
     double new_sum = 0.0;
     for (int f = 0; f < local.face_count() && new_sum < kInf; ++f) {
         if (local.kinds[f] == FaceKind::Exterior)
@@ -276,7 +277,7 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
             inside = true;
         else {
             const int old = old_face_of_piece(e.curve, e.s0, e.s1, (h & 1) != 0);
-            inside = old >= 0 && marks.stamp[old] == marks.stamp_value;
+            inside = old >= 0 && scratch.stamp[old] == scratch.stamp_value;
         }
         if (inside)
             new_sum += face_energy(local, f, worker);

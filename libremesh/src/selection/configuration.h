@@ -19,12 +19,15 @@ struct MoveEvaluation {
 };
 
 /// What one worker needs to evaluate moves while others do (Configuration::evaluate with a scratch): the
-/// crossings and face energies it computed, which Configuration::absorb makes shared, and marks over faces.
+/// crossings and face energies it computed, which Configuration::absorb makes shared, marks over faces and the
+/// arrays of the arrangements it builds.
 struct EvaluationScratch {
     HitScratch hits;
-    KeyMap<double> energies;                            ///< E(f) by face hash
-    std::vector<int> stamp;                             ///< marks per face of the arrangement
+    KeyMap<double> energies;  ///< E(f) by face hash
+    std::vector<int> stamp;   ///< marks per face of the arrangement
     int stamp_value = 0;
+    Arrangement local;        ///< the arrangement of a move's touched faces, rebuilt by every evaluation
+    ArrangementBuffers buffers;
 };
 
 /// The current selection L: its full arrangement (rebuilt when a move is applied), the energy E(L) kept as
@@ -74,7 +77,7 @@ private:
     bool valid_move(std::span<const int> removed, std::span<const int> added) const;
     double face_energy(const Arrangement& arrangement, int face, EvaluationScratch* worker = nullptr);
     int old_face_of_piece(int curve, double s0, double s1, bool backwards) const;
-    void collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& marks,
+    void collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& scratch,
                          EvaluationScratch* worker, std::vector<int>& touched);
     void rebuild();
 
@@ -91,7 +94,7 @@ private:
     std::vector<std::vector<int>> vertex_faces_;   ///< per boundary point: the faces around it
     std::vector<std::vector<int>> neighbours_;     ///< per slot
     KeyMap<double> energy_cache_;                  ///< E(f) by face hash
-    EvaluationScratch serial_;                     ///< the marks of evaluations without a worker scratch
+    EvaluationScratch serial_;                     ///< the scratch of rebuilds and of evaluations without a worker one
     double energy_ = 0.0;
 };
 
