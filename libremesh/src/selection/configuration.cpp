@@ -241,10 +241,14 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
         return result;
     }
     EvaluationScratch& scratch = worker ? *worker : serial_;
-    std::vector<int> touched;
+    std::vector<int>& touched = scratch.touched;
+    touched.clear();
     collect_touched(removed, added, scratch, worker, touched);
 
-    std::vector<int> curves(added.begin(), added.end()), bedges;
+    std::vector<int>& curves = scratch.curves;
+    std::vector<int>& bedges = scratch.bedges;
+    curves.assign(added.begin(), added.end());
+    bedges.clear();
     double old_sum = 0.0;
     for (int f : touched) {
         old_sum += face_energies_[f];

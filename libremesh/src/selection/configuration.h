@@ -28,6 +28,7 @@ struct EvaluationScratch {
     int stamp_value = 0;
     Arrangement local;        ///< the arrangement of a move's touched faces, rebuilt by every evaluation
     ArrangementBuffers buffers;
+    std::vector<int> touched, curves, bedges; ///< an evaluation's touched faces and the curves and edges bounding them
 };
 
 /// The current selection L: its full arrangement (rebuilt when a move is applied), the energy E(L) kept as
