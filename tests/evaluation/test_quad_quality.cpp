@@ -1,4 +1,5 @@
 // Tests of the VERDICT quad metrics against values worked out by hand from VERDICT's definitions (tests/tools/vtk_cells.py compares them with VTK).
+#include "remesh/core/math.h"
 #include "remesh/evaluation/quad_quality.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
 // Tests of the all-quad output's split into quads and its relaxation on the surface (beyond the paper, after Section 7).
 #include "remesh/core/errors.h"
+#include "remesh/core/math.h"
 #include "remesh/meshing/quads.h"
 
 #include "test_meshes.h"

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "remesh/candidates/candidates.h"
-#include "key_map.h"
+#include "core/key_map.h"
 #include "remesh/param/domain.h"
 
 #include <Eigen/Geometry>
@@ -13,6 +13,8 @@
 #include <vector>
 
 namespace remesh::selection_detail {
+
+using detail::KeyMap;
 
 using Box2 = Eigen::AlignedBox2d;
 

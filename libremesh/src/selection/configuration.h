@@ -2,7 +2,7 @@
 #pragma once
 
 #include "arrangement.h"
-#include "key_map.h"
+#include "core/key_map.h"
 #include "remesh/selection/selection.h"
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// An open-addressing map from 64-bit keys to small values, for the caches of the curve selection that every trial move reads (paper Section 6.1).
+// An open-addressing map from 64-bit keys to small values, for the caches that the curve selection reads at every trial move (paper Section 6.1).
 #pragma once
 
 #include <cstddef>
@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-namespace remesh::selection_detail {
+namespace remesh::detail {
 
 /// Keys are spread by a 64-bit finalizer and probed linearly in a power-of-two table at most half full: a lookup
 /// reads one slot (key and value side by side) in the common case, where std::unordered_map reads a bucket and a
@@ -30,6 +30,29 @@ public:
                 return &s.value;
             if (s.key == kEmpty)
                 return nullptr;
+        }
+    }
+
+    /// The value of `key`, inserted as Value{} when absent; valid until the next insertion.
+    Value& operator[](std::uint64_t key)
+    {
+        if (key == kEmpty) {
+            if (!zero_)
+                zero_.emplace();
+            return *zero_;
+        }
+        if (2 * (size_ + 1) > slots_.size())
+            grow();
+        for (std::size_t i = spread(key) & mask_;; i = (i + 1) & mask_) {
+            Slot& s = slots_[i];
+            if (s.key == key)
+                return s.value;
+            if (s.key == kEmpty) {
+                s.key = key;
+                s.value = Value{};
+                ++size_;
+                return s.value;
+            }
         }
     }
 
@@ -108,4 +131,4 @@ private:
     std::optional<Value> zero_; ///< the value of key 0, which marks empty slots
 };
 
-} // namespace remesh::selection_detail
+} // namespace remesh::detail

@@ -1,12 +1,12 @@
-// Tests of the open-addressing map behind the selection's caches (paper Section 6.1): the same answers as std::unordered_map.
-#include "selection/key_map.h"
+// Tests of the open-addressing map behind the caches of the curve selection (paper Section 6.1): the same answers as a std::map.
+#include "core/key_map.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
 #include <random>
 
-namespace remesh::selection_detail {
+namespace remesh::detail {
 namespace {
 
 TEST(KeyMap, AnswersAsAnOrderedMapDoesThroughGrowthAndClear)
@@ -22,6 +22,11 @@ TEST(KeyMap, AnswersAsAnOrderedMapDoesThroughGrowthAndClear)
             if (i % 7 == 0)
                 key <<= 40; // equal low bits
             const int value = static_cast<int>(rng() % 1000);
+            if (i % 3 == 0) { // operator[]: inserts 0 when absent, then adds
+                map[key] += value;
+                reference[key] += value;
+                continue;
+            }
             EXPECT_EQ(map.insert(key, value), reference.emplace(key, value).second) << key;
         }
         EXPECT_EQ(map.size(), reference.size());
@@ -43,4 +48,4 @@ TEST(KeyMap, AnswersAsAnOrderedMapDoesThroughGrowthAndClear)
 }
 
 } // namespace
-} // namespace remesh::selection_detail
+} // namespace remesh::detail
