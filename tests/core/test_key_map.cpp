@@ -22,11 +22,6 @@ TEST(KeyMap, AnswersAsAnOrderedMapDoesThroughGrowthAndClear)
             if (i % 7 == 0)
                 key <<= 40; // equal low bits
             const int value = static_cast<int>(rng() % 1000);
-            if (i % 3 == 0) { // operator[]: inserts 0 when absent, then adds
-                map[key] += value;
-                reference[key] += value;
-                continue;
-            }
             EXPECT_EQ(map.insert(key, value), reference.emplace(key, value).second) << key;
         }
         EXPECT_EQ(map.size(), reference.size());

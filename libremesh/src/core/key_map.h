@@ -33,29 +33,6 @@ public:
         }
     }
 
-    /// The value of `key`, inserted as Value{} when absent; valid until the next insertion.
-    Value& operator[](std::uint64_t key)
-    {
-        if (key == kEmpty) {
-            if (!zero_)
-                zero_.emplace();
-            return *zero_;
-        }
-        if (2 * (size_ + 1) > slots_.size())
-            grow();
-        for (std::size_t i = spread(key) & mask_;; i = (i + 1) & mask_) {
-            Slot& s = slots_[i];
-            if (s.key == key)
-                return s.value;
-            if (s.key == kEmpty) {
-                s.key = key;
-                s.value = Value{};
-                ++size_;
-                return s.value;
-            }
-        }
-    }
-
     /// Inserts key -> value unless the key is present; returns whether it was inserted.
     bool insert(std::uint64_t key, const Value& value)
     {
