@@ -38,7 +38,7 @@ remesh_stage(io DEPS remesh_core PRIVATE_DEPS TinyGLTF::TinyGLTF nlohmann_json::
 remesh_stage(segment DEPS remesh_core)
 remesh_stage(boundary DEPS remesh_segment)
 remesh_stage(param DEPS remesh_boundary PRIVATE_DEPS TBB::tbb)
-remesh_stage(candidates DEPS remesh_param)
+remesh_stage(candidates DEPS remesh_param PRIVATE_DEPS TBB::tbb)
 remesh_stage(selection DEPS remesh_candidates PRIVATE_DEPS TBB::tbb)
 remesh_stage(meshing DEPS remesh_selection)
 remesh_stage(compose DEPS remesh_meshing remesh_repair PRIVATE_DEPS TBB::tbb remesh_evaluation)

@@ -227,5 +227,27 @@ TEST(Candidates, EachCurveIsTheMinimumBendingCubicOfItsPorts)
     }
 }
 
+TEST(Candidates, PairsMinimizedOnSeveralWorkersGiveTheSameCandidates)
+{
+    // The rows of port pairs shared among the free workers (each with marks of its own over the boundary) must
+    // give the candidates, in the same order, and the counts of the serial run.
+    const RegionDomain d = star_domain();
+    const CandidateSet serial = compute_candidates(d);
+    CandidateOptions o;
+    o.parallel_pairs = true;
+    const CandidateSet parallel = compute_candidates(d, o);
+    ASSERT_GT(serial.curves.size(), 100u);
+    ASSERT_EQ(parallel.curves.size(), serial.curves.size());
+    EXPECT_EQ(parallel.discarded_crossing, serial.discarded_crossing);
+    EXPECT_EQ(parallel.discarded_failed, serial.discarded_failed);
+    for (std::size_t k = 0; k < serial.curves.size(); ++k) {
+        EXPECT_EQ(parallel.curves[k].port_a, serial.curves[k].port_a);
+        EXPECT_EQ(parallel.curves[k].port_b, serial.curves[k].port_b);
+        EXPECT_EQ(parallel.curves[k].bending_energy, serial.curves[k].bending_energy);
+        for (int i = 0; i < 4; ++i)
+            EXPECT_EQ(parallel.curves[k].bezier.p[i], serial.curves[k].bezier.p[i]);
+    }
+}
+
 } // namespace
 } // namespace remesh

@@ -9,6 +9,10 @@
 #include <cmath>
 #include <string>
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 namespace remesh {
 namespace {
 
@@ -59,22 +63,29 @@ public:
         cells_.assign(std::size_t(nx_) * ny_, {});
         for (int e = 0; e < int(edges_.size()); ++e)
             for_cells(edges_[e].a, edges_[e].b, [&](int c) { cells_[c].push_back(e); });
-        stamp_.assign(edges_.size(), 0);
     }
 
+    /// Marks over the boundary edges for crosses(), one per concurrent caller.
+    struct Marks {
+        std::vector<unsigned> stamp;
+        unsigned query = 0;
+    };
+
     /// Whether the polyline from a to b meets a boundary edge anywhere but at its own two end points.
-    bool crosses(const std::array<Vec2, kFlatSegments + 1>& line, const EndPoint& a, const EndPoint& b)
+    bool crosses(const std::array<Vec2, kFlatSegments + 1>& line, const EndPoint& a, const EndPoint& b, Marks& marks) const
     {
+        if (marks.stamp.size() != edges_.size())
+            marks.stamp.assign(edges_.size(), 0);
         for (int s = 0; s < kFlatSegments; ++s) {
             const Vec2& p = line[s];
             const Vec2& q = line[s + 1];
-            ++query_;
+            const unsigned query = ++marks.query;
             bool hit = false;
             for_cells(p, q, [&](int c) {
                 for (int e : cells_[c]) {
-                    if (hit || stamp_[e] == query_)
+                    if (hit || marks.stamp[e] == query)
                         continue;
-                    stamp_[e] = query_;
+                    marks.stamp[e] = query;
                     hit = segment_hits_edge(p, q, s, edges_[e], a, b);
                 }
             });
@@ -123,8 +134,6 @@ private:
     std::vector<BoundaryEdge> edges_;
     std::vector<std::vector<Vec2>> polygons_;
     std::vector<std::vector<int>> cells_;
-    std::vector<unsigned> stamp_;
-    unsigned query_ = 0;
     Vec2 origin_ = Vec2::Zero();
     double cell_ = 1.0;
     int nx_ = 1, ny_ = 1;
@@ -165,6 +174,48 @@ std::array<Vec2, kFlatSegments + 1> flatten(const Bezier2& b)
     return line;
 }
 
+/// The candidates of port i with the ports after it, in their order, and the pairs discarded.
+struct PortRow {
+    std::vector<CandidateCurve> curves;
+    int discarded_crossing = 0, discarded_failed = 0;
+};
+
+PortRow port_row(const RegionDomain& domain, const std::vector<Port>& ports, const BoundaryIndex& boundary, int i,
+                 const CandidateOptions& options, BoundaryIndex::Marks& marks)
+{
+    const auto point_of = [&](const Port& p) -> const BoundaryPoint& { return domain.loops[p.loop].points[p.point]; };
+    PortRow row;
+    const Port& pa = ports[i];
+    const BoundaryPoint& a = point_of(pa);
+    for (int j = i + 1; j < int(ports.size()); ++j) {
+        const Port& pb = ports[j];
+        if (pa.loop == pb.loop && pa.point == pb.point)
+            continue;
+        const BoundaryPoint& b = point_of(pb);
+        // The boundary test comes before the energy, the dearest of the acceptance tests: most curves of a
+        // region cross its boundary.
+        candidates_detail::BendingMinimum minimum;
+        if (!candidates_detail::minimize_bending(a.uv, a.tangents[pa.tangent], b.uv, b.tangents[pb.tangent], minimum, options)) {
+            ++row.discarded_failed;
+            continue;
+        }
+        const auto line = flatten(minimum.curve.bezier);
+        if (boundary.crosses(line, {a.uv, pa.loop, pa.point}, {b.uv, pb.loop, pb.point}, marks) ||
+            !boundary.inside(line[kFlatSegments / 2])) {
+            ++row.discarded_crossing;
+            continue;
+        }
+        if (!candidates_detail::accept_bending(minimum, options)) {
+            ++row.discarded_failed;
+            continue;
+        }
+        minimum.curve.port_a = i;
+        minimum.curve.port_b = j;
+        row.curves.push_back(minimum.curve);
+    }
+    return row;
+}
+
 } // namespace
 
 CandidateSet compute_candidates(const RegionDomain& domain, const CandidateOptions& options)
@@ -172,41 +223,32 @@ CandidateSet compute_candidates(const RegionDomain& domain, const CandidateOptio
     validate(domain);
     CandidateSet set;
     set.ports = collect_ports(domain);
-    BoundaryIndex boundary(domain);
-    const auto point_of = [&](const Port& p) -> const BoundaryPoint& { return domain.loops[p.loop].points[p.point]; };
+    const BoundaryIndex boundary(domain);
     const int n = int(set.ports.size());
-    for (int i = 0; i < n; ++i) {
-        report_progress(options.progress, "candidates", double(i) / std::max(n, 1));
-        const Port& pa = set.ports[i];
-        const BoundaryPoint& a = point_of(pa);
-        for (int j = i + 1; j < n; ++j) {
-            const Port& pb = set.ports[j];
-            if (pa.loop == pb.loop && pa.point == pb.point)
-                continue;
-            const BoundaryPoint& b = point_of(pb);
-            // The boundary test comes before the energy, the dearest of the acceptance tests: most curves of a
-            // region cross its boundary.
-            candidates_detail::BendingMinimum minimum;
-            if (!candidates_detail::minimize_bending(a.uv, a.tangents[pa.tangent], b.uv, b.tangents[pb.tangent], minimum,
-                                                     options)) {
-                ++set.discarded_failed;
-                continue;
-            }
-            const auto line = flatten(minimum.curve.bezier);
-            if (boundary.crosses(line, {a.uv, pa.loop, pa.point}, {b.uv, pb.loop, pb.point}) ||
-                !boundary.inside(line[kFlatSegments / 2])) {
-                ++set.discarded_crossing;
-                continue;
-            }
-            if (!candidates_detail::accept_bending(minimum, options)) {
-                ++set.discarded_failed;
-                continue;
-            }
-            CandidateCurve& curve = minimum.curve;
-            curve.port_a = i;
-            curve.port_b = j;
-            set.curves.push_back(curve);
+    // Rows of ports in blocks; with parallel_pairs the rows of a block run on several workers, each with marks of
+    // its own. Progress is reported between blocks, on the calling thread.
+    constexpr int kBlocks = 16;
+    std::vector<PortRow> rows(n);
+    BoundaryIndex::Marks serial_marks;
+    tbb::enumerable_thread_specific<BoundaryIndex::Marks> worker_marks;
+    for (int block = 0; block < kBlocks; ++block) {
+        const int begin = n * block / kBlocks, end = n * (block + 1) / kBlocks;
+        report_progress(options.progress, "candidates", double(begin) / std::max(n, 1));
+        if (options.parallel_pairs) {
+            tbb::this_task_arena::isolate([&] { // a waiting worker takes no other region's work meanwhile
+                tbb::parallel_for(begin, end, [&](int i) {
+                    rows[i] = port_row(domain, set.ports, boundary, i, options, worker_marks.local());
+                });
+            });
+        } else {
+            for (int i = begin; i < end; ++i)
+                rows[i] = port_row(domain, set.ports, boundary, i, options, serial_marks);
         }
+    }
+    for (PortRow& row : rows) {
+        set.curves.insert(set.curves.end(), row.curves.begin(), row.curves.end());
+        set.discarded_crossing += row.discarded_crossing;
+        set.discarded_failed += row.discarded_failed;
     }
     report_progress(options.progress, "candidates", 1.0);
     return set;

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <numeric>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -87,18 +88,33 @@ Segmentation given_segmentation(const TriMesh& mesh, const std::vector<int>& lab
 }
 
 /// Runs body(r) for every region in parallel; exceptions are collected per region and the one of the
-/// lowest region index is rethrown, so the outcome does not depend on the thread schedule.
+/// lowest region index is rethrown, so the outcome does not depend on the thread schedule. With a `cost` per
+/// region the regions are started dearest first, each by the next free worker, so that a dear region does not
+/// start last or wait behind another on the same worker.
 template <typename Body>
-void for_each_region(int n, const Body& body)
+void for_each_region(int n, const Body& body, const std::vector<double>* cost = nullptr)
 {
     std::vector<std::exception_ptr> errors(n);
-    tbb::parallel_for(0, n, [&](int r) {
+    const auto run = [&](int r) {
         try {
             body(r);
         } catch (...) {
             errors[r] = std::current_exception();
         }
-    });
+    };
+    if (cost) {
+        std::vector<int> order(n);
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return (*cost)[a] > (*cost)[b]; });
+        std::atomic<int> next{0};
+        const int workers = std::min(n, tbb::this_task_arena::max_concurrency());
+        tbb::parallel_for(0, workers, 1, [&](int) {
+            for (int k = next++; k < n; k = next++)
+                run(order[k]);
+        });
+    } else {
+        tbb::parallel_for(0, n, run);
+    }
     for (auto& e : errors)
         if (e)
             std::rethrow_exception(e);
@@ -274,45 +290,61 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
     }
 }
 
+/// The regions likely to take more than one worker's share of a stage, given each region's cost (0 for those
+/// that an earlier round computed): their pairs or moves are shared among the workers, so that the stage does not
+/// wait for one region on one worker while the others are idle.
+std::vector<char> dominant_regions(const std::vector<double>& cost, int threads)
+{
+    double total = 0.0;
+    for (double c : cost)
+        total += c;
+    std::vector<char> dominant(cost.size(), 0);
+    for (std::size_t r = 0; r < cost.size() && threads > 1; ++r)
+        dominant[r] = cost[r] * threads > total;
+    return dominant;
+}
+
+/// A stage's cost taken to grow with the square of a count per region (ports for the candidates, candidates for the
+/// selection); regions that an earlier round computed cost nothing.
+std::vector<double> squared_counts(const std::vector<int>& earlier, const std::vector<std::size_t>& counts)
+{
+    std::vector<double> cost(counts.size(), 0.0);
+    for (std::size_t r = 0; r < counts.size(); ++r)
+        if (earlier[r] < 0)
+            cost[r] = static_cast<double>(counts[r]) * static_cast<double>(counts[r]);
+    return cost;
+}
+
 /// Section 5: the candidate curves of every region; a region whose domain an earlier round had (`earlier[r]`)
 /// takes its candidates from there.
-void generate_candidates(const RemeshOptions& options, const std::vector<int>& earlier, EarlierRound& round, RemeshResult& res)
+void generate_candidates(const RemeshOptions& options, int threads, const std::vector<int>& earlier, EarlierRound& round,
+                         RemeshResult& res)
 {
     const auto t0 = Clock::now();
     const int n = static_cast<int>(res.param.domains.size());
     res.candidates.assign(n, {});
     {
         StageProgress progress(options.progress, "candidates", n);
+        std::vector<std::size_t> ports(n, 0);
+        for (int r = 0; r < n; ++r)
+            for (const DomainLoop& loop : res.param.domains[r].loops)
+                for (const BoundaryPoint& p : loop.points)
+                    ports[r] += p.tangents.size();
+        const std::vector<double> cost = squared_counts(earlier, ports);
+        const std::vector<char> dominant = dominant_regions(cost, threads);
         for_each_region(n, [&](int r) {
             try {
+                CandidateOptions copt;
+                copt.parallel_pairs = dominant[r] != 0;
                 res.candidates[r] = earlier[r] >= 0 ? std::move(round.candidates[earlier[r]])
-                                                    : compute_candidates(res.param.domains[r]);
+                                                    : compute_candidates(res.param.domains[r], copt);
             } catch (const Error& e) {
                 throw Error(region_context(r, e));
             }
             progress.step();
-        });
+        }, &cost);
     }
     res.times.candidates_s += seconds_since(t0);
-}
-
-/// The regions whose selection is likely to take more than one worker's share of the stage (its cost taken to grow
-/// with the square of its candidate count): their moves are evaluated on several workers, so that the stage does not
-/// wait for one region on one worker while the others are idle.
-std::vector<char> dominant_regions(const std::vector<int>& earlier, const std::vector<CandidateSet>& candidates, int threads)
-{
-    const int n = static_cast<int>(candidates.size());
-    std::vector<double> cost(n, 0.0);
-    double total = 0.0;
-    for (int r = 0; r < n; ++r) {
-        const double c = earlier[r] >= 0 ? 0.0 : static_cast<double>(candidates[r].curves.size());
-        cost[r] = c * c;
-        total += cost[r];
-    }
-    std::vector<char> dominant(n, 0);
-    for (int r = 0; r < n && threads > 1; ++r)
-        dominant[r] = cost[r] * threads > total;
-    return dominant;
 }
 
 /// Section 6: the curve selection of every region (phases I-III); a region whose domain an earlier round had
@@ -331,7 +363,11 @@ void select_region_curves(const RemeshOptions& options, int threads, const std::
         sopt.seed = options.seed;
         sopt.time_budget_s = options.selection_time_budget_s;
         sopt.anneal_rounds = options.experimental.anneal_rounds;
-        const std::vector<char> dominant = dominant_regions(earlier, res.candidates, threads);
+        std::vector<std::size_t> curves(n);
+        for (int r = 0; r < n; ++r)
+            curves[r] = res.candidates[r].curves.size();
+        const std::vector<double> cost = squared_counts(earlier, curves);
+        const std::vector<char> dominant = dominant_regions(cost, threads);
         for_each_region(n, [&](int r) {
             try {
                 SelectionOptions region_options = sopt;
@@ -342,7 +378,7 @@ void select_region_curves(const RemeshOptions& options, int threads, const std::
                 throw Error(region_context(r, e));
             }
             progress.step();
-        });
+        }, &cost);
     }
     res.times.selection_s += seconds_since(t0);
 }
@@ -449,7 +485,7 @@ void compose_surface(const TriMesh& input, const RemeshOptions& options, double 
 {
     map_regions_to_plane(input, options, spacing, threads, round.params, res);
     const std::vector<int> earlier = round.match(res.param.domains);
-    generate_candidates(options, earlier, round, res);
+    generate_candidates(options, threads, earlier, round, res);
     select_region_curves(options, threads, earlier, round, res);
     round = {};
     round.domains = res.param.domains;

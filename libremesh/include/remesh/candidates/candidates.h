@@ -29,6 +29,8 @@ struct CandidateOptions {
     double max_tangent_scale = 4.0; ///< upper bound of lambda and mu, as a multiple of |c_a - c_b|
     double min_tangent_scale = 0.01; ///< lower bound of lambda and mu, as a multiple of |c_a - c_b| (the energy diverges at 0)
     double max_turning = 1.5 * std::numbers::pi; ///< a cubic whose tangent turns more than this in total (radians) is a loop: rejected
+    bool parallel_pairs = false;    ///< minimize the pairs on the free workers too (the same result); pays off for a region
+                                    ///< that takes most of the stage's time, costs a little for others
     ProgressCallback progress;      ///< called with stage "candidates"
 };
 
