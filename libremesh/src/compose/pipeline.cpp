@@ -3,6 +3,7 @@
 
 #include "compose/earlier_round.h"
 #include "compose/pipeline_stages.h"
+#include "core/dearest_first.h"
 #include "remesh/compose/far_regions.h"
 #include "remesh/compose/stitch.h"
 #include "remesh/core/errors.h"
@@ -15,7 +16,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <numeric>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -103,15 +103,7 @@ void for_each_region(int n, const Body& body, const std::vector<double>* cost = 
         }
     };
     if (cost) {
-        std::vector<int> order(n);
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return (*cost)[a] > (*cost)[b]; });
-        std::atomic<int> next{0};
-        const int workers = std::min(n, tbb::this_task_arena::max_concurrency());
-        tbb::parallel_for(0, workers, 1, [&](int) {
-            for (int k = next++; k < n; k = next++)
-                run(order[k]);
-        });
+        detail::run_dearest_first(*cost, run);
     } else {
         tbb::parallel_for(0, n, run);
     }

@@ -3,6 +3,7 @@
 
 #include "region_mesh.h"
 
+#include "core/dearest_first.h"
 #include "remesh/core/errors.h"
 
 #include <tbb/blocked_range.h>
@@ -238,13 +239,12 @@ ParamResult parametrize_regions(const TriMesh& mesh, const std::vector<int>& fac
         const std::lock_guard<std::mutex> lock(progress_mutex);
         report_progress(options.progress, "parametrization", double(++done) / num_regions);
     };
+    // The dearest first: a region's map costs about its face count to the power 1.5 (a sparse factorization).
+    std::vector<double> cost(num_regions, 0.0);
+    for (int r = 0; r < num_regions; ++r)
+        cost[r] = std::pow(static_cast<double>(faces[r].size()), 1.5);
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-    arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<int>(0, num_regions, 1), [&](const tbb::blocked_range<int>& range) {
-            for (int r = range.begin(); r != range.end(); ++r)
-                run_region(r);
-        });
-    });
+    arena.execute([&] { detail::run_dearest_first(cost, run_region); });
     return result;
 }
 
