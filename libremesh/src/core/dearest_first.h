@@ -1,7 +1,9 @@
 // Running independent per-region tasks of unequal cost on the workers of the current arena, dearest first (the stages of paper Sections 4-6 run one task per region).
 #pragma once
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -11,8 +13,8 @@
 
 namespace remesh::detail {
 
-/// Calls task(i) once for every i in [0, cost.size()), in parallel: the tasks are taken in order of decreasing cost
-/// (ties by index), each by the next free worker, so that the dearest start first and none waits behind another
+/// Calls task(i) once for every i in [0, cost.size()), in parallel: the tasks start in order of decreasing cost
+/// (ties by index), each on the next free worker, so that the dearest start first and none waits behind another
 /// on a busy worker while one is idle (longest processing time first). The caller handles exceptions per task.
 template <class Task>
 void run_dearest_first(const std::vector<double>& cost, const Task& task)
@@ -21,12 +23,17 @@ void run_dearest_first(const std::vector<double>& cost, const Task& task)
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] > cost[b]; });
+    // One loop iteration per task, each running the dearest not yet started: the iterations are spread over the
+    // workers as any parallel loop's are (a loop of one iteration per worker, each draining the list, ran on one
+    // thread whenever the other worker missed the single wake-up), and the tasks start in order of cost.
     std::atomic<int> next{0};
-    const int workers = std::min(n, tbb::this_task_arena::max_concurrency());
-    tbb::parallel_for(0, workers, 1, [&](int) {
-        for (int k = next++; k < n; k = next++)
-            task(order[k]);
-    });
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, n, 1),
+        [&](const tbb::blocked_range<int>& range) {
+            for (int i = range.begin(); i != range.end(); ++i)
+                task(order[next++]);
+        },
+        tbb::simple_partitioner());
 }
 
 } // namespace remesh::detail
