@@ -23,9 +23,9 @@ void run_dearest_first(const std::vector<double>& cost, const Task& task)
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] > cost[b]; });
-    // One loop iteration per task, each running the dearest not yet started: the iterations are spread over the
-    // workers as any parallel loop's are (a loop of one iteration per worker, each draining the list, ran on one
-    // thread whenever the other worker missed the single wake-up), and the tasks start in order of cost.
+    // One loop iteration per task, each running the dearest not yet started: the iterations spread over the
+    // workers as any parallel loop's do (one iteration per worker, each draining the list, would leave all of it
+    // to one thread whenever the other missed the single wake-up), and the tasks start in order of cost.
     std::atomic<int> next{0};
     tbb::parallel_for(
         tbb::blocked_range<int>(0, n, 1),

@@ -6,8 +6,6 @@
 #include "core/dearest_first.h"
 #include "remesh/core/errors.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
