@@ -72,7 +72,6 @@ void require_repairable(const remesh::io::MeshDiagnosis& diag, const std::string
 
 LoadedInput load_input(const std::string& path, const remesh::RepairOptions& repair)
 {
-    LoadedInput in;
     const remesh::PolygonMesh read = remesh::io::read_mesh(path);
     // What repair cannot mend, and the size as read, in one pass (the repair builds the topology itself).
     int non_finite = 0, out_of_range = 0;
@@ -87,18 +86,18 @@ LoadedInput load_input(const std::string& path, const remesh::RepairOptions& rep
                 used[v] = 1;
         }
     require_repairable(static_cast<int>(read.faces.size()), non_finite, out_of_range, path);
-    in.read_faces = read.faces.size();
-    in.read_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+    remesh::RepairResult repaired;
     try {
-        in.repair = remesh::repair_mesh(read, repair);
+        repaired = remesh::repair_mesh(read, repair);
     } catch (const remesh::TopologyError& e) {
         throw remesh::TopologyError(path + ": " + e.what());
     }
-    in.polygons = std::move(in.repair.mesh);
-    in.repair.mesh = {};
-    in.repairs = in.repair.messages;
-    in.mesh = remesh::build_trimesh(in.polygons);
-    return in;
+    remesh::PolygonMesh polygons = std::move(repaired.mesh);
+    repaired.mesh = {};
+    std::vector<std::string> repairs = repaired.messages;
+    // The half-edge mesh is built into the result (a TriMesh assigned from a temporary is copied whole).
+    return LoadedInput{remesh::build_trimesh(polygons), std::move(polygons), std::move(repaired), std::move(repairs),
+                       read.faces.size(), static_cast<std::size_t>(std::count(used.begin(), used.end(), 1))};
 }
 
 nlohmann::json repair_json(const remesh::RepairResult& r)

@@ -15,8 +15,8 @@
 namespace quadmesh {
 
 struct LoadedInput {
+    remesh::TriMesh mesh;              ///< the half-edge form of `polygons` (first: built in place, OpenMesh meshes copy when moved)
     remesh::PolygonMesh polygons;      ///< the repaired surface (triangles; sheets that touched stay apart)
-    remesh::TriMesh mesh;              ///< its half-edge form
     remesh::RepairResult repair;       ///< what the repair did (its mesh moved to `polygons`)
     std::vector<std::string> repairs;  ///< one line per repair that was made
     std::size_t read_faces = 0;        ///< faces of the mesh as read (Table 1's input F)
