@@ -174,17 +174,17 @@ std::array<Vec2, kFlatSegments + 1> flatten(const Bezier2& b)
     return line;
 }
 
-/// The candidates of port i with the ports after it, in their order, and the pairs discarded.
+/// Candidates in their order and the pairs discarded.
 struct PortRow {
     std::vector<CandidateCurve> curves;
     int discarded_crossing = 0, discarded_failed = 0;
 };
 
-PortRow port_row(const RegionDomain& domain, const std::vector<Port>& ports, const BoundaryIndex& boundary, int i,
-                 const CandidateOptions& options, BoundaryIndex::Marks& marks)
+/// Appends to `row` the candidates of port i with the ports after it, in their order, and counts the pairs discarded.
+void port_row(const RegionDomain& domain, const std::vector<Port>& ports, const BoundaryIndex& boundary, int i,
+              const CandidateOptions& options, BoundaryIndex::Marks& marks, PortRow& row)
 {
     const auto point_of = [&](const Port& p) -> const BoundaryPoint& { return domain.loops[p.loop].points[p.point]; };
-    PortRow row;
     const Port& pa = ports[i];
     const BoundaryPoint& a = point_of(pa);
     for (int j = i + 1; j < int(ports.size()); ++j) {
@@ -213,7 +213,6 @@ PortRow port_row(const RegionDomain& domain, const std::vector<Port>& ports, con
         minimum.curve.port_b = j;
         row.curves.push_back(minimum.curve);
     }
-    return row;
 }
 
 } // namespace
@@ -228,7 +227,9 @@ CandidateSet compute_candidates(const RegionDomain& domain, const CandidateOptio
     // Rows of ports in blocks; with parallel_pairs the rows of a block run on several workers, each with marks of
     // its own. Progress is reported between blocks, on the calling thread.
     constexpr int kBlocks = 16;
-    std::vector<PortRow> rows(n);
+    // Serially every row appends to one list; in parallel each row has its own, joined in order at the end.
+    PortRow all;
+    std::vector<PortRow> rows(options.parallel_pairs ? n : 0);
     BoundaryIndex::Marks serial_marks;
     tbb::enumerable_thread_specific<BoundaryIndex::Marks> worker_marks;
     for (int block = 0; block < kBlocks; ++block) {
@@ -237,19 +238,23 @@ CandidateSet compute_candidates(const RegionDomain& domain, const CandidateOptio
         if (options.parallel_pairs) {
             tbb::this_task_arena::isolate([&] { // a waiting worker takes no other region's work meanwhile
                 tbb::parallel_for(begin, end, [&](int i) {
-                    rows[i] = port_row(domain, set.ports, boundary, i, options, worker_marks.local());
+                    port_row(domain, set.ports, boundary, i, options, worker_marks.local(), rows[i]);
                 });
             });
         } else {
             for (int i = begin; i < end; ++i)
-                rows[i] = port_row(domain, set.ports, boundary, i, options, serial_marks);
+                port_row(domain, set.ports, boundary, i, options, serial_marks, all);
         }
     }
     for (PortRow& row : rows) {
-        set.curves.insert(set.curves.end(), row.curves.begin(), row.curves.end());
-        set.discarded_crossing += row.discarded_crossing;
-        set.discarded_failed += row.discarded_failed;
+        all.curves.insert(all.curves.end(), row.curves.begin(), row.curves.end());
+        all.discarded_crossing += row.discarded_crossing;
+        all.discarded_failed += row.discarded_failed;
+        row = {};
     }
+    set.curves = std::move(all.curves);
+    set.discarded_crossing = all.discarded_crossing;
+    set.discarded_failed = all.discarded_failed;
     report_progress(options.progress, "candidates", 1.0);
     return set;
 }
