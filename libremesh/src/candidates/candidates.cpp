@@ -174,15 +174,10 @@ std::array<Vec2, kFlatSegments + 1> flatten(const Bezier2& b)
     return line;
 }
 
-/// Candidates in their order and the pairs discarded.
-struct PortRow {
-    std::vector<CandidateCurve> curves;
-    int discarded_crossing = 0, discarded_failed = 0;
-};
-
-/// Appends to `row` the candidates of port i with the ports after it, in their order, and counts the pairs discarded.
+/// Appends to `row` the candidates of port i with the ports after it, in their order, and counts the pairs discarded
+/// (its ports are left alone).
 void port_row(const RegionDomain& domain, const std::vector<Port>& ports, const BoundaryIndex& boundary, int i,
-              const CandidateOptions& options, BoundaryIndex::Marks& marks, PortRow& row)
+              const CandidateOptions& options, BoundaryIndex::Marks& marks, CandidateSet& row)
 {
     const auto point_of = [&](const Port& p) -> const BoundaryPoint& { return domain.loops[p.loop].points[p.point]; };
     const Port& pa = ports[i];
@@ -227,9 +222,8 @@ CandidateSet compute_candidates(const RegionDomain& domain, const CandidateOptio
     // Rows of ports in blocks; with parallel_pairs the rows of a block run on several workers, each with marks of
     // its own. Progress is reported between blocks, on the calling thread.
     constexpr int kBlocks = 16;
-    // Serially every row appends to one list; in parallel each row has its own, joined in order at the end.
-    PortRow all;
-    std::vector<PortRow> rows(options.parallel_pairs ? n : 0);
+    // Serially every row appends to the set; in parallel each row has a list of its own, joined in order at the end.
+    std::vector<CandidateSet> rows(options.parallel_pairs ? n : 0);
     BoundaryIndex::Marks serial_marks;
     tbb::enumerable_thread_specific<BoundaryIndex::Marks> worker_marks;
     for (int block = 0; block < kBlocks; ++block) {
@@ -243,18 +237,15 @@ CandidateSet compute_candidates(const RegionDomain& domain, const CandidateOptio
             });
         } else {
             for (int i = begin; i < end; ++i)
-                port_row(domain, set.ports, boundary, i, options, serial_marks, all);
+                port_row(domain, set.ports, boundary, i, options, serial_marks, set);
         }
     }
-    for (PortRow& row : rows) {
-        all.curves.insert(all.curves.end(), row.curves.begin(), row.curves.end());
-        all.discarded_crossing += row.discarded_crossing;
-        all.discarded_failed += row.discarded_failed;
+    for (CandidateSet& row : rows) {
+        set.curves.insert(set.curves.end(), row.curves.begin(), row.curves.end());
+        set.discarded_crossing += row.discarded_crossing;
+        set.discarded_failed += row.discarded_failed;
         row = {};
     }
-    set.curves = std::move(all.curves);
-    set.discarded_crossing = all.discarded_crossing;
-    set.discarded_failed = all.discarded_failed;
     report_progress(options.progress, "candidates", 1.0);
     return set;
 }

@@ -99,8 +99,6 @@ void Configuration::rebuild()
         face_index_.insert(face_hashes_[f], f);
         face_energies_[f] = face_energy(arrangement_, f);
     }
-    serial_.stamp.assign(nf, 0);
-    serial_.stamp_value = 0;
 
     vertex_faces_.assign(geometry_.boundary_count(), {});
     neighbours_.assign(selected_.size(), {});
@@ -197,11 +195,14 @@ int Configuration::old_face_of_piece(int curve, double s0, double s1, bool backw
     return arrangement_.face_of[2 * lo + (backwards ? 1 : 0)];
 }
 
-void Configuration::collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& scratch,
-                                    EvaluationScratch* worker, std::vector<int>& touched)
+void Configuration::collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch* worker)
 {
-    if (scratch.stamp.size() < static_cast<std::size_t>(arrangement_.face_count())) // a worker's scratch outlive arrangements: every call
-        scratch.stamp.resize(arrangement_.face_count(), 0); // takes a new value, so old scratch never match
+    EvaluationScratch& scratch = scratch_for(worker);
+    std::vector<int>& touched = scratch.touched;
+    touched.clear();
+    // Marks outlive arrangements: every call takes a new value, so a mark left by an earlier one never matches.
+    if (scratch.stamp.size() < static_cast<std::size_t>(arrangement_.face_count()))
+        scratch.stamp.resize(arrangement_.face_count(), 0);
     const int mark = ++scratch.stamp_value;
     auto add = [&](int f) {
         if (f >= 0 && arrangement_.kinds[f] != FaceKind::Exterior && scratch.stamp[f] != mark) {
@@ -240,10 +241,9 @@ MoveEvaluation Configuration::evaluate(std::span<const int> removed, std::span<c
         result.delta = kInf;
         return result;
     }
-    EvaluationScratch& scratch = worker ? *worker : serial_;
-    std::vector<int>& touched = scratch.touched;
-    touched.clear();
-    collect_touched(removed, added, scratch, worker, touched);
+    collect_touched(removed, added, worker);
+    EvaluationScratch& scratch = scratch_for(worker);
+    const std::vector<int>& touched = scratch.touched;
 
     std::vector<int>& curves = scratch.curves;
     std::vector<int>& bedges = scratch.bedges;

@@ -78,8 +78,9 @@ private:
     bool valid_move(std::span<const int> removed, std::span<const int> added) const;
     double face_energy(const Arrangement& arrangement, int face, EvaluationScratch* worker = nullptr);
     int old_face_of_piece(int curve, double s0, double s1, bool backwards) const;
-    void collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch& scratch,
-                         EvaluationScratch* worker, std::vector<int>& touched);
+    /// The faces a move touches, into the `touched` list of scratch_for(worker).
+    void collect_touched(std::span<const int> removed, std::span<const int> added, EvaluationScratch* worker);
+    EvaluationScratch& scratch_for(EvaluationScratch* worker) { return worker ? *worker : serial_; }
     void rebuild();
 
     CurveGeometry& geometry_;
