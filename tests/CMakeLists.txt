@@ -44,7 +44,7 @@ foreach(dir ${STAGE_DIRS})
       if(stage STREQUAL "fem")
         remesh_fem_programs(test_${stage})
       endif()
-      if(stage STREQUAL "core") # test_key_map.cpp tests a container internal to the library
+      if(stage STREQUAL "core" OR stage STREQUAL "segment") # test_key_map.cpp, test_vsa_coarse.cpp test internals
         target_include_directories(test_${stage} PRIVATE ${PROJECT_SOURCE_DIR}/libremesh/src)
       endif()
       if(NOT REMESH_TEST_PCH_OWNER)

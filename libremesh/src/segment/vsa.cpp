@@ -31,9 +31,14 @@ void check_options(const TriMesh& mesh, const VsaOptions& options)
 } // namespace
 
 VsaSegmenter::Impl::Impl(const TriMesh& mesh, const VsaOptions& options)
-    : mesh_(mesh), options_(options), faces_(segment_detail::compute_face_data(mesh)), flood_(pack_flood_faces(faces_))
+    : mesh_(&mesh), options_(options), faces_(segment_detail::compute_face_data(mesh)), flood_(pack_flood_faces(faces_))
 {
     check_options(mesh, options);
+}
+
+VsaSegmenter::Impl::Impl(FaceData clusters, const VsaOptions& options)
+    : mesh_(nullptr), options_(options), faces_(std::move(clusters)), flood_(pack_flood_faces(faces_))
+{
 }
 
 // --- proxies and energies -------------------------------------------------------------------------
@@ -68,7 +73,7 @@ bool VsaSegmenter::Impl::target_reached() const
 {
     if (options_.regions > 0)
         return regions_ >= target_regions();
-    return energy_ <= options_.tolerance * faces_.total_area || regions_ >= faces_.size() ||
+    return energy_ + faces_.energy_floor <= options_.tolerance * faces_.total_area || regions_ >= faces_.size() ||
            (options_.max_regions > 0 && regions_ >= std::max(options_.max_regions, faces_.num_components));
 }
 
@@ -114,6 +119,15 @@ int VsaSegmenter::Impl::worst_face(int region, int excluded) const
 // every region grows from its seed through edges, so each stays connected. Other labels are left alone.
 void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
 {
+    if (faces_.neighbour_start.empty())
+        flood(seeds, [this](int f) -> const std::array<int, 3>& { return flood_[f].adjacent; });
+    else
+        flood(seeds, [this](int f) { return faces_.neighbours(f); });
+}
+
+template <class Neighbours>
+void VsaSegmenter::Impl::flood(const std::vector<std::pair<int, int>>& seeds, Neighbours neighbours)
+{
     std::vector<std::array<float, 3>> proxy(regions_);
     for (int r = 0; r < regions_; ++r)
         proxy[r] = {float(proxies_[r].x()), float(proxies_[r].y()), float(proxies_[r].z())};
@@ -123,7 +137,7 @@ void VsaSegmenter::Impl::grow(const std::vector<std::pair<int, int>>& seeds)
     // labeled elsewhere may be queued, and is skipped when popped.
     auto push_neighbours = [&](int f, int r) {
         const auto& n = proxy[r];
-        for (int g : flood_[f].adjacent) {
+        for (int g : neighbours(f)) {
             if (g < 0)
                 continue;
             FloodFace& face = flood_[g];
@@ -303,6 +317,7 @@ VsaSegmenter::VsaSegmenter(VsaSegmenter&&) noexcept = default;
 VsaSegmenter& VsaSegmenter::operator=(VsaSegmenter&&) noexcept = default;
 
 void VsaSegmenter::seed() { impl_->seed(); }
+bool VsaSegmenter::seed_from_clusters() { return impl_->seed_from_clusters(); }
 double VsaSegmenter::lloyd_step() { return impl_->lloyd_step(); }
 int VsaSegmenter::relax(int max_steps) { return impl_->relax(max_steps); }
 bool VsaSegmenter::try_teleport() { return impl_->try_teleport(); }
@@ -320,14 +335,8 @@ Segmentation VsaSegmenter::result() const { return impl_->result(); }
 Segmentation segment_vsa(const TriMesh& mesh, const VsaOptions& options)
 {
     VsaSegmenter vsa(mesh, options);
-    vsa.seed();
-    const int teleports = options.max_teleports < 0 ? vsa.num_regions() / 2 : options.max_teleports;
-    for (int k = 0; k < teleports; ++k) {
-        vsa.try_teleport();
-        report_progress(options.progress, "segmentation", 0.5 + 0.45 * (k + 1) / teleports);
-    }
-    if (teleports > 0)
-        vsa.relax(options.max_iterations); // the teleports relaxed locally; settle globally
+    if (!vsa.seed_from_clusters())
+        segment_detail::seed_teleport_relax(vsa, options);
     if (options.smooth_boundaries)
         vsa.smooth_boundaries();
     if (options.split_non_disks)

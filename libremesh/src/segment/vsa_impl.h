@@ -20,6 +20,7 @@ namespace segment_detail {
 inline constexpr double kRelativeDecrease = 1e-6; ///< a Lloyd step must lower the energy by this fraction to count as progress
 inline constexpr int kMaxSplitPasses = 16;
 inline constexpr int kInsertDivisor = 4; ///< a seeding round adds one seed per region to the worst quarter of the regions
+inline constexpr int kClustersPerRegion = 8; ///< the coarse level is used when every region can take this many clusters
 
 struct QueueEntry {
     int face;
@@ -44,7 +45,8 @@ inline std::vector<FloodFace> pack_flood_faces(const FaceData& faces)
     const double scale = mean > 0.0 && std::isfinite(mean) ? std::ldexp(1.0, -std::ilogb(mean)) : 1.0;
     for (int f = 0; f < faces.size(); ++f) {
         const Vec3& n = faces.normal[f];
-        packed[f] = {{float(n.x()), float(n.y()), float(n.z())}, float(faces.area[f] * scale), faces.adjacent[f], 0.0f};
+        const std::array<int, 3> adjacent = faces.adjacent.empty() ? std::array<int, 3>{-1, -1, -1} : faces.adjacent[f];
+        packed[f] = {{float(n.x()), float(n.y()), float(n.z())}, float(faces.area[f] * scale), adjacent, 0.0f};
     }
     return packed;
 }
@@ -54,6 +56,20 @@ struct Snapshot {
     std::vector<Vec3> proxies;
     double energy = 0.0;
 };
+
+/// The paper's VSA up to its last relaxation (VsaSegmenter or its Impl on a coarse level): seeding, the tentative
+/// teleports (VsaOptions::max_teleports, < 0: half the regions) and a global relaxation after them.
+template <class Vsa> void seed_teleport_relax(Vsa& vsa, const VsaOptions& options)
+{
+    vsa.seed();
+    const int teleports = options.max_teleports < 0 ? vsa.num_regions() / 2 : options.max_teleports;
+    for (int k = 0; k < teleports; ++k) {
+        vsa.try_teleport();
+        report_progress(options.progress, "segmentation", 0.5 + 0.45 * (k + 1) / teleports);
+    }
+    if (teleports > 0)
+        vsa.relax(options.max_iterations); // the teleports relaxed locally; settle globally
+}
 
 } // namespace segment_detail
 
@@ -68,8 +84,11 @@ using segment_detail::kRelativeDecrease;
 class VsaSegmenter::Impl {
 public:
     Impl(const TriMesh& mesh, const VsaOptions& options);
+    /// The coarse level of a large input: clusters of its faces (cluster_faces), with no mesh to split regions on.
+    Impl(FaceData clusters, const VsaOptions& options);
 
     void seed();
+    bool seed_from_clusters();
     double lloyd_step();
     int relax(int max_steps);
     bool try_teleport();
@@ -101,6 +120,7 @@ private:
     std::vector<int> best_faces() const;
     int worst_face(int region, int excluded) const;
     void grow(const std::vector<std::pair<int, int>>& seeds);
+    template <class Neighbours> void flood(const std::vector<std::pair<int, int>>& seeds, Neighbours neighbours);
     void flood_from_best_faces(std::vector<std::pair<int, int>> extra_seeds);
     void finish_step();
     void insert_round();
@@ -122,7 +142,7 @@ private:
     void label_unreached_parts();
     void separate_disconnected_parts();
 
-    const TriMesh& mesh_;
+    const TriMesh* mesh_; ///< null on a coarse level
     VsaOptions options_;
     FaceData faces_;
     std::vector<FloodFace> flood_;

@@ -74,7 +74,7 @@ int VsaSegmenter::Impl::split_non_disks()
         seed();
     const int before = regions_split_;
     for (int pass = 0; pass < kMaxSplitPasses; ++pass) {
-        const auto topology = region_topology(mesh_, labels_, regions_);
+        const auto topology = region_topology(*mesh_, labels_, regions_);
         const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
         std::vector<double> areas(regions_, 0.0);
         for (int f = 0; f < faces_.size(); ++f)

@@ -18,7 +18,7 @@ std::pair<int, int> VsaSegmenter::Impl::merge_candidate(int rank) const
     const auto sums = segment_detail::weighted_normal_sums(faces_, labels_, regions_);
     std::vector<std::pair<int, int>> pairs;
     for (int f = 0; f < faces_.size(); ++f)
-        for (int g : faces_.adjacent[f])
+        for (int g : faces_.neighbours(f))
             if (g >= 0 && labels_[f] < labels_[g])
                 pairs.emplace_back(labels_[f], labels_[g]);
     std::sort(pairs.begin(), pairs.end());
@@ -39,7 +39,7 @@ std::vector<char> VsaSegmenter::Impl::neighbourhood(const std::vector<int>& cent
     for (int r : centres)
         active[r] = 1;
     for (int f = 0; f < faces_.size(); ++f)
-        for (int g : faces_.adjacent[f])
+        for (int g : faces_.neighbours(f))
             if (g >= 0 && labels_[f] != labels_[g] && std::count(centres.begin(), centres.end(), labels_[f]))
                 active[labels_[g]] = 1;
     return active;

@@ -29,6 +29,8 @@ struct VsaOptions {
     double smooth_max_deviation_deg = 15.0; ///< ... unless the face's normal is further from the neighbour's proxy than from its
                                             ///< own by more than a deviation of this angle (a face across a sharp edge)
     int insert_relax_steps = 2;    ///< Lloyd steps after each round of seed insertion (not full convergence)
+    int coarse_above = 400000;     ///< an input of more faces is segmented on a coarse level first (seed_from_clusters); 0 = never
+    int coarse_clusters = 100000;  ///< about how many clusters of faces that coarse level has
     ProgressCallback progress;     ///< called with stage "segmentation"
 };
 
@@ -57,6 +59,10 @@ public:
     /// Incremental seeding: one region per connected component, then new seeds at the worst face of the
     /// worst regions with a few Lloyd steps per round, until S regions (or the tolerance) are reached.
     void seed();
+    /// A large input (more than VsaOptions::coarse_above faces, each region at least 8 clusters): seeding, teleports
+    /// and relaxation run on about coarse_clusters connected clusters of faces, whose energy is their faces', and
+    /// their labels start Lloyd iterations on the faces, to convergence. Returns false (nothing done) otherwise.
+    bool seed_from_clusters();
     /// One Lloyd iteration: refit proxies, pick the best face of every region as its seed, flood. Returns the energy.
     double lloyd_step();
     /// Lloyd iterations until the energy stops decreasing (at most `max_steps`); keeps the best labeling. Returns steps run.
