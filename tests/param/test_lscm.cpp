@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -128,6 +129,53 @@ TEST(Lscm, CurvedCapMapsWithoutFlipsAndWithSomeDistortion)
     expect_all_counter_clockwise(p);
     EXPECT_GT(p.angle_distortion, 0.0);
     EXPECT_LT(p.angle_distortion, 0.05);
+}
+
+LscmOptions complex_form()
+{
+    LscmOptions options;
+    options.complex_above = 0; // every region, however small
+    return options;
+}
+
+TEST(Lscm, ComplexFormMapsDevelopableRegionsIsometricallyToo)
+{
+    const auto grid = test::make_two_halves(4, 6, 2.0, 3.0);
+    const RegionParam planar = lscm_region(build_trimesh(grid.mesh), grid.face_region, 0, complex_form());
+    expect_all_counter_clockwise(planar);
+    EXPECT_LT(planar.angle_distortion, 1e-9);
+    EXPECT_LT(planar.area_distortion, 1e-9);
+    const int nr = 32, nh = 10;
+    std::vector<int> labels;
+    for (int j = 0; j < nh; ++j)
+        for (int i = 0; i < 2 * nr; ++i)
+            labels.push_back(i < nr / 2 ? 0 : 1);
+    const RegionParam curved = lscm_region(build_trimesh(test::make_cylinder(nr, nh, 1.5, 3.0)), labels, 0, complex_form());
+    expect_all_counter_clockwise(curved);
+    EXPECT_LT(curved.angle_distortion, 1e-6);
+    EXPECT_LT(curved.area_distortion, 1e-6);
+}
+
+TEST(Lscm, ComplexAndRealFormsGiveTheSameMap)
+{
+    const PolygonMesh sphere = test::make_sphere(24, 2.0);
+    std::vector<int> labels;
+    for (const auto& f : sphere.faces)
+        labels.push_back(sphere.points[f[0]].z() + sphere.points[f[1]].z() + sphere.points[f[2]].z() > 0.0 ? 0 : 1);
+    const TriMesh mesh = build_trimesh(sphere);
+    LscmOptions real_form;
+    real_form.complex_above = 1 << 30;
+    const RegionParam a = lscm_region(mesh, labels, 0, real_form);
+    const RegionParam b = lscm_region(mesh, labels, 0, complex_form());
+    ASSERT_EQ(a.uv.size(), b.uv.size());
+    EXPECT_FALSE(a.fallback);
+    EXPECT_FALSE(b.fallback);
+    double size = 0.0;
+    for (const Vec2& p : a.uv)
+        size = std::max(size, p.norm());
+    for (std::size_t i = 0; i < a.uv.size(); ++i)
+        EXPECT_NEAR((a.uv[i] - b.uv[i]).norm(), 0.0, 1e-9 * size) << "vertex " << i;
+    EXPECT_NEAR(a.angle_distortion, b.angle_distortion, 1e-9);
 }
 
 TEST(Lscm, RegionWithAHoleKeepsItsLoopsOriented)

@@ -184,7 +184,7 @@ RegionParam parametrize_region_mesh(const RegionMesh& r, const LscmOptions& opti
 
     if (!options.force_fallback) {
         const auto pins = far_apart_boundary_pair(r);
-        if (auto uv = solve_lscm(r, pins[0], pins[1])) {
+        if (auto uv = solve_lscm(r, pins[0], pins[1], options.complex_above)) {
             double total = 0.0;
             for (const auto& t : r.triangles)
                 total += signed_area(*uv, t);

@@ -26,8 +26,9 @@ RegionMesh build_region_mesh(const TriMesh& mesh, const std::vector<int>& face_r
                              std::vector<int> faces);
 
 /// LSCM with two pinned vertices (pinned at their 3D distance on the u axis); std::nullopt if the
-/// normal equations cannot be factored.
-std::optional<std::vector<Vec2>> solve_lscm(const RegionMesh& region, int pin_a, int pin_b);
+/// normal equations cannot be factored. A region of more than `complex_above` vertices solves them in complex
+/// numbers (LscmOptions::complex_above), a smaller one in real numbers.
+std::optional<std::vector<Vec2>> solve_lscm(const RegionMesh& region, int pin_a, int pin_b, int complex_above);
 
 /// Floater's mean-value embedding: the outer loop on a circle of the loop's 3D length, holes closed by a
 /// virtual fan around their centroid, every other vertex a convex combination of its neighbours.

@@ -11,6 +11,11 @@ namespace remesh {
 struct LscmOptions {
     double flip_tolerance = 0.0; ///< a parameter triangle with signed area <= this (relative to the mean) counts as flipped
     bool force_fallback = false; ///< skip LSCM and use the mean-value embedding directly (for tests and comparisons)
+    /// Regions of more vertices solve LSCM's normal equations in complex numbers, a Hermitian matrix of one unknown
+    /// per vertex (a quarter of the real form's entries; a third of its time at 70K vertices), smaller ones in real
+    /// numbers, u and v side by side. The solutions agree up to rounding, to which the selection downstream is
+    /// sensitive: the real form is the one Table 1's rows were measured with.
+    int complex_above = 20000;
 };
 
 /// A region mapped to the plane.
