@@ -5,6 +5,32 @@
 
 namespace remesh::io::detail {
 
+std::vector<int> first_of_equal_points(const std::vector<Vec3>& points)
+{
+    // Sorted by their coordinates (then index), equal points are runs, each headed by its lowest index.
+    std::vector<int> order;
+    order.reserve(points.size());
+    for (std::size_t v = 0; v < points.size(); ++v)
+        if (points[v].allFinite())
+            order.push_back(static_cast<int>(v));
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const Vec3 &p = points[a], &q = points[b];
+        if (p.x() != q.x())
+            return p.x() < q.x();
+        if (p.y() != q.y())
+            return p.y() < q.y();
+        if (p.z() != q.z())
+            return p.z() < q.z();
+        return a < b;
+    });
+    std::vector<int> first(points.size());
+    std::iota(first.begin(), first.end(), 0);
+    for (std::size_t i = 1; i < order.size(); ++i)
+        if (points[order[i]] == points[order[i - 1]])
+            first[order[i]] = first[order[i - 1]];
+    return first;
+}
+
 bool is_usable_face(const std::vector<int>& face, int num_vertices)
 {
     if (face.size() < 3)

@@ -126,6 +126,10 @@ inline bool has_zero_area(const std::vector<Vec3>& points, const std::vector<int
     return doubled_vector_area(points, face) == Vec3::Zero();
 }
 
+/// For every point, the lowest index of a point at exactly its position (+0 and -0 alike): itself when it is the
+/// first there, or when a coordinate is not finite (such points equal nothing).
+std::vector<int> first_of_equal_points(const std::vector<Vec3>& points);
+
 /// Whether a face can take part in the topology: indices in range, three or more distinct vertices.
 bool is_usable_face(const std::vector<int>& face, int num_vertices);
 

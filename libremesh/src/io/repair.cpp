@@ -11,13 +11,12 @@ namespace remesh::io {
 namespace {
 
 using detail::EdgeUse;
-using detail::PositionHash;
-using detail::PositionKey;
 
 
+/// Works on the mesh it is given, in place.
 class Repairer {
 public:
-    explicit Repairer(PolygonMesh mesh) : mesh_(std::move(mesh)) {}
+    explicit Repairer(PolygonMesh& mesh) : mesh_(mesh) {}
 
     /// The steps that leave the surface as it is (welding, degenerate faces, unused vertices); `orient_and_check`
     /// adds consistent orientation and the manifold check.
@@ -33,7 +32,6 @@ public:
         }
         return std::move(report_);
     }
-    PolygonMesh take_mesh() { return std::move(mesh_); }
 
 private:
     void remap_vertices(const std::vector<int>& to)
@@ -53,21 +51,12 @@ private:
         mesh_.feature_edges = std::move(edges);
     }
 
+    /// Every point at exactly the position of an earlier one is replaced by the first of them.
     void merge_duplicates()
     {
-        std::unordered_map<PositionKey, int, PositionHash> first;
-        std::vector<int> to(mesh_.points.size());
-        for (std::size_t v = 0; v < mesh_.points.size(); ++v) {
-            const Vec3& p = mesh_.points[v];
-            to[v] = static_cast<int>(v);
-            if (!p.allFinite())
-                continue;
-            const auto [it, inserted] = first.emplace(PositionKey{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0}, to[v]);
-            if (!inserted) {
-                to[v] = it->second;
-                ++report_.duplicate_vertices_merged;
-            }
-        }
+        const std::vector<int> to = detail::first_of_equal_points(mesh_.points);
+        for (std::size_t v = 0; v < to.size(); ++v)
+            report_.duplicate_vertices_merged += to[v] != static_cast<int>(v);
         if (report_.duplicate_vertices_merged == 0)
             return;
         remap_vertices(to);
@@ -86,12 +75,11 @@ private:
     void drop_degenerate_faces()
     {
         const int nv = static_cast<int>(mesh_.points.size());
-        std::vector<std::vector<int>> faces;
-        std::vector<int> regions;
         const bool has_regions = mesh_.face_region.size() == mesh_.faces.size();
         std::vector<std::vector<int>> slivers; // zero-area triangles of three distinct vertices
+        std::size_t kept = 0;                  // the faces kept so far are moved to the front, in order
         for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
-            std::vector<int> face = mesh_.faces[f];
+            std::vector<int>& face = mesh_.faces[f];
             drop_repeated_neighbors(face);
             if (!detail::is_usable_face(face, nv) || detail::has_zero_area(mesh_.points, face)) {
                 ++report_.degenerate_faces_removed;
@@ -99,13 +87,16 @@ private:
                     slivers.push_back(std::move(face));
                 continue;
             }
-            faces.push_back(std::move(face));
-            if (has_regions)
-                regions.push_back(mesh_.face_region[f]);
+            if (kept != f) {
+                mesh_.faces[kept] = std::move(face);
+                if (has_regions)
+                    mesh_.face_region[kept] = mesh_.face_region[f];
+            }
+            ++kept;
         }
-        mesh_.faces = std::move(faces);
+        mesh_.faces.resize(kept);
         if (has_regions)
-            mesh_.face_region = std::move(regions);
+            mesh_.face_region.resize(kept);
         if (report_.degenerate_faces_removed > 0)
             report_.messages.push_back("removed " + std::to_string(report_.degenerate_faces_removed) +
                                        " degenerate faces (zero area, repeated or missing vertices)");
@@ -219,7 +210,7 @@ private:
     void orient();
     void require_manifold() const;
 
-    PolygonMesh mesh_;
+    PolygonMesh& mesh_;
     RepairReport report_;
 };
 
@@ -318,18 +309,12 @@ bool RepairReport::changed() const
 
 RepairReport repair(PolygonMesh& mesh)
 {
-    Repairer repairer(mesh);
-    RepairReport report = repairer.run(true);
-    mesh = repairer.take_mesh();
+    PolygonMesh repaired = mesh; // the mesh is left unchanged on a throw
+    RepairReport report = Repairer(repaired).run(true);
+    mesh = std::move(repaired);
     return report;
 }
 
-RepairReport clean(PolygonMesh& mesh)
-{
-    Repairer repairer(mesh);
-    RepairReport report = repairer.run(false);
-    mesh = repairer.take_mesh();
-    return report;
-}
+RepairReport clean(PolygonMesh& mesh) { return Repairer(mesh).run(false); }
 
 } // namespace remesh::io

@@ -4,14 +4,11 @@
 #include "io/mesh_topology.h"
 
 #include <cmath>
-#include <unordered_map>
 
 namespace remesh::io {
 namespace {
 
 using detail::EdgeUse;
-using detail::PositionHash;
-using detail::PositionKey;
 
 std::string vertex_name(int v) { return "vertex " + std::to_string(v); }
 std::string edge_name(int a, int b) { return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")"; }
@@ -48,19 +45,13 @@ private:
 
     void check_coordinates()
     {
-        std::unordered_map<PositionKey, int, PositionHash> seen;
-        seen.reserve(mesh_.points.size());
+        const std::vector<int> first = detail::first_of_equal_points(mesh_.points);
         for (int v = 0; v < nv_; ++v) {
-            const Vec3& p = mesh_.points[v];
-            if (!p.allFinite()) {
+            if (!mesh_.points[v].allFinite())
                 note(d_.non_finite_coordinates++ == 0, vertex_name(v) + " has a non-finite coordinate");
-                continue;
-            }
-            const PositionKey key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
-            const auto [it, inserted] = seen.emplace(key, v);
-            if (!inserted)
+            else if (first[v] != v)
                 note(d_.duplicate_vertices++ == 0,
-                     vertex_name(v) + " is at exactly the position of " + vertex_name(it->second));
+                     vertex_name(v) + " is at exactly the position of " + vertex_name(first[v]));
         }
     }
 

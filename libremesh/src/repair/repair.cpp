@@ -44,6 +44,8 @@ std::string plural(int n, const char* one, const char* many) { return std::to_st
 /// Every polygon fan-triangulated from its first vertex (as build_trimesh does).
 void fan_triangulate(PolygonMesh& mesh)
 {
+    if (std::all_of(mesh.faces.begin(), mesh.faces.end(), [](const auto& face) { return face.size() == 3; }))
+        return; // most inputs: nothing to split
     std::vector<std::vector<int>> triangles;
     triangles.reserve(mesh.faces.size());
     for (const auto& face : mesh.faces)
