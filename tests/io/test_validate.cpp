@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace remesh;
 
 namespace {
@@ -154,6 +156,56 @@ TEST(Validate, VertexAndFaceProblems)
     EXPECT_EQ(d.out_of_range_indices, 2);
     EXPECT_FALSE(d.is_clean_manifold());
     EXPECT_GE(d.messages.size(), 5u);
+}
+
+// Points of a grid, each repeated in a scrambled order, some with -0 for +0, and a NaN point: the duplicates
+// counted and merged must be those that an all-pairs comparison finds.
+TEST(Validate, EqualPointsAreFoundWhateverTheSignOfZeroOrTheirOrder)
+{
+    PolygonMesh m = test::make_grid(4, 3);
+    const int n = static_cast<int>(m.points.size());
+    for (int k = 0; k < 2 * n; ++k) {
+        Vec3 p = m.points[(7 * k + 3) % n];
+        for (int c = 0; c < 3; ++c)
+            if (p[c] == 0.0 && k % 2 == 0)
+                p[c] = -0.0;
+        m.points.push_back(p);
+    }
+    m.points.emplace_back(std::nan(""), 0.0, 0.0);
+    m.points.emplace_back(std::nan(""), 0.0, 0.0);
+    const int total = static_cast<int>(m.points.size());
+    for (int k = 0; k + 2 < total - 2; k += 3) // faces over the copies (their positions are the grid's)
+        m.faces.push_back({n + (k % (2 * n)), n + ((k + 1) % (2 * n)), n + ((k + 2) % (2 * n))});
+    int duplicates = 0;
+    for (int v = 0; v < total; ++v)
+        for (int u = 0; u < v; ++u)
+            if (m.points[u].allFinite() && m.points[u] == m.points[v]) { // == : -0 equals +0
+                ++duplicates;
+                break;
+            }
+    EXPECT_EQ(duplicates, 2 * n); // every copy, none of the NaN points
+    EXPECT_EQ(io::validate(m).duplicate_vertices, duplicates);
+
+    const PolygonMesh before = m;
+    const io::RepairReport report = io::clean(m);
+    EXPECT_EQ(report.duplicate_vertices_merged, duplicates);
+    for (std::size_t v = 0; v < m.points.size(); ++v)
+        for (std::size_t u = 0; u < v; ++u)
+            EXPECT_FALSE(m.points[u] == m.points[v]) << "points " << u << " and " << v << " are still equal";
+    ASSERT_EQ(m.faces.size(), before.faces.size() - report.degenerate_faces_removed);
+    // The kept faces, in their order, are faces of before at the same corner positions.
+    const auto same_corners = [&](const std::vector<int>& a, const std::vector<int>& b) {
+        return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [&](int u, int v) {
+                   return before.points[u] == m.points[v];
+               });
+    };
+    std::size_t f = 0;
+    for (const auto& face : m.faces) {
+        while (f < before.faces.size() && !same_corners(before.faces[f], face))
+            ++f;
+        ASSERT_LT(f, before.faces.size()) << "a kept face is at positions of no face of the input";
+        ++f;
+    }
 }
 
 TEST(Validate, EmptyMeshIsNotClean)
