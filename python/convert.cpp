@@ -192,6 +192,7 @@ const OptionTable<RO>& remesh_table()
         {"segmentation", field<RO>([](RO& o) -> auto& { return o.segmentation; })},
         {"refine_segmentation", field<RO>([](RO& o) -> auto& { return o.refine_segmentation; })},
         {"smooth_boundaries", field<RO>([](RO& o) -> auto& { return o.vsa.smooth_boundaries; })},
+        {"coarse_above", field<RO>([](RO& o) -> auto& { return o.vsa.coarse_above; })},
         {"strict", field<RO>([](RO& o) -> auto& { return o.repair.strict; })},
         {"fill_holes", field<RO>([](RO& o) -> auto& { return o.repair.fill_holes; })},
         {"min_component_area", field<RO>([](RO& o) -> auto& { return o.repair.min_component_area; })},

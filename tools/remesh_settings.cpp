@@ -61,6 +61,9 @@ std::vector<CLI::Option*> RemeshSettings::add_to(CLI::App* app)
     keep(app->add_option("--region-tolerance", region_tolerance,
                          "with --regions 0: the L2,1 energy per area at which the segmentation stops adding regions (0 = 0.05), kept between a quarter of the cap and the cap"))
         ->check(CLI::NonNegativeNumber)->group(experimental);
+    keep(app->add_option("--coarse-above", coarse_above,
+                         "segment an input of more faces on clusters of its faces first, then relax on the faces (0 = never)"))
+        ->check(CLI::NonNegativeNumber)->group(experimental);
     keep(app->add_flag("--no-prefer-quads", no_prefer_quads,
                        "defect reduction: no move that trades two triangles or pentagons for two irregular vertices (default: such a move is made, quads count first at an equal defect count)"))
         ->group(experimental);
@@ -98,6 +101,7 @@ remesh::RemeshOptions RemeshSettings::options() const
     opt.experimental.defect_surface_tolerance = defect_tolerance;
     opt.experimental.max_distance_fraction = refine_distance;
     opt.vsa.tolerance = region_tolerance;
+    opt.vsa.coarse_above = coarse_above;
     opt.experimental.anneal_rounds = anneal;
     opt.vsa.smooth_boundaries = !rough_boundaries;
     opt.seed = seed;

@@ -28,6 +28,7 @@ struct RemeshSettings {
     double defect_tolerance = defaults.experimental.defect_surface_tolerance;
     double refine_distance = defaults.experimental.max_distance_fraction;
     double region_tolerance = defaults.vsa.tolerance;
+    int coarse_above = defaults.vsa.coarse_above;
     bool quads_only = defaults.quads_only;
     std::uint64_t seed = defaults.seed;
     RepairArgs repair;     ///< --strict, --fill-holes

@@ -190,5 +190,19 @@ TEST(VsaCoarse, InputsAtMostTheThresholdOrWithTooFewClustersPerRegionAreSegmente
     EXPECT_EQ(segment_vsa(mesh, options).face_region, one.face_region);
 }
 
+TEST(VsaCoarse, MoreClustersThanAnEighthOfTheFacesAreCappedThere)
+{
+    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.ply")));
+    VsaOptions options;
+    options.regions = 30;
+    options.coarse_above = 1000;
+    options.coarse_clusters = static_cast<int>(mesh.n_faces()); // one face each: capped at faces / 8
+    VsaSegmenter vsa(mesh, options);
+    EXPECT_TRUE(vsa.seed_from_clusters());
+    EXPECT_EQ(vsa.num_regions(), 30);
+    const auto& labels = vsa.labels();
+    EXPECT_EQ(static_cast<int>(std::set<int>(labels.begin(), labels.end()).size()), 30);
+}
+
 } // namespace
 } // namespace remesh

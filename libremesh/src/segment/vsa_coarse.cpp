@@ -91,8 +91,8 @@ FaceClusters cluster_faces(const FaceData& faces, int size)
 
 bool VsaSegmenter::Impl::seed_from_clusters()
 {
-    const int clusters = std::max(1, options_.coarse_clusters);
-    if (options_.coarse_above <= 0 || faces_.size() <= options_.coarse_above || faces_.size() <= clusters)
+    const int clusters = std::min(options_.coarse_clusters, faces_.size() / segment_detail::kFacesPerCluster);
+    if (options_.coarse_above <= 0 || faces_.size() <= options_.coarse_above || clusters < 1)
         return false;
     const int size = (faces_.size() + clusters - 1) / clusters;
     segment_detail::FaceClusters level = segment_detail::cluster_faces(faces_, size);

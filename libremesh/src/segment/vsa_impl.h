@@ -21,6 +21,7 @@ inline constexpr double kRelativeDecrease = 1e-6; ///< a Lloyd step must lower t
 inline constexpr int kMaxSplitPasses = 16;
 inline constexpr int kInsertDivisor = 4; ///< a seeding round adds one seed per region to the worst quarter of the regions
 inline constexpr int kClustersPerRegion = 8; ///< the coarse level is used when every region can take this many clusters
+inline constexpr int kFacesPerCluster = 8;   ///< a coarse level has clusters of this many faces or more
 
 struct QueueEntry {
     int face;

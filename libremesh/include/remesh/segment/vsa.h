@@ -30,7 +30,7 @@ struct VsaOptions {
                                             ///< own by more than a deviation of this angle (a face across a sharp edge)
     int insert_relax_steps = 2;    ///< Lloyd steps after each round of seed insertion (not full convergence)
     int coarse_above = 400000;     ///< an input of more faces is segmented on a coarse level first (seed_from_clusters); 0 = never
-    int coarse_clusters = 100000;  ///< about how many clusters of faces that coarse level has
+    int coarse_clusters = 100000;  ///< about how many clusters of faces that coarse level has (at most one per 8 faces)
     ProgressCallback progress;     ///< called with stage "segmentation"
 };
 
