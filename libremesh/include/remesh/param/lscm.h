@@ -15,7 +15,7 @@ struct LscmOptions {
     /// per vertex (a quarter of the real form's entries; a third of its time at 70K vertices), smaller ones in real
     /// numbers, u and v side by side. The solutions agree up to rounding, to which the selection downstream is
     /// sensitive: the real form is the one Table 1's rows were measured with.
-    int complex_above = 20000;
+    int complex_above = 5000;
 };
 
 /// A region mapped to the plane.
