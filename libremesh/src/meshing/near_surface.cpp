@@ -71,14 +71,18 @@ NearSurface::NearSurface(std::vector<std::array<Vec3, 3>> triangles, double radi
 void NearSurface::build(std::vector<std::array<Vec3, 3>> triangles)
 {
     double edges = 0.0;
+    std::size_t kept = 0; // the triangles with an area, moved to the front in their order
+    normals_.reserve(triangles.size());
     for (const auto& t : triangles) {
         const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
         if (!(n.norm() > 0.0))
             continue; // no area: no normal, and the triangles around it cover its points
-        triangles_.push_back(t);
+        triangles[kept++] = t;
         normals_.push_back(n.normalized());
         edges += (t[1] - t[0]).norm() + (t[2] - t[1]).norm() + (t[0] - t[2]).norm();
     }
+    triangles.resize(kept);
+    triangles_ = std::move(triangles);
     if (triangles_.empty())
         return;
     // Cells as wide as the radius, or as the mean edge where the triangles are larger.
