@@ -7,16 +7,33 @@
 #include <string>
 #include <vector>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 namespace quadmesh {
 namespace {
 bool show_experimental = false;
 }
 const char* experimental_group() { return show_experimental ? "Experimental options (--help-all)" : ""; }
 void show_experimental_options(bool show) { show_experimental = show; }
+
+/// A large input's stages allocate and free arrays of tens to hundreds of MB many times over (face arrays, grids,
+/// factorizations). glibc serves each from a fresh mapping and hands it back on free, so that every one is faulted in
+/// page by page again: a third of the system time of the 1.6M-face feline. Served from the heap and kept there, they
+/// are reused instead.
+void keep_large_allocations()
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
 } // namespace quadmesh
 
 int main(int argc, char** argv)
 {
+    quadmesh::keep_large_allocations();
     // --help-all is --help with the experiment switches listed too.
     std::vector<char*> args(argv, argv + argc);
     std::string help = "--help";
