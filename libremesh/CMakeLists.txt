@@ -35,7 +35,7 @@ endif()
 target_compile_definitions(remesh_core PUBLIC _USE_MATH_DEFINES)
 
 remesh_stage(io DEPS remesh_core PRIVATE_DEPS TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
-remesh_stage(segment DEPS remesh_core)
+remesh_stage(segment DEPS remesh_core PRIVATE_DEPS TBB::tbb)
 remesh_stage(boundary DEPS remesh_segment)
 remesh_stage(param DEPS remesh_boundary PRIVATE_DEPS TBB::tbb)
 remesh_stage(candidates DEPS remesh_param PRIVATE_DEPS TBB::tbb)

@@ -1,4 +1,4 @@
-// Tests of the coarse level of a large input's VSA: clusters of faces with exact L2,1 energies (beyond the paper, Section 3).
+// Tests of the VSA paths of large inputs: the coarse level of clusters of faces with exact L2,1 energies, and the teleports tried two at a time (beyond the paper, Section 3).
 #include "segment/face_data.h"
 
 #include "remesh/io/io.h"
@@ -202,6 +202,32 @@ TEST(VsaCoarse, MoreClustersThanAnEighthOfTheFacesAreCappedThere)
     EXPECT_EQ(vsa.num_regions(), 30);
     const auto& labels = vsa.labels();
     EXPECT_EQ(static_cast<int>(std::set<int>(labels.begin(), labels.end()).size()), 30);
+}
+
+// The tries run ahead beside the current one (two threads, 25,000 faces or more) must give what one try after
+// the other gives: the same labels, energy and counters.
+TEST(VsaTeleports, TriedTwoAtATimeTheyGiveWhatOneAfterTheOtherGives)
+{
+    const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("rockerarm_40k.ply")));
+    ASSERT_GE(mesh.n_faces(), 25000u);
+    VsaOptions options;
+    options.regions = 41;
+    options.threads = 2;
+    VsaSegmenter paired(mesh, options);
+    paired.seed();
+    paired.try_teleports(20);
+    options.threads = 1;
+    VsaSegmenter single(mesh, options);
+    single.seed();
+    for (int k = 0; k < 20; ++k)
+        single.try_teleport();
+    const Segmentation a = paired.result(), b = single.result();
+    EXPECT_EQ(a.face_region, b.face_region);
+    EXPECT_EQ(a.energy, b.energy);
+    EXPECT_EQ(a.teleports_tried, b.teleports_tried);
+    EXPECT_EQ(a.teleports_kept, b.teleports_kept);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_GT(a.teleports_tried, a.teleports_kept); // some tries failed: a try ahead was taken
 }
 
 } // namespace

@@ -162,6 +162,7 @@ Segmentation detail::segment_surface(const TriMesh& input, const RemeshOptions& 
         VsaOptions vsa = options.vsa;
         vsa.regions = options.regions;
         vsa.seed = options.seed;
+        vsa.threads = options.threads;
         vsa.progress = options.progress;
         if (vsa.regions == 0) {
             // The count follows the surface's structure (an L2,1 tolerance), kept between a quarter of the
@@ -269,6 +270,7 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
         const auto t = Clock::now();
         VsaOptions vsa = options.vsa;
         vsa.seed = options.seed;
+        vsa.threads = options.threads;
         if (!bent.empty())
             res.segmentation = split_regions(input, res.segmentation, bent, vsa);
         if (!unmapped.empty())
@@ -506,6 +508,7 @@ RemeshResult with_regions_bisected(const TriMesh& input, const RemeshOptions& op
     const auto t = Clock::now();
     VsaOptions vsa = options.vsa;
     vsa.seed = options.seed;
+    vsa.threads = options.threads;
     RemeshResult next;
     next.segmentation = bisect_regions(input, res.segmentation, regions, vsa);
     next.unrefined_face_region = res.unrefined_face_region;

@@ -321,6 +321,7 @@ bool VsaSegmenter::seed_from_clusters() { return impl_->seed_from_clusters(); }
 double VsaSegmenter::lloyd_step() { return impl_->lloyd_step(); }
 int VsaSegmenter::relax(int max_steps) { return impl_->relax(max_steps); }
 bool VsaSegmenter::try_teleport() { return impl_->try_teleport(); }
+void VsaSegmenter::try_teleports(int count) { impl_->try_teleports(count); }
 int VsaSegmenter::split_non_disks() { return impl_->split_non_disks(); }
 int VsaSegmenter::smooth_boundaries() { return impl_->smooth_boundaries(); }
 void VsaSegmenter::assign(const std::vector<int>& face_region, int num_regions) { impl_->assign(face_region, num_regions); }

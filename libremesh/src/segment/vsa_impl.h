@@ -22,6 +22,7 @@ inline constexpr int kMaxSplitPasses = 16;
 inline constexpr int kInsertDivisor = 4; ///< a seeding round adds one seed per region to the worst quarter of the regions
 inline constexpr int kClustersPerRegion = 8; ///< the coarse level is used when every region can take this many clusters
 inline constexpr int kFacesPerCluster = 8;   ///< a coarse level has clusters of this many faces or more
+inline constexpr int kTeleportsAheadFrom = 25000; ///< faces from which the next teleport is tried beside the current one
 
 struct QueueEntry {
     int face;
@@ -64,10 +65,7 @@ template <class Vsa> void seed_teleport_relax(Vsa& vsa, const VsaOptions& option
 {
     vsa.seed();
     const int teleports = options.max_teleports < 0 ? vsa.num_regions() / 2 : options.max_teleports;
-    for (int k = 0; k < teleports; ++k) {
-        vsa.try_teleport();
-        report_progress(options.progress, "segmentation", 0.5 + 0.45 * (k + 1) / teleports);
-    }
+    vsa.try_teleports(teleports);
     if (teleports > 0)
         vsa.relax(options.max_iterations); // the teleports relaxed locally; settle globally
 }
@@ -93,6 +91,8 @@ public:
     double lloyd_step();
     int relax(int max_steps);
     bool try_teleport();
+    /// VsaSegmenter::try_teleports.
+    void try_teleports(int count);
     int split_non_disks();
     int smooth_boundaries();
     void assign(const std::vector<int>& face_region, int num_regions);
@@ -124,6 +124,9 @@ private:
     template <class Neighbours> void flood(const std::vector<std::pair<int, int>>& seeds, Neighbours neighbours);
     void flood_from_best_faces(std::vector<std::pair<int, int>> extra_seeds);
     void finish_step();
+    void take_state_of(Impl& other);
+    void take_copy_of(const Impl& other);
+    void copy_counters_of(const Impl& other);
     void insert_round();
     std::pair<int, int> merge_candidate(int rank) const;
     struct ActiveSet {

@@ -3,8 +3,12 @@
 
 #include "remesh/core/errors.h"
 
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace remesh {
@@ -158,6 +162,76 @@ void VsaSegmenter::Impl::local_relax(const ActiveSet& active, int max_steps)
     if (energy_ > best.energy)
         restore(best);
     converged_ = false; // only locally: a global relax() may still improve
+}
+
+// The mutable state of a segmentation (what a teleport changes), from another of the same faces: taken (the other's
+// is left in exchange) or copied.
+void VsaSegmenter::Impl::take_state_of(Impl& other)
+{
+    std::swap(flood_, other.flood_);
+    std::swap(labels_, other.labels_);
+    std::swap(proxies_, other.proxies_);
+    copy_counters_of(other);
+}
+
+void VsaSegmenter::Impl::take_copy_of(const Impl& other)
+{
+    flood_ = other.flood_;
+    labels_ = other.labels_;
+    proxies_ = other.proxies_;
+    copy_counters_of(other);
+}
+
+void VsaSegmenter::Impl::copy_counters_of(const Impl& other)
+{
+    regions_ = other.regions_;
+    energy_ = other.energy_;
+    converged_ = other.converged_;
+    iterations_ = other.iterations_;
+    teleports_tried_ = other.teleports_tried_;
+    teleports_kept_ = other.teleports_kept_;
+    rejected_in_a_row_ = other.rejected_in_a_row_;
+}
+
+// A try that fails leaves the state as it was but for its counters (it is rolled back) and moves on to the next
+// merge candidate; the try after it is therefore known before it ends, and runs on a copy meanwhile. A try that
+// is kept, or fails before it counts (no face to re-seed), makes the copy's try stale: it is run again. On small
+// meshes the copy and the hand-off cost more than they save (the fandisk's 13K faces: 1.09 of the time).
+void VsaSegmenter::Impl::try_teleports(int count)
+{
+    const int threads = options_.threads > 0 ? options_.threads : tbb::this_task_arena::max_concurrency();
+    std::optional<Impl> ahead;
+    if (count > 1 && faces_.size() >= segment_detail::kTeleportsAheadFrom && threads > 1)
+        ahead.emplace(*this);
+    tbb::task_arena arena(2);
+    for (int k = 0; k < count;) {
+        bool ahead_valid = false;
+        if (ahead && k + 1 < count) {
+            ahead->take_copy_of(*this);
+            const int rank = rejected_in_a_row_, tried = teleports_tried_, iterations = iterations_;
+            // As after a failed try: the next merge candidate, one more try and its relaxation steps.
+            ahead->rejected_in_a_row_ = rank + 1;
+            ahead->teleports_tried_ = tried + 1;
+            ahead->iterations_ = iterations + options_.teleport_relax_steps;
+            bool kept = false;
+            arena.execute([&] {
+                tbb::task_group group;
+                group.run([&] { ahead->try_teleport(); });
+                kept = try_teleport();
+                group.wait();
+            });
+            ahead_valid = !kept && rejected_in_a_row_ == rank + 1 && teleports_tried_ == tried + 1 &&
+                          iterations_ == iterations + options_.teleport_relax_steps;
+        } else {
+            try_teleport();
+        }
+        ++k;
+        if (ahead_valid) {
+            take_state_of(*ahead);
+            ++k;
+        }
+        report_progress(options_.progress, "segmentation", 0.5 + 0.45 * std::min(k, count) / count);
+    }
 }
 
 } // namespace remesh

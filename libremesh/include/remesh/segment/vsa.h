@@ -31,6 +31,7 @@ struct VsaOptions {
     int insert_relax_steps = 2;    ///< Lloyd steps after each round of seed insertion (not full convergence)
     int coarse_above = 400000;     ///< an input of more faces is segmented on a coarse level first (seed_from_clusters); 0 = never
     int coarse_clusters = 100000;  ///< about how many clusters of faces that coarse level has (at most one per 8 faces)
+    int threads = 0;               ///< worker threads of the teleports (0 = those of the task arena); the result does not depend on it
     ProgressCallback progress;     ///< called with stage "segmentation"
 };
 
@@ -70,6 +71,10 @@ public:
     /// One tentative teleport (merge the cheapest adjacent pair, re-seed in the worst region, relax
     /// teleport_relax_steps); kept only if the energy is lower, else rolled back. Returns whether it was kept.
     bool try_teleport();
+    /// `count` calls of try_teleport in a row, with the same result, reporting progress ("segmentation"). On a mesh
+    /// of 25,000 faces or more and two or more threads (VsaOptions::threads), the try after each one runs beside it
+    /// on a copy, as if that one fails (most do), and is kept when it did.
+    void try_teleports(int count);
     /// Splits every region that is not a disk (possibly with holes) until none is left; returns the number of splits.
     int split_non_disks();
     /// Gives every face of a region that has one neighbour in its region and two in another to that other
