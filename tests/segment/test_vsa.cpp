@@ -3,6 +3,7 @@
 #include "remesh/io/io.h"
 #include "remesh/segment/topology.h"
 #include "remesh/segment/vsa.h"
+#include "reference_energy.h"
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -15,23 +16,6 @@
 
 namespace remesh {
 namespace {
-
-// L2,1 energy recomputed from OpenMesh's own normals and areas (independent of the library's face arrays).
-double independent_energy(const TriMesh& mesh, const std::vector<int>& labels, int regions)
-{
-    std::vector<Vec3> sums(regions, Vec3::Zero());
-    std::vector<Vec3> normals;
-    std::vector<double> areas;
-    for (auto f : mesh.faces()) {
-        normals.push_back(to_eigen(mesh.calc_face_normal(f)));
-        areas.push_back(mesh.calc_face_area(f));
-        sums[labels[f.idx()]] += areas.back() * normals.back();
-    }
-    double e = 0.0;
-    for (auto f : mesh.faces())
-        e += areas[f.idx()] * (normals[f.idx()] - sums[labels[f.idx()]].normalized()).squaredNorm();
-    return e;
-}
 
 void expect_partition(const TriMesh& mesh, const Segmentation& s)
 {
@@ -270,7 +254,7 @@ TEST(Vsa, SmoothingRemovesTheTeethOfAPlanarBoundary)
     expect_disks(mesh, s);
     EXPECT_EQ(count_teeth(mesh, s.face_region), 0);
     EXPECT_LT(count_region_boundary_edges(mesh, s.face_region), count_region_boundary_edges(mesh, labels));
-    EXPECT_NEAR(s.energy, independent_energy(mesh, s.face_region, 2), 1e-9);
+    EXPECT_NEAR(s.energy, test::l21_energy_from_openmesh(mesh, s.face_region, 2), 1e-9);
 }
 
 TEST(Vsa, SmoothingMovesNoFaceToAProxyItFitsWorse)
@@ -412,7 +396,7 @@ TEST(Vsa, SplittingLeavesNoRegionInPieces)
     expect_partition(mesh, s);
     for (int parts : parts_per_region(mesh, s.face_region, s.num_regions))
         EXPECT_EQ(parts, 1);
-    EXPECT_NEAR(s.energy, independent_energy(mesh, s.face_region, s.num_regions), 1e-9);
+    EXPECT_NEAR(s.energy, test::l21_energy_from_openmesh(mesh, s.face_region, s.num_regions), 1e-9);
 }
 
 TEST(Vsa, RealMeshIsPartitionedIntoDisksWithTheReportedEnergy)
@@ -426,7 +410,7 @@ TEST(Vsa, RealMeshIsPartitionedIntoDisksWithTheReportedEnergy)
     expect_disks(mesh, s);
     EXPECT_GE(s.num_regions, 30);
     EXPECT_GE(s.teleports_tried, s.teleports_kept);
-    const double e = independent_energy(mesh, s.face_region, s.num_regions);
+    const double e = test::l21_energy_from_openmesh(mesh, s.face_region, s.num_regions);
     EXPECT_NEAR(s.energy, e, 1e-9 * (1.0 + e));
     EXPECT_NEAR(l21_energy(mesh, s.face_region, s.num_regions), e, 1e-9 * (1.0 + e));
 }

@@ -4,6 +4,7 @@
 #include "remesh/io/io.h"
 #include "remesh/segment/topology.h"
 #include "remesh/segment/vsa.h"
+#include "reference_energy.h"
 #include "test_meshes.h"
 
 #include <gtest/gtest.h>
@@ -137,19 +138,6 @@ TEST(VsaCoarse, ClusterNeighboursAreTheClustersAcrossTheirFacesEdges)
     }
 }
 
-// Independent L2,1 energy of a labeling (OpenMesh's normals and areas).
-double independent_energy(const TriMesh& mesh, const std::vector<int>& labels, int regions)
-{
-    const MeshFaces faces = mesh_faces(mesh);
-    std::vector<Vec3> sums(regions, Vec3::Zero());
-    for (std::size_t f = 0; f < faces.area.size(); ++f)
-        sums[labels[f]] += faces.area[f] * faces.normal[f];
-    double e = 0.0;
-    for (std::size_t f = 0; f < faces.area.size(); ++f)
-        e += faces.area[f] * (faces.normal[f] - sums[labels[f]].normalized()).squaredNorm();
-    return e;
-}
-
 TEST(VsaCoarse, TwoLevelSegmentationGivesDisksOfAnEnergyCloseToOneLevel)
 {
     const TriMesh mesh = build_trimesh(io::read_mesh(test::data_path("fandisk.ply")));
@@ -170,10 +158,10 @@ TEST(VsaCoarse, TwoLevelSegmentationGivesDisksOfAnEnergyCloseToOneLevel)
         EXPECT_GT(members[r], 0) << "region " << r;
         EXPECT_TRUE(topology[r].is_disk_with_holes()) << "region " << r;
     }
-    const double e = independent_energy(mesh, two.face_region, two.num_regions);
+    const double e = test::l21_energy_from_openmesh(mesh, two.face_region, two.num_regions);
     EXPECT_NEAR(two.energy, e, 1e-9 * (1.0 + e));
     // Lloyd's local minima differ; the coarse start must not leave the faces far from the one-level minimum.
-    EXPECT_LE(e, 1.5 * independent_energy(mesh, one.face_region, one.num_regions));
+    EXPECT_LE(e, 1.5 * test::l21_energy_from_openmesh(mesh, one.face_region, one.num_regions));
 }
 
 TEST(VsaCoarse, InputsAtMostTheThresholdOrWithTooFewClustersPerRegionAreSegmentedOnTheFaces)
