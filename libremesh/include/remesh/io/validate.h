@@ -78,8 +78,9 @@ struct RepairReport {
 RepairReport repair(PolygonMesh& mesh);
 
 /// Steps 1 to 3 of repair() alone (welding, degenerate faces and their slits, unused vertices), which leave the
-/// surface as it is; throws InvalidInput if a vertex used by a face has a non-finite coordinate. Topology is not
-/// checked: the repair stage (remesh/repair/repair.h) takes it from here.
+/// surface as it is; throws InvalidInput if a vertex used by a face has a non-finite coordinate (the mesh is then
+/// left partly cleaned: clean works in place). Topology is not checked: the repair stage (remesh/repair/repair.h)
+/// takes it from here.
 RepairReport clean(PolygonMesh& mesh);
 
 } // namespace remesh::io
