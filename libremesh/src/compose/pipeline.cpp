@@ -159,10 +159,8 @@ Segmentation detail::segment_surface(const TriMesh& input, const RemeshOptions& 
     if (options.segmentation) {
         seg = given_segmentation(input, *options.segmentation);
     } else {
-        VsaOptions vsa = options.vsa;
+        VsaOptions vsa = detail::vsa_options(options);
         vsa.regions = options.regions;
-        vsa.seed = options.seed;
-        vsa.threads = options.threads;
         vsa.progress = options.progress;
         if (vsa.regions == 0) {
             // The count follows the surface's structure (an L2,1 tolerance), kept between a quarter of the
@@ -268,9 +266,7 @@ void map_regions_to_plane(const TriMesh& input, const RemeshOptions& options, do
         if (bent.empty() && unmapped.empty())
             break;
         const auto t = Clock::now();
-        VsaOptions vsa = options.vsa;
-        vsa.seed = options.seed;
-        vsa.threads = options.threads;
+        const VsaOptions vsa = detail::vsa_options(options);
         if (!bent.empty())
             res.segmentation = split_regions(input, res.segmentation, bent, vsa);
         if (!unmapped.empty())
@@ -506,9 +502,7 @@ RemeshResult with_regions_bisected(const TriMesh& input, const RemeshOptions& op
                                    bool for_distance, const RemeshResult& res)
 {
     const auto t = Clock::now();
-    VsaOptions vsa = options.vsa;
-    vsa.seed = options.seed;
-    vsa.threads = options.threads;
+    const VsaOptions vsa = detail::vsa_options(options);
     RemeshResult next;
     next.segmentation = bisect_regions(input, res.segmentation, regions, vsa);
     next.unrefined_face_region = res.unrefined_face_region;

@@ -44,6 +44,15 @@ GraphOptions graph_options(const RemeshOptions& options, double spacing);
 /// The constraints' options of options.delta and experimental.paper_spacing (progress not set).
 ConstraintOptions constraint_options(const RemeshOptions& options);
 
+/// options.vsa with the run's seed and threads (regions and progress not set).
+inline VsaOptions vsa_options(const RemeshOptions& options)
+{
+    VsaOptions vsa = options.vsa;
+    vsa.seed = options.seed;
+    vsa.threads = options.threads;
+    return vsa;
+}
+
 /// quads_only: the mesh of remesh_components at twice the spacing, split into quads on the input (all_quads.cpp).
 RemeshResult remesh_all_quads(const TriMesh& input, const RemeshOptions& options);
 
